@@ -1,0 +1,8 @@
+# Used by catkin_python_setup(); do not call directly.
+from setuptools import setup
+from catkin_pkg.python_setup import generate_distutils_setup
+
+setup(**generate_distutils_setup(
+    packages=['tutorial_controller'],
+    package_dir={'': 'src'},
+))

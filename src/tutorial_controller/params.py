@@ -1,0 +1,81 @@
+"""Private-parameter specs: read once at start, validated, with a clear error for nonsense.
+
+The validation is pure (no rospy) so it is unit-tested without a master; ``read_private`` is the one
+place that touches the parameter server.
+"""
+import math
+
+
+class ParamError(ValueError):
+    """A parameter has a value the node cannot run with."""
+
+
+class Param(object):
+    """One private parameter: its default, its type and an optional check.
+
+    ``check`` takes the converted value and returns None when it is fine, or a sentence saying what is
+    wrong with it.
+    """
+
+    def __init__(self, name, default, kind=float, check=None, doc=''):
+        self.name, self.default, self.kind, self.check, self.doc = name, default, kind, check, doc
+
+    def convert(self, value):
+        try:
+            if self.kind is bool:
+                if isinstance(value, str):
+                    raise ValueError
+                converted = bool(value)
+            elif self.kind is float:
+                if isinstance(value, bool):
+                    raise ValueError
+                converted = float(value)
+            else:
+                converted = self.kind(value)
+        except (TypeError, ValueError):
+            raise ParamError('~%s: expected %s, got %r' % (self.name, self.kind.__name__, value))
+        if self.kind is float and not math.isfinite(converted):
+            raise ParamError('~%s: must be finite, got %r' % (self.name, value))
+        if self.check is not None:
+            problem = self.check(converted)
+            if problem:
+                raise ParamError('~%s = %r: %s' % (self.name, value, problem))
+        return converted
+
+
+def validate(specs, raw):
+    """Converts and checks ``raw`` (name -> value, missing names take their default); returns a dict."""
+    return {spec.name: spec.convert(raw.get(spec.name, spec.default)) for spec in specs}
+
+
+def read_private(specs):
+    """Reads every spec from the node's private namespace (``~name``) once and validates it."""
+    import rospy
+    raw = {spec.name: rospy.get_param('~' + spec.name, spec.default) for spec in specs}
+    return validate(specs, raw)
+
+
+# Reusable checks
+def positive(value):
+    return None if value > 0 else 'must be > 0'
+
+
+def non_negative(value):
+    return None if value >= 0 else 'must be >= 0'
+
+
+def one_of(*choices):
+    def check(value):
+        return None if value in choices else 'must be one of %s' % ', '.join(map(str, choices))
+    return check
+
+
+def ordered_pair(value):
+    """A [low, high] list with low < high."""
+    try:
+        low, high = (float(v) for v in value)
+    except (TypeError, ValueError):
+        return 'must be a list [low, high]'
+    if not (math.isfinite(low) and math.isfinite(high)) or low >= high:
+        return 'must be [low, high] with finite low < high'
+    return None
