@@ -1,0 +1,153 @@
+"""The PID law against hand-computed values of the chapter's equations, and each option."""
+import math
+
+import pytest
+
+from tutorial_controller.pid import PidLaw
+
+
+def test_chapter_defaults():
+    law = PidLaw()
+    assert (law.kp, law.ki, law.kd) == (1.5, 0.1, 0.0)
+    assert (law.output_min, law.output_max) == (-math.pi, math.pi)
+    assert law.anti_windup == 'clamp' and law.derivative_on == 'error'
+
+
+def test_hand_computed_steps():
+    law = PidLaw(kp=1.5, ki=0.1, kd=0.2)
+    law.reset(0.0)
+    # e = 1 - 0.2 = 0.8; errSum = 0.008; dErr = (0.8 - 0)/0.01 = 80
+    assert law.update(1.0, 0.2, 0.01) == pytest.approx(min(1.5 * 0.8 + 0.1 * 0.008 + 0.2 * 80, math.pi))
+    # e = 0.5; errSum = 0.013; dErr = (0.5 - 0.8)/0.01 = -30 -> 0.75 + 0.0013 - 6 = -5.2487 -> clamped -pi
+    assert law.update(1.0, 0.5, 0.01) == pytest.approx(-math.pi)
+    assert law.err_sum == pytest.approx(0.013)
+    law.kd = 0.0
+    # e = 0.1; errSum = 0.013 + 0.001; u = 0.15 + 0.0014
+    assert law.update(1.0, 0.9, 0.01) == pytest.approx(0.15 + 0.0014)
+
+
+def test_output_limits():
+    law = PidLaw(kp=10.0, ki=0.0, output_min=-1.0, output_max=2.0)
+    law.reset(0.0)
+    assert law.update(5.0, 0.0, 0.01) == 2.0
+    assert law.update(-5.0, 0.0, 0.01) == -1.0
+    with pytest.raises(ValueError):
+        PidLaw(output_min=1.0, output_max=1.0)
+
+
+def test_dt_not_positive_is_guarded():
+    law = PidLaw(kp=1.0, ki=1.0, kd=1.0)
+    law.reset(0.0)
+    for dt in (0.0, -0.01):
+        out = law.update(1.0, 0.0, dt)
+        assert math.isfinite(out) and out == pytest.approx(1.0)   # P only, nothing integrated
+    assert law.err_sum == 0.0 and law.last_error == 0.0
+
+
+def test_chapter_clamp_is_on_err_sum_not_on_ki_times_err_sum():
+    law = PidLaw(kp=0.0, ki=0.1)
+    law.reset(0.0)
+    for _ in range(1000):
+        out = law.update(1.0, 0.0, 0.01)   # errSum would reach 10 without the clamp
+    assert law.err_sum == pytest.approx(math.pi)
+    assert out == pytest.approx(0.1 * math.pi)   # the 0.31 cap the issue measures
+
+
+def test_integral_carries_over_a_reset():
+    law = PidLaw(kp=0.0, ki=1.0)
+    law.reset(0.0)
+    law.update(1.0, 0.0, 0.1)
+    law.reset(0.5)
+    assert law.err_sum == pytest.approx(0.1)
+
+
+def saturating_run(mode, steps=300):
+    law = PidLaw(kp=1.0, ki=1.0, output_min=-1.0, output_max=1.0, anti_windup=mode, tracking_gain=2.0)
+    law.reset(0.0)
+    for _ in range(steps):
+        law.update(10.0, 0.0, 0.01)   # error 10 for 3 s: the output saturates at once
+    return law
+
+
+def test_clamp_mode_winds_up_to_the_limit():
+    assert saturating_run('clamp').err_sum == pytest.approx(1.0)
+
+
+def test_conditional_mode_does_not_integrate_while_saturated():
+    law = saturating_run('conditional')
+    assert law.err_sum == 0.0
+    # The error reverses: integrating again pulls the output out of saturation.
+    out = law.update(-0.5, 0.0, 0.01)
+    assert law.err_sum == pytest.approx(-0.005) and out == pytest.approx(-0.505)
+
+
+def test_back_calculation_tracks_the_saturated_output():
+    law = saturating_run('back_calculation')
+    # Steady state: e + kb*(u_sat - u_raw)/ki = 0 -> u_raw = 1 + e*ki/kb = 6, so the integral used in
+    # u_raw is 6 - kp*e = -4 and the stored one, before this step's e*dt, is -4 - 0.1.
+    assert law.err_sum == pytest.approx(-4.1, abs=0.02)
+
+
+def test_windup_recovery_is_faster_with_anti_windup():
+    def steps_to_leave_saturation(mode):
+        law = PidLaw(kp=1.0, ki=5.0, output_min=-1.0, output_max=1.0, anti_windup=mode)
+        law.reset(0.0)
+        for _ in range(200):
+            law.update(0.5, 0.0, 0.01)
+        for n in range(1, 1000):
+            if law.update(0.0, 0.1, 0.01) < 1.0 - 1e-9:
+                return n
+        return 1000
+    assert steps_to_leave_saturation('conditional') < steps_to_leave_saturation('clamp')
+
+
+def test_derivative_on_error_kicks_and_on_measurement_does_not():
+    kicks = {}
+    for source in ('error', 'measurement'):
+        law = PidLaw(kp=0.0, ki=0.0, kd=0.1, output_min=-100, output_max=100, derivative_on=source)
+        law.reset(0.0)
+        law.update(0.0, 0.0, 0.01)
+        kicks[source] = law.update(1.0, 0.0, 0.01)   # setpoint steps, the measurement does not move
+    assert kicks['error'] == pytest.approx(10.0)
+    assert kicks['measurement'] == 0.0
+    law = PidLaw(kp=0.0, ki=0.0, kd=0.1, output_min=-100, output_max=100, derivative_on='measurement')
+    law.reset(0.0)
+    assert law.update(1.0, 0.2, 0.01) == pytest.approx(-2.0)   # -kd * dy/dt
+
+
+def test_derivative_filter_smooths_a_kick():
+    law = PidLaw(kp=0.0, ki=0.0, kd=1.0, output_min=-100, output_max=100, derivative_filter=0.09)
+    law.reset(0.0)
+    law.update(0.0, 0.0, 0.01)
+    # raw derivative 100; alpha = 0.01 / (0.09 + 0.01) = 0.1
+    assert law.update(1.0, 0.0, 0.01) == pytest.approx(10.0)
+    assert law.update(1.0, 0.0, 0.01) == pytest.approx(9.0)   # raw 0: decays by alpha
+
+
+def test_gain_change_is_bumpless():
+    law = PidLaw(kp=1.5, ki=0.1, kd=0.0)
+    law.reset(0.0)
+    for _ in range(50):
+        law.update(1.0, 0.6, 0.01)
+    before = law.update(1.0, 0.6, 0.01)
+    law.set_gains(3.0, 0.5, 0.0)
+    after = law.update(1.0, 0.6, 0.0)   # same error, no time elapsed: no bump allowed
+    assert after == pytest.approx(before)
+    # and the new gains act from here on: the next steps change by the new ki*e*dt
+    nxt = law.update(1.0, 0.6, 0.01)
+    assert nxt - after == pytest.approx(0.5 * 0.4 * 0.01)
+
+
+def test_gain_change_rejects_nonsense():
+    law = PidLaw()
+    for gains in ((-1.0, 0.1, 0.0), (1.0, float('nan'), 0.0)):
+        with pytest.raises(ValueError):
+            law.set_gains(*gains)
+    assert (law.kp, law.ki, law.kd) == (1.5, 0.1, 0.0)
+
+
+@pytest.mark.parametrize('kwargs', [dict(anti_windup='nope'), dict(derivative_on='x'),
+                                    dict(derivative_filter=-1.0), dict(output_min=2.0, output_max=-2.0)])
+def test_constructor_rejects_nonsense(kwargs):
+    with pytest.raises(ValueError):
+        PidLaw(**kwargs)
