@@ -32,12 +32,13 @@ if [ $run_ros -eq 1 ]; then
     name=$(basename "$t" .test)
     echo "=== rostest $name"
     start=$(date +%s)
+    rm -f "$out/rostest/tutorial_controller/rostest-test_rostest_$name.xml"
     "$root/tools/env.sh" rostest --results-base-dir="$out/rostest" tutorial_controller "$name.test" \
       > "$out/$name.log" 2>&1
     rc=$?
     xml=$(ls -t "$out"/rostest/tutorial_controller/rostest-test_rostest_"$name".xml 2>/dev/null | head -n 1)
     if [ -n "$xml" ]; then
-      read -r p f < <("$root/tools/env.sh" python "$root/tools/junit_counts.py" "$out"/rostest/tutorial_controller/*"$name"*.xml)
+      read -r p f < <("$root/tools/env.sh" python "$root/tools/junit_counts.py" "$xml")
     else p=0; f=1; fi
     [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
     passed=$((passed + p)); failed=$((failed + f))
