@@ -1,0 +1,261 @@
+"""The servo simulator node (``servo_sim``): a PyBullet servo standing in for the chapter's V-REP scene.
+
+Subscribes ``/motor/servo`` (std_msgs/Float64: target angle in position mode, target speed in velocity
+mode). Publishes ``/sensor/encoder/servo`` (sensor_msgs/JointState: name, position, velocity, header.stamp =
+the time the reading was sampled) at ``~encoder_rate``, and with ``/use_sim_time`` true ``/clock``
+(rosgraph_msgs/Clock) at ``~clock_rate``, pacing the simulation by ``~real_time_factor``. Without sim time it
+runs in real time on wall time and publishes no clock. See docs/servo_sim.md for the parameters and figures.
+
+The subscriber callback only hands the command over; the stepping loop in the main thread does the work.
+"""
+import collections
+import math
+import os
+import random
+import threading
+import time
+
+from tutorial_controller import params as P
+from tutorial_controller.servo_plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
+from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
+
+PARAMS = [
+    P.Param('command_mode', 'velocity', str, P.one_of(*COMMAND_MODES),
+            'what /motor/servo means: target angle (position) or target speed (velocity)'),
+    P.Param('physics_rate', 1000.0, float, P.positive, 'physics steps per simulated second'),
+    P.Param('real_time_factor', 1.0, float, None,
+            'simulated seconds per wall second with /use_sim_time; <= 0: as fast as possible'),
+    P.Param('gui', False, bool, None, 'open the PyBullet GUI'),
+    P.Param('urdf', '', str, None, 'URDF path; empty: the package\'s urdf/servo.urdf'),
+    P.Param('joint_name', DEFAULT_JOINT, str, None, 'the driven joint, and the name in the JointState'),
+    P.Param('initial_position', 0.0, float, None, 'joint angle at start, rad'),
+    P.Param('position_bandwidth', 8.0, float, P.positive, 'position mode: loop gain, (rad/s) per rad of error'),
+    P.Param('encoder_rate', 100.0, float, P.positive, 'encoder readings per simulated second'),
+    P.Param('encoder_delay', 0.0, float, P.non_negative, 'age of the published reading, s'),
+    P.Param('encoder_noise', 0.0, float, P.non_negative, 'std dev of Gaussian noise on the position, rad'),
+    P.Param('seed', 0, int, None, 'seed of the encoder noise'),
+    P.Param('clock_rate', 1000.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
+    P.Param('start_time', 0.0, float, P.non_negative, 'simulated time at start, s'),
+]
+
+
+class WallThrottle(object):
+    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
+
+    def __init__(self, period):
+        self.period, self._last = period, -math.inf
+
+    def __call__(self):
+        now = time.monotonic()
+        if now - self._last >= self.period:
+            self._last = now
+            return True
+        return False
+
+
+def package_urdf_path():
+    """urdf/servo.urdf of the package as ROS finds it (devel or install space), else beside the source."""
+    try:
+        import rospkg
+        return os.path.join(rospkg.RosPack().get_path('tutorial_controller'), 'urdf', 'servo.urdf')
+    except Exception:
+        return default_urdf_path()
+
+
+def encoder_delay_steps(delay_s, step_s):
+    return int(round(delay_s / step_s))
+
+
+def stamp(ns):
+    import rospy
+    secs, nsecs = divmod(int(ns), 1000000000)
+    return rospy.Time(secs, nsecs)
+
+
+def _nodelay(publisher):
+    """Asks TCP_NODELAY on every connection of ``publisher`` (rospy sets it only when the subscriber asks,
+    and rospy's own /clock subscriber does not: Nagle would then batch the clock)."""
+    import socket
+    try:
+        for conn in list(publisher.impl.connections):
+            sock = getattr(conn, 'socket', None)
+            if sock is not None:
+                sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    except Exception:  # internals of rospy; without them the clock still works, only less promptly
+        pass
+
+
+class ServoSim(object):
+    def __init__(self, cfg, use_sim_time):
+        import rospy
+        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import JointState
+        from std_msgs.msg import Float64
+        self._rospy, self._Clock, self._JointState = rospy, Clock, JointState
+        self.cfg = cfg
+        self.use_sim_time = use_sim_time
+        self.step_s = 1.0 / cfg['physics_rate']
+        self.plant = ServoPlant(cfg['urdf'] or package_urdf_path(), command_mode=cfg['command_mode'],
+                                time_step=self.step_s, joint_name=cfg['joint_name'],
+                                initial_position=cfg['initial_position'],
+                                position_bandwidth=cfg['position_bandwidth'], gui=cfg['gui'])
+        rtf = cfg['real_time_factor'] if use_sim_time else 1.0
+        if not use_sim_time and cfg['real_time_factor'] != 1.0:
+            rospy.logwarn('servo_sim: /use_sim_time is false, so it runs in real time (~real_time_factor %g '
+                          'ignored)', cfg['real_time_factor'])
+        self.clock = SimClock(self.step_s, real_time_factor=rtf, start_ns=to_ns(cfg['start_time']))
+        self.encoder_schedule = Schedule(cfg['encoder_rate'], self.step_s)
+        self.clock_schedule = Schedule(cfg['clock_rate'], self.step_s)
+        if abs(self.encoder_schedule.rate_hz - cfg['encoder_rate']) > 1e-6 * cfg['encoder_rate']:
+            rospy.logwarn('servo_sim: ~encoder_rate %g Hz is not a divisor of ~physics_rate %g Hz: publishing at '
+                          '%g Hz', cfg['encoder_rate'], cfg['physics_rate'], self.encoder_schedule.rate_hz)
+        self.delay_steps = encoder_delay_steps(cfg['encoder_delay'], self.step_s)
+        self._samples = collections.deque(maxlen=self.delay_steps + 1)
+        self._rng = random.Random(cfg['seed'])
+        self._noise = cfg['encoder_noise']
+
+        self._lock = threading.Lock()
+        self._pending = None
+        self._warn_bad = WallThrottle(2.0)
+        self.rejected = 0
+
+        self.encoder_pub = _nodelay_publisher('/sensor/encoder/servo', JointState, queue_size=10)
+        self.clock_pub = None
+        self._set_rostime = None
+        if use_sim_time:
+            self.clock_pub = _nodelay_publisher('/clock', Clock, queue_size=10, latch=True)
+            self._own_clock_only()
+        self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
+                                            tcp_nodelay=True)
+
+    # --- ROS side -----------------------------------------------------------------------------------
+    def _own_clock_only(self):
+        """This node makes the clock: it need not also receive its own /clock (at rtf 10 that is 10,000
+        messages a second to deserialize); it sets rospy's time directly when it publishes."""
+        try:
+            import rospy.impl.simtime as simtime
+            sub = getattr(simtime, '_clock_sub', None)
+            if sub is not None:
+                sub.unregister()
+                simtime._clock_sub = None
+            import rospy.rostime
+            self._set_rostime = rospy.rostime._set_rostime
+        except Exception:  # rospy internals; then it receives its own clock like any node
+            self._set_rostime = None
+
+    def _on_command(self, msg):
+        with self._lock:
+            self._pending = msg.data
+
+    def _take_command(self):
+        with self._lock:
+            value, self._pending = self._pending, None
+        return value
+
+    def publish_clock(self):
+        t = stamp(self.clock.now_ns)
+        if self._set_rostime is not None:
+            self._set_rostime(t)
+        self.clock_pub.publish(self._Clock(clock=t))
+
+    def _sample(self):
+        if self.use_sim_time:
+            t = stamp(self.clock.now_ns)
+        else:
+            t = self._rospy.get_rostime()
+        return t, self.plant.position, self.plant.velocity
+
+    def publish_encoder(self, sample):
+        t, position, velocity = sample
+        if self._noise > 0:
+            position += self._rng.gauss(0.0, self._noise)
+        msg = self._JointState()
+        msg.header.stamp = t
+        msg.name = [self.plant.joint_name]
+        msg.position = [position]
+        msg.velocity = [velocity]
+        self.encoder_pub.publish(msg)
+
+    # --- the loop -----------------------------------------------------------------------------------
+    def run(self):
+        rospy = self._rospy
+        rospy.loginfo('servo_sim: %s mode, physics %g Hz, encoder %g Hz (delay %g s, noise %g rad), %s',
+                      self.cfg['command_mode'], self.cfg['physics_rate'], self.encoder_schedule.rate_hz,
+                      self.delay_steps * self.step_s, self._noise,
+                      ('sim time: /clock at %g Hz, real-time factor %s' % (
+                          self.clock_schedule.rate_hz,
+                          self.clock.real_time_factor if self.clock.pacing else 'unlimited'))
+                      if self.use_sim_time else 'wall time, real time')
+        if self.use_sim_time:
+            self.publish_clock()      # before the first step, so nodes waiting for time start
+        self._samples.append(self._sample())
+        self.publish_encoder(self._samples[0])
+        self.clock.reset(self.clock.start_ns)   # pace from now, not from construction
+        plant, clock = self.plant, self.clock
+        delayed = self.delay_steps > 0
+        while not rospy.is_shutdown():
+            command = self._take_command()
+            if command is not None and not plant.set_command(command):
+                self.rejected += 1
+                if self._warn_bad():
+                    rospy.logwarn('servo_sim: ignored a non-finite command on /motor/servo (%r); keeping %g '
+                                  '(%d ignored so far)', command, plant.command, self.rejected)
+            plant.step()
+            k = clock.tick()
+            if delayed:
+                self._samples.append(self._sample())
+            if self.clock_pub is not None and self.clock_schedule.due(k):
+                self.publish_clock()
+            if self.encoder_schedule.due(k):
+                self.publish_encoder(self._samples[0] if delayed else self._sample())
+
+    def close(self):
+        self.plant.close()
+
+
+class _NoDelayListener(object):
+    """Sets TCP_NODELAY on each new connection of a publisher (see ``_nodelay``)."""
+
+    def __init__(self):
+        self.publisher = None
+
+    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
+        if self.publisher is not None:
+            _nodelay(self.publisher)
+
+    def peer_unsubscribe(self, topic_name, num_peers):
+        pass
+
+
+def _nodelay_publisher(topic, msg_class, **kwargs):
+    import rospy
+    listener = _NoDelayListener()
+    listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener, **kwargs)
+    return listener.publisher
+
+
+def main(argv=None):
+    import sys
+    import rospy
+    rospy.init_node('servo_sim', argv=argv if argv is not None else sys.argv)
+    try:
+        cfg = P.read_private(PARAMS)
+    except P.ParamError as e:
+        rospy.logfatal('servo_sim: %s', e)
+        sys.exit(2)
+    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
+    try:
+        sim = ServoSim(cfg, use_sim_time)
+    except (ValueError, RuntimeError) as e:
+        rospy.logfatal('servo_sim: %s', e)
+        sys.exit(2)
+    try:
+        sim.run()
+    except rospy.ROSInterruptException:
+        pass
+    finally:
+        sim.close()
+
+
+if __name__ == '__main__':
+    main()
