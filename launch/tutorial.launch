@@ -1,0 +1,32 @@
+<launch>
+  <!-- The chapter's PID experiment: the servo simulator (velocity commands), TutorialServer (action
+       pid_control) and TutorialClient (/cmd_pos -> goals). Afterwards:
+         rostopic pub -1 /cmd_pos std_msgs/Float64 "data: 1.0"
+         rqt_plot /control/error/x /control/error/y /control/error/z -->
+  <arg name="use_sim_time" default="true" doc="run on the simulator's /clock"/>
+  <arg name="gui" default="false" doc="open the PyBullet GUI"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
+  <arg name="record" default="false" doc="record a rosbag of the servo topics"/>
+  <arg name="bag" default="$(env HOME)/.ros/tutorial_pid.bag" doc="rosbag file when record is true"/>
+  <arg name="rate" default="100.0" doc="control rate of TutorialServer, Hz"/>
+  <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
+  <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+
+  <include file="$(find tutorial_controller)/launch/servo_sim.launch">
+    <arg name="command_mode" value="velocity"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)">
+    <param name="command_mode" value="velocity"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+  </node>
+  <node pkg="tutorial_controller" type="TutorialClient" name="TutorialClient" output="$(arg output)"/>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record_tutorial"
+        args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /pid_control/goal /pid_control/result /pid_control/feedback /pid_control/status"/>
+</launch>
