@@ -1,0 +1,201 @@
+"""The scheduled fuzzy controllers on an ideal-kinematics plant: set-points by inverse kinematics per
+mode, 8 fuzzy controllers per motion controller, convergence with slip and IMU noise, and the wheels never
+driven while the steering is off."""
+import math
+import random
+
+import pytest
+
+from tutorial_controller.air2 import motion_control as mc
+from tutorial_controller.air2.kinematics import CrossKinematics
+from tutorial_controller.air2.sequencer import DRIVING, StopSteerDrive
+from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP, GoalError, Switcher
+
+DT = 0.01
+WHEEL_DEF = mc.package_path('config', 'fuzzy', 'air2_wheel_speed.yaml')
+STEER_DEF = mc.package_path('config', 'fuzzy', 'air2_steering.yaml')
+
+
+def make_kinematics():
+    return CrossKinematics(half_span=0.18, wheel_radius=0.05)
+
+
+def make_control():
+    return mc.build(make_kinematics(), Switcher(0.002, 0.005, 0.1, 0.2),
+                    StopSteerDrive(stop_speed=0.05, steer_tolerance=0.02, resteer_threshold=0.05),
+                    WHEEL_DEF, STEER_DEF, {ORIENTATION: {'wheel': 0.01}}, max_wheel_speed=4.0)
+
+
+class IdealPlant(object):
+    """Servos slew toward their command at <= 3 rad/s with a 30 ms lag, motors follow theirs with a 50 ms
+    lag; the body moves by the kinematics times ``slip`` (what the encoders cannot see), which the
+    feedback sees through a 'true' measurement, with Gaussian noise on the IMU."""
+
+    def __init__(self, slip=1.0, imu_noise=0.0, seed=1):
+        self.kin = make_kinematics()
+        self.steering, self.rates, self.wheels = [0.0] * 4, [0.0] * 4, [0.0] * 4
+        self.slip, self.imu_noise = slip, imu_noise
+        self.random = random.Random(seed)
+        self.imu_filtered = None
+
+    def true_velocity(self):
+        return tuple(self.slip * v for v in self.kin.forward(self.steering, self.wheels))
+
+    def step(self, command):
+        for i in range(4):
+            wanted = (command.steering[i] - self.steering[i]) / 0.03
+            rate = max(-3.0, min(3.0, wanted))
+            self.rates[i] = rate
+            self.steering[i] += rate * DT
+            self.wheels[i] += (command.wheel_speeds[i] - self.wheels[i]) * DT / 0.05
+
+    def measure(self):
+        true = self.true_velocity()
+        imu = true[2] + self.random.gauss(0.0, self.imu_noise)
+        alpha = 1.0 - math.exp(-DT / 0.3)
+        self.imu_filtered = imu if self.imu_filtered is None else self.imu_filtered + alpha * (imu - self.imu_filtered)
+        # the odometry: encoders through the forward kinematics, scaled by the slip as a wheel odometry
+        # fused with a ground reference would be (the loop must close on what is really achieved)
+        return mc.Measurement(true, self.imu_filtered, list(self.steering), list(self.rates), list(self.wheels))
+
+
+def run(control, plant, seconds, log=None):
+    for _ in range(int(round(seconds / DT))):
+        measurement = plant.measure()
+        command = control.tick(measurement, DT)
+        if log is not None:
+            log.append((command, measurement))
+        plant.step(command)
+    return plant.true_velocity()
+
+
+# --- inverse kinematics of each mode's set-points ---------------------------------------------------
+@pytest.mark.parametrize('goal, steering, rolling', [
+    ((0.05, 0.0, 0.0), [0.0] * 4, [(0.05, 0.0)] * 4),                   # x_dot: all forward at 1 rad/s
+    ((0.0, 0.05, 0.0), [math.pi / 2] * 4, [(0.0, 0.05)] * 4),           # y_dot: all to the left
+    ((0.05, 0.05, 0.0), [math.pi / 4] * 4, [(0.05, 0.05)] * 4),         # x_dot + y_dot: diagonal
+    # theta_dot: the chapter's pose, front and rear across (+-90 degrees, one line), left and right along
+    ((0.0, 0.0, 0.1), [math.pi / 2, math.pi / 2, 0.0, 0.0], [(0, 0.018), (0, -0.018), (-0.018, 0), (0.018, 0)]),
+])
+def test_inverse_kinematics_of_the_set_points(goal, steering, rolling):
+    kin = make_kinematics()
+    beta, omega = kin.inverse(*goal)
+    assert [abs(b) for b in beta] == pytest.approx(steering, abs=1e-9)
+    for b, w, (vx, vy) in zip(beta, omega, rolling):
+        assert (kin.wheel_radius * w * math.cos(b), kin.wheel_radius * w * math.sin(b)) == \
+            pytest.approx((vx, vy), abs=1e-12)
+
+
+def test_free_motion_set_point_steers_each_wheel_differently():
+    beta, omega = make_kinematics().inverse(0.05, 0.0, 0.1)
+    # front and rear wheels also carry the rotation sideways; left and right roll forward at other speeds
+    assert beta[0] == pytest.approx(math.atan2(0.018, 0.05))
+    assert beta[1] == pytest.approx(-math.atan2(0.018, 0.05))
+    assert list(beta[2:]) == pytest.approx([0.0, 0.0])
+    assert list(omega[2:]) == pytest.approx([(0.05 - 0.018) / 0.05, (0.05 + 0.018) / 0.05])
+
+
+# --- the controllers ---------------------------------------------------------------------------------
+def test_three_motion_controllers_of_eight_fuzzy_controllers_each():
+    control = make_control()
+    assert set(control.controllers) == {LINEAR, ORIENTATION, FREE}
+    for controller in control.controllers.values():
+        assert len(controller.wheels) == 4 and len(controller.steering) == 4
+    assert len(control.all_controllers) == 24
+    assert len({id(c) for c in control.all_controllers}) == 24    # each keeps its own state
+
+
+def test_incremental_law_accumulates_and_clamps():
+    compiled, gain, limits = mc.load_compiled(STEER_DEF)
+    law = mc.IncrementalFuzzy(compiled, gain, limits)
+    law.reset(1.5)
+    for _ in range(20):
+        law.step(3.0, 0.0)          # a big positive error keeps adding, up to the servo's range
+    assert law.u == pytest.approx(limits[1])
+    law.reset(0.0)
+    assert law.step(0.0, 0.0) == pytest.approx(0.0, abs=1e-12)
+    assert law.step(-0.5, 0.0) < 0.0
+
+
+@pytest.mark.parametrize('goal, mode', [
+    ((0.05, 0.0, 0.0), LINEAR), ((0.0, 0.05, 0.0), LINEAR), ((0.035, 0.035, 0.0), LINEAR),
+    ((0.05, 0.0, 0.1), FREE), ((0.0, 0.0, 0.1), ORIENTATION),
+])
+def test_each_mode_settles_within_5_percent_despite_slip(goal, mode):
+    control, plant = make_control(), IdealPlant(slip=0.85, imu_noise=0.02 if mode == ORIENTATION else 0.0)
+    assert control.set_goal(*goal) == mode
+    log = []
+    run(control, plant, 8.0, log)
+    achieved = [sum(m.odometry[k] for _, m in log[-200:]) / 200 for k in range(3)]   # the last 2 s
+    for want, got in zip(goal, achieved):
+        if abs(want) > 0:
+            assert abs(got - want) <= 0.05 * abs(want), (goal, achieved)
+    assert all(c.mode == mode for c, _ in log)
+    # the corrections, not the feed-forward, made up the 15 % slip
+    assert any(abs(c.u) > 0.05 for c in control.controllers[mode].wheels)
+
+
+def test_wheels_never_drive_while_steering_and_stop_before_it():
+    control, plant = make_control(), IdealPlant()
+    control.set_goal(0.05, 0.0, 0.0)
+    run(control, plant, 3.0)
+    control.set_goal(0.0, 0.05, 0.0)            # sideways: a quarter turn of every wheel
+    log = []
+    run(control, plant, 4.0, log)
+    phases = [c.phase for c, _ in log]
+    assert phases[0] == 'stopping' and 'steering' in phases and phases[-1] == DRIVING
+    for command, measurement in log:
+        if command.phase != DRIVING:
+            assert command.wheel_speeds == [0.0] * 4
+        if any(abs(w) > 0.05 for w in measurement.wheel_speeds):
+            # wheels rolling: either still stopping (servos held forward) or driving (servos in place)
+            assert command.phase == 'stopping' or all(
+                abs(b - math.pi / 2) <= 0.05 for b in measurement.steering)
+    stopping = [c for c, _ in log if c.phase == 'stopping']
+    assert all(c.steering == pytest.approx([0.0] * 4, abs=0.03) for c in stopping)
+    assert plant.true_velocity()[1] == pytest.approx(0.05, rel=0.05)
+
+
+def test_orientation_mode_uses_the_chapter_pose():
+    control, plant = make_control(), IdealPlant()
+    control.set_goal(0.0, 0.0, 0.1)
+    run(control, plant, 4.0)
+    assert [abs(b) for b in plant.steering] == pytest.approx([math.pi / 2, math.pi / 2, 0.0, 0.0], abs=0.02)
+
+
+def test_orientation_feedback_is_the_imu_not_the_odometry():
+    controller = make_control().controllers[ORIENTATION]
+    measurement = mc.Measurement((0.01, 0.02, 0.5), 0.1, [0.0] * 4, [0.0] * 4, [0.0] * 4)
+    assert controller.feedback(measurement) == (0.01, 0.02, 0.1)
+    assert make_control().controllers[LINEAR].feedback(measurement) == (0.01, 0.02, 0.5)
+
+
+def test_stop_goal_stops_the_wheels_and_holds_the_steering():
+    control, plant = make_control(), IdealPlant()
+    control.set_goal(0.035, 0.035, 0.0)
+    run(control, plant, 3.0)
+    assert control.set_goal(0.0, 0.0, 0.0) == STOP
+    log = []
+    run(control, plant, 1.0, log)
+    assert all(c.wheel_speeds == [0.0] * 4 for c, _ in log)
+    assert plant.steering == pytest.approx([math.pi / 4] * 4, abs=0.02)
+
+
+def test_bad_goal_leaves_the_running_goal_alone():
+    control, plant = make_control(), IdealPlant()
+    control.set_goal(0.05, 0.0, 0.0)
+    run(control, plant, 1.0)
+    with pytest.raises(GoalError):
+        control.set_goal(float('nan'), 0.0, 0.0)
+    assert control.goal == (0.05, 0.0, 0.0) and control.mode == LINEAR
+
+
+def test_switching_mode_is_bumpless_for_the_servos():
+    control, plant = make_control(), IdealPlant()
+    control.set_goal(0.05, 0.0, 0.0)
+    run(control, plant, 3.0)
+    before = list(plant.steering)
+    control.set_goal(0.05, 0.0, 0.1)     # free: front and rear turn 20 degrees, after the wheels stop
+    command = control.tick(plant.measure(), DT)
+    assert command.mode == FREE and command.phase == 'stopping'
+    assert command.steering == pytest.approx(before, abs=0.01)
