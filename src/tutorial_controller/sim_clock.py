@@ -77,7 +77,7 @@ class SimClock(object):
 
     @property
     def now_s(self):
-        return self.now_ns * 1e-9
+        return self.now_ns / 1e9          # one correctly rounded division, no accumulated error
 
     def tick(self):
         self.step_index += 1
