@@ -1,0 +1,177 @@
+"""The compiled fuzzy engine: memberships, rules, symmetry, out-of-range modes, exactness, speed path."""
+import math
+import os
+import random
+import threading
+
+import numpy as np
+import pytest
+
+from tutorial_controller.fuzzy import (CompiledController, build_skfuzzy, compile_definition,
+                                       evaluate_reference, load_definition)
+
+pytestmark = pytest.mark.filterwarnings('ignore::DeprecationWarning')   # skfuzzy's np.maximum call
+SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
+SERVO = load_definition(SERVO_YAML)
+SERVO_CLAMP = SERVO.with_out_of_range('clamp')
+GRID = np.linspace(-8.0, 8.0, 41)
+# Input values where exactly one term of e (and of ce) is fully on: N, Z, P.
+ONLY = {'N': -3.5, 'Z': 0.0, 'P': 3.5}
+TABLE_1 = {('N', 'N'): 'NB', ('N', 'Z'): 'NS', ('N', 'P'): 'Z', ('Z', 'N'): 'NS', ('Z', 'Z'): 'Z',
+           ('Z', 'P'): 'PS', ('P', 'N'): 'Z', ('P', 'Z'): 'PS', ('P', 'P'): 'PB'}
+
+
+def sampled_centroid(vertices, low=-3.5, high=3.5, n=200):
+    """Centroid of one fully-fired triangle (a, b, c) over fuzzylite's 200 midpoints, computed directly."""
+    a, b, c = vertices
+    xs = low + (np.arange(n) + 0.5) * (high - low) / n
+    rising = (xs - a) / (b - a) if b > a else np.ones(n)
+    falling = (c - xs) / (c - b) if c > b else np.ones(n)
+    mu = np.clip(np.minimum(rising, falling), 0.0, 1.0)
+    return float((xs * mu).sum() / mu.sum())
+
+
+@pytest.mark.parametrize('x, expected', [(-7.0, 1.0), (-1.75, 1.0), (-0.875, 0.5), (0.0, 0.0), (1.0, 0.0)])
+def test_negative_term_at_its_breakpoints(x, expected):
+    assert SERVO.inputs[0].terms['N'].membership(x) == pytest.approx(expected)
+
+
+@pytest.mark.parametrize('x, expected', [(-1.75, 0.0), (-0.875, 0.5), (0.0, 1.0), (0.4375, 0.75), (1.75, 0.0)])
+def test_zero_term_at_its_breakpoints(x, expected):
+    assert SERVO.inputs[1].terms['Z'].membership(x) == pytest.approx(expected)
+
+
+@pytest.mark.parametrize('x, expected', [(0.0, 0.0), (0.875, 0.5), (1.75, 1.0), (7.0, 1.0), (-1.0, 0.0)])
+def test_positive_term_at_its_breakpoints(x, expected):
+    assert SERVO.inputs[0].terms['P'].membership(x) == pytest.approx(expected)
+
+
+def test_output_terms_at_their_breakpoints():
+    terms = SERVO.output.terms
+    assert terms['NB'].membership(-3.5) == 1.0 and terms['NB'].membership(-1.75) == 0.0
+    assert terms['NS'].membership(-1.75) == 1.0 and terms['NS'].membership(-2.625) == 0.5
+    assert terms['PB'].membership(3.5) == 1.0 and terms['PS'].membership(0.875) == 0.5
+
+
+@pytest.mark.parametrize('e_term, ce_term', sorted(TABLE_1))
+def test_each_rule_firing_alone(e_term, ce_term):
+    controller = compile_definition(SERVO)
+    strengths = controller.firing_strengths(ONLY[e_term], ONLY[ce_term])
+    names = SERVO.output.term_names
+    expected = TABLE_1[(e_term, ce_term)]
+    assert [names[i] for i, s in enumerate(strengths) if s > 0] == [expected]
+    assert strengths[names.index(expected)] == 1.0
+    out = controller.evaluate(ONLY[e_term], ONLY[ce_term])
+    assert out == pytest.approx(sampled_centroid(SERVO.output.terms[expected].vertices), abs=1e-12)
+
+
+def test_a_fully_fired_big_term_has_fuzzylites_sampled_centroid():
+    # fuzzylite 6 prints -2.91655 for (e, ce) = (-7, -7); the continuous centroid would be -2.91667.
+    assert compile_definition(SERVO).evaluate(-7.0, -7.0) == pytest.approx(-2.91655, abs=1e-9)
+
+
+def test_symmetry_on_the_grid():
+    controller = compile_definition(SERVO)
+    for e in GRID:
+        for ce in GRID:
+            assert controller.evaluate(-e, -ce) == pytest.approx(-controller.evaluate(e, ce), abs=1e-12)
+
+
+def test_compiled_equals_direct_sampled_evaluation():
+    rng = random.Random(3)
+    for definition in (SERVO, SERVO_CLAMP):
+        controller = compile_definition(definition)
+        points = [(e, ce) for e in GRID for ce in GRID]
+        points += [(rng.uniform(-8, 8), rng.uniform(-8, 8)) for _ in range(2000)]
+        worst = max(abs(controller.evaluate(*p) - evaluate_reference(definition, p)) for p in points)
+        assert worst < 1e-12
+
+
+def test_zero_mode_fires_nothing_outside_the_range():
+    controller = compile_definition(SERVO)
+    for e, ce in [(-8.0, 0.0), (0.0, 7.01), (7.5, 7.5), (-7.2, 3.0)]:
+        assert controller.firing_strengths(e, ce) == [0.0] * 5
+        assert controller.evaluate(e, ce) == SERVO.default == 0.0
+    assert controller.evaluate(6.99, 0.0) == pytest.approx(1.75)   # just inside: P fires
+
+
+def test_clamp_mode_evaluates_at_the_range_end():
+    controller = compile_definition(SERVO_CLAMP)
+    for e, ce in [(-8.0, 0.0), (0.5, 9.0), (7.5, -7.5), (-100.0, -100.0)]:
+        clamped = (min(max(e, -7.0), 7.0), min(max(ce, -7.0), 7.0))
+        assert controller.evaluate(e, ce) == controller.evaluate(*clamped)
+    assert controller.evaluate(-8.0, 0.0) == pytest.approx(-1.75)
+
+
+def test_nan_input_is_an_error_not_a_silent_zero():
+    with pytest.raises(ValueError, match='NaN'):
+        compile_definition(SERVO).evaluate(float('nan'), 0.0)
+
+
+def test_compiled_matches_scikit_fuzzy_compute_in_clamp_mode():
+    """skfuzzy integrates the clipped curves continuously; fuzzylite samples 200 midpoints. On this
+    controller the two differ by at most ~2e-4 (measured 1.6e-4), well inside the 1e-3 budget."""
+    from skfuzzy import control as ctrl
+    system, _, _ = build_skfuzzy(SERVO_CLAMP)
+    simulation = ctrl.ControlSystemSimulation(system)
+    controller = compile_definition(SERVO_CLAMP)
+    worst = 0.0
+    for e in GRID[::2]:
+        for ce in GRID[::2]:
+            simulation.input['e'], simulation.input['ce'] = e, ce
+            simulation.compute()
+            worst = max(worst, abs(simulation.output['out'] - controller.evaluate(e, ce)))
+    assert worst < 1e-3
+
+
+def test_scikit_fuzzy_has_no_zero_mode():
+    """Why the param exists: skfuzzy clamps an out-of-range input, fuzzylite (the original) fires nothing."""
+    from skfuzzy import control as ctrl
+    system, _, _ = build_skfuzzy(SERVO)
+    simulation = ctrl.ControlSystemSimulation(system)
+    simulation.input['e'], simulation.input['ce'] = -8.0, 0.0
+    simulation.compute()
+    assert simulation.output['out'] == pytest.approx(-1.75, abs=1e-3)
+    assert compile_definition(SERVO).evaluate(-8.0, 0.0) == 0.0
+
+
+def test_compile_is_cached_by_digest_and_thread_safe():
+    assert compile_definition(SERVO) is compile_definition(load_definition(SERVO_YAML))
+    assert compile_definition(SERVO) is not compile_definition(SERVO_CLAMP)
+    controller = compile_definition(SERVO)
+    points = [(e, ce) for e in GRID for ce in GRID]
+    expected = [controller.evaluate(*p) for p in points]
+    mismatches = []
+
+    def worker(order):
+        for index in order:
+            if controller.evaluate(*points[index]) != expected[index]:
+                mismatches.append(index)
+    orders = [list(range(len(points))), list(reversed(range(len(points))))]
+    threads = [threading.Thread(target=worker, args=(order,)) for order in orders * 2]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert mismatches == []
+
+
+def test_product_and_three_inputs_take_the_generic_path():
+    raw = SERVO.to_dict()
+    raw['and'] = 'product'
+    product = compile_definition(type(SERVO).from_dict(raw))
+    mu_e, mu_ce = 0.5, 0.75   # e = -0.875: N 0.5, Z 0.5; ce = 0.4375: Z 0.75, P 0.25
+    strengths = product.firing_strengths(-0.875, 0.4375)
+    names = SERVO.output.term_names
+    assert strengths[names.index('NS')] == pytest.approx(mu_e * mu_ce)
+    raw = SERVO.to_dict()
+    raw['inputs'].append({'name': 'bias', 'range': [-1, 1],
+                          'terms': {'any': ['trapezoid', -1, -1, 1, 1]}})
+    raw['rules'] = [row[:2] + ['any', row[2]] for row in raw['rules']]
+    three = CompiledController(type(SERVO).from_dict(raw))
+    servo = compile_definition(SERVO)
+    for e, ce in [(0.5, 0.3), (-2.0, 1.0), (3.0, -0.2)]:
+        assert three.evaluate(e, ce, 0.0) == pytest.approx(servo.evaluate(e, ce), abs=1e-12)
+    with pytest.raises(TypeError):
+        three.evaluate(0.5, 0.3)
+    assert math.isfinite(three.evaluate(0.5, 0.3, 0.99))
