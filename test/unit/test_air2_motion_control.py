@@ -105,16 +105,21 @@ def test_three_motion_controllers_of_eight_fuzzy_controllers_each():
     assert len({id(c) for c in control.all_controllers}) == 24    # each keeps its own state
 
 
-def test_incremental_law_accumulates_and_clamps():
-    compiled, gain, limits = mc.load_compiled(STEER_DEF)
-    law = mc.IncrementalFuzzy(compiled, gain, limits)
+def test_rate_damped_steering_law_accumulates_and_clamps():
+    compiled = mc.load_compiled(STEER_DEF)
+    law = mc.RateDampedFuzzyLaw(compiled)
     law.reset(1.5)
     for _ in range(20):
         law.step(3.0, 0.0)          # a big positive error keeps adding, up to the servo's range
-    assert law.u == pytest.approx(limits[1])
+    assert law.u == pytest.approx(compiled.definition.law_limits[1])
     law.reset(0.0)
     assert law.step(0.0, 0.0) == pytest.approx(0.0, abs=1e-12)
     assert law.step(-0.5, 0.0) < 0.0
+    # closing fast on the target (e > 0, ce < 0) adds less than holding still at the same error
+    law.reset(0.0)
+    damped = law.step(0.3, -0.05)
+    law.reset(0.0)
+    assert 0.0 <= damped < law.step(0.3, 0.0)
 
 
 @pytest.mark.parametrize('goal, mode', [

@@ -29,6 +29,7 @@ from tutorial_controller.air2 import sequencer as seq
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP
 from tutorial_controller.fuzzy.compiled import compile_definition
 from tutorial_controller.fuzzy.definition import load_definition
+from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 
 MOTION_MODES = (LINEAR, ORIENTATION, FREE)
 # Which components of xi = (x_dot, y_dot, theta_dot) each motion controller closes its loop on.
@@ -61,34 +62,18 @@ def package_path(*parts):
 
 
 def load_compiled(path):
-    """The compiled evaluator and the law (gain, limits) of a YAML fuzzy definition."""
-    definition = load_definition(path)
-    return compile_definition(definition), definition.law_gain, definition.law_limits
+    """The compiled (cached, stateless, shareable) evaluator of a YAML fuzzy definition."""
+    return compile_definition(load_definition(path))
 
 
-class IncrementalFuzzy(object):
-    """One e/ce fuzzy controller with the incremental law: its state is the accumulated output ``u``."""
+class RateDampedFuzzyLaw(IncrementalFuzzyLaw):
+    """The incremental law with ce given by the caller: the steering servos take it from the encoder's
+    steering rate (-beta_dot * dt) rather than from differencing angles sampled slower than the loop."""
 
-    __slots__ = ('evaluate', 'gain', 'low', 'high', 'u', 'previous_error')
-
-    def __init__(self, compiled, gain, limits):
-        self.evaluate = compiled.evaluate
-        self.gain = float(gain)
-        self.low, self.high = (float(v) for v in limits)
-        self.u = 0.0
-        self.previous_error = None
-
-    def reset(self, u=0.0):
-        self.u = min(max(float(u), self.low), self.high)
-        self.previous_error = None
-
-    def step(self, error, change=None):
-        """One control step: ``change`` defaults to the difference of successive errors."""
-        if change is None:
-            change = 0.0 if self.previous_error is None else error - self.previous_error
-        self.previous_error = error
-        u = self.u + self.gain * self.evaluate(error, change)
-        self.u = self.low if u < self.low else self.high if u > self.high else u
+    def step(self, error, change):
+        out = self.controller.evaluate(error, change)
+        self.last_change, self.last_output = change, out
+        self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)
         return self.u
 
 
@@ -103,19 +88,16 @@ class MotionController(object):
     """One of the three motion controllers: 4 wheel-speed and 4 steering fuzzy controllers."""
 
     def __init__(self, mode, kinematics, wheel_fuzzy, steering_fuzzy, wheel_gain=None, steering_gain=None):
-        """``wheel_fuzzy``/``steering_fuzzy``: (compiled, gain, limits) from ``load_compiled``; a gain
-        given here replaces the definition's (the same shape serves every mode, with its own gain)."""
+        """``wheel_fuzzy``/``steering_fuzzy``: compiled controllers (``load_compiled``); a gain given here
+        replaces the definition's law gain (the same shape serves every mode, with its own gain)."""
         if mode not in FEEDBACK_AXES:
             raise ValueError('mode must be one of %s, got %r' % (', '.join(MOTION_MODES), mode))
         self.mode = mode
         self.axes = FEEDBACK_AXES[mode]
         self.kinematics = kinematics
-        compiled, gain, limits = wheel_fuzzy
-        self.wheels = [IncrementalFuzzy(compiled, gain if wheel_gain is None else wheel_gain, limits)
-                       for _ in range(4)]
-        compiled, gain, limits = steering_fuzzy
-        self.steering = [IncrementalFuzzy(compiled, gain if steering_gain is None else steering_gain, limits)
-                         for _ in range(4)]
+        # wheels: corrections of the feed-forward speed, starting at 0; servos: absolute angle commands
+        self.wheels = [IncrementalFuzzyLaw(wheel_fuzzy, wheel_gain) for _ in range(4)]
+        self.steering = [RateDampedFuzzyLaw(steering_fuzzy, steering_gain) for _ in range(4)]
 
     @property
     def controllers(self):
@@ -144,13 +126,13 @@ class MotionController(object):
         return [c.step(target - angle, -rate * dt) for c, target, angle, rate in
                 zip(self.steering, targets, measurement.steering, measurement.steering_rates)]
 
-    def drive(self, goal, feed_forward, measurement):
+    def drive(self, goal, feed_forward, measurement, dt):
         """Wheel commands: the feed-forward speeds plus each wheel's fuzzy correction (rad/s)."""
         used = [g if on else 0.0 for g, on in zip(goal, self.axes)]
         fed_back = [f if on else 0.0 for f, on in zip(self.feedback(measurement), self.axes)]
         wanted = _rolling_speeds(self.kinematics, used, measurement.steering)
         obtained = _rolling_speeds(self.kinematics, fed_back, measurement.steering)
-        return [ff + c.step(w - o) for c, ff, w, o in zip(self.wheels, feed_forward, wanted, obtained)]
+        return [ff + c.update(w, o, dt) for c, ff, w, o in zip(self.wheels, feed_forward, wanted, obtained)]
 
 
 class ScheduledFuzzyControl(object):
@@ -224,7 +206,7 @@ class ScheduledFuzzyControl(object):
         else:
             steering = controller.steer(targets, measurement, dt)
             if phase == seq.DRIVING and self.mode != STOP:
-                wheels = controller.drive(self.goal, speeds, measurement)
+                wheels = controller.drive(self.goal, speeds, measurement, dt)
             else:
                 controller.reset_wheels()
                 wheels = [0.0] * 4
