@@ -3,6 +3,8 @@
 Conventions (a contract shared by the simulator, the odometry and the controllers):
 
 * Wheel order everywhere: ``WHEELS = ('front', 'rear', 'left', 'right')`` (as in MotionControl feedback).
+  Joints ``<wheel>_steer_joint`` (servo, rad) and ``<wheel>_wheel_joint`` (motor, rad/s); joint_states
+  lists them as ``JOINT_NAMES`` (the four steering joints, then the four wheel joints).
 * Body frame: x forward (towards the front wheel), y left, z out of the tank surface. Body velocity
   ``xi = (x_dot, y_dot, theta_dot)``: m/s, m/s, rad/s (theta_dot counter-clockwise about z).
 * Cross layout: the steering axes stand at front (+a, 0), rear (-a, 0), left (0, +a), right (0, -a);
@@ -31,11 +33,25 @@ import math
 
 import numpy as np
 
+from tutorial_controller import params as P
+
 WHEELS = ('front', 'rear', 'left', 'right')
+# Joint names of the URDF, and their order in joint_states: the four servos, then the four motors.
+STEER_JOINTS = tuple('%s_steer_joint' % w for w in WHEELS)
+WHEEL_JOINTS = tuple('%s_wheel_joint' % w for w in WHEELS)
+JOINT_NAMES = STEER_JOINTS + WHEEL_JOINTS
 # Unit positions of the steering axes in the cross, scaled by half_span; same order as WHEELS.
 CROSS_LAYOUT = ((1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0))
 # Below this contact speed (m/s) a wheel's direction is undefined: it keeps its current steering angle.
 STILL_SPEED = 1e-9
+
+# AIR-2's geometry as private params of every node that needs it (config/air2.yaml; the simulator checks
+# them against the URDF).
+GEOMETRY_PARAMS = [
+    P.Param('wheel_radius', 0.05, float, P.positive, 'm; must match the URDF (the simulator checks)'),
+    P.Param('half_span', 0.18, float, P.positive, 'distance of each steering axis from the centre, m; '
+            'must match the URDF (the simulator checks)'),
+]
 
 
 def wrap_angle(angle):
