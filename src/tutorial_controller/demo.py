@@ -1,0 +1,205 @@
+"""The README demo: the chapter's Fig. 11 experiment, headless, on simulated time.
+
+``rosrun tutorial_controller demo [--rtf X] [--out DIR] [label ...]`` starts its own ROS master on a free
+port, then runs each experiment of ``EXPERIMENTS`` (all, or those named) in turn: launches its launch
+file headless on sim time, sends its setpoints on ``/cmd_pos``, records ``/control/error``, and writes
+``<label>.png`` (setpoint, position and error against time) and ``<label>_metrics.json`` under
+``output/demo/`` of the checkout, printing a table of rise time, overshoot, settling time and
+steady-state error per step. Exit status 0 only when every step converged (``converged``).
+
+Other experiments plug in by appending to ``EXPERIMENTS`` (label, launch file, setpoints, hold s).
+"""
+import argparse
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's Fig. 11
+PID_HOLD_S = 10.0                         # simulated s per setpoint
+EXPERIMENTS = [
+    ('pid', 'tutorial.launch', PID_SETPOINTS, PID_HOLD_S),
+]
+SETTLING_BAND = 0.05      # settling band: 5 % of the step ...
+SETTLING_MIN_BAND = 0.02  # ... and at least 0.02 rad
+
+
+def converged(metrics):
+    """The demo's (loose) bound: steady-state error within 5 % of the step, at least 0.03 rad."""
+    return abs(metrics['steady_state_error']) <= max(0.05 * abs(metrics['step']), 0.03)
+
+
+def checkout_root():
+    return os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+
+
+def wait_until(predicate, timeout, poll=0.01):
+    """The driver's own patience is wall-clock; everything it records is ROS time."""
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(poll)
+    return True
+
+
+def free_port():
+    with socket.socket() as sock:
+        sock.bind(('localhost', 0))
+        return sock.getsockname()[1]
+
+
+class RosSession(object):
+    """A private ROS master for the driver process, with /use_sim_time set before this node starts."""
+
+    def __init__(self, node_name):
+        port = free_port()
+        os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % port
+        self.core = subprocess.Popen(['roscore', '-p', str(port)], stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL, start_new_session=True)
+        import rosgraph
+        master = rosgraph.Master('/' + node_name)
+        if not wait_until(lambda: rosgraph.is_master_online(), 30.0, 0.1):
+            self.stop()
+            raise RuntimeError('the ROS master did not start')
+        master.setParam('/use_sim_time', True)
+        import rospy
+        rospy.init_node(node_name, disable_signals=True)
+
+    def stop(self):
+        stop_process(self.core)
+
+
+def start_launch(launch_file, *args):
+    """roslaunch tutorial_controller <launch_file> headless on sim time, its own process group."""
+    command = ['roslaunch', 'tutorial_controller', launch_file, 'use_sim_time:=true', 'gui:=false',
+               'output:=log'] + list(args)
+    return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+
+
+def stop_process(process, timeout=20.0):
+    if process.poll() is None:
+        os.killpg(process.pid, signal.SIGINT)
+        try:
+            process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+
+
+class ErrorRecorder(object):
+    """Records /control/error as (ROS time s, setpoint, position, error)."""
+
+    def __init__(self):
+        import rospy
+        from geometry_msgs.msg import Vector3
+        self._lock = threading.Lock()
+        self.samples = []
+        self._sub = rospy.Subscriber('/control/error', Vector3, self._on_error, queue_size=1000)
+
+    def _on_error(self, msg):
+        import rospy
+        with self._lock:
+            self.samples.append((rospy.get_rostime().to_sec(), msg.x, msg.y, msg.z))
+
+    def take(self):
+        with self._lock:
+            samples, self.samples = self.samples, []
+        return samples
+
+    def close(self):
+        self._sub.unregister()
+
+
+def plot(samples, title, path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    t0 = samples[0][0]
+    times = [s[0] - t0 for s in samples]
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(9, 6))
+    top.plot(times, [s[1] for s in samples], label='setpoint /control/error/x')
+    top.plot(times, [s[2] for s in samples], label='position /control/error/y')
+    top.set_ylabel('angle (rad)')
+    top.legend(loc='best')
+    top.set_title(title)
+    bottom.plot(times, [s[3] for s in samples], color='tab:red', label='error /control/error/z')
+    bottom.set_xlabel('simulated time (s)')
+    bottom.set_ylabel('error (rad)')
+    bottom.legend(loc='best')
+    for axis in (top, bottom):
+        axis.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_time_factor=1.0):
+    """Runs one experiment (see the module docstring) in an initialised RosSession; returns its report."""
+    import rospy
+    from std_msgs.msg import Float64
+    from tutorial_controller.step_metrics import format_table, split_steps, step_metrics
+    rtf = real_time_factor if real_time_factor > 0 else 50.0   # for the driver's patience only
+    launch = start_launch(launch_file, 'real_time_factor:=%g' % real_time_factor)
+    recorder = ErrorRecorder()
+    cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+    try:
+        if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 90.0):
+            raise RuntimeError('%s: no client subscribed to /cmd_pos (log: ~/.ros/log/latest)' % launch_file)
+        for setpoint in setpoints:
+            start = rospy.get_rostime().to_sec()
+            cmd_pos.publish(Float64(setpoint))
+            if not wait_until(lambda: rospy.get_rostime().to_sec() >= start + hold_s, hold_s / rtf * 5 + 30):
+                raise RuntimeError('%s: simulated time stalled at %.2f s' % (
+                    launch_file, rospy.get_rostime().to_sec()))
+    finally:
+        cmd_pos.unregister()
+        stop_process(launch)
+        recorder.close()
+    samples = recorder.take()
+    if not samples:
+        raise RuntimeError('%s: nothing recorded on /control/error' % launch_file)
+    steps = [step_metrics(times, positions, start, setpoint, SETTLING_BAND, SETTLING_MIN_BAND)
+             for setpoint, times, positions, start in split_steps([s[:3] for s in samples])]
+    os.makedirs(out_dir, exist_ok=True)
+    png = os.path.join(out_dir, '%s.png' % label)
+    plot(samples, '%s: %s, setpoints %s rad' % (label, launch_file, list(setpoints)), png)
+    report = {'label': label, 'launch_file': launch_file, 'setpoints': list(setpoints), 'hold_s': hold_s,
+              'real_time_factor': real_time_factor, 'png': png, 'steps': steps,
+              'converged': len(steps) == len(setpoints) and all(converged(m) for m in steps)}
+    with open(os.path.join(out_dir, '%s_metrics.json' % label), 'w') as out:
+        json.dump(report, out, indent=2)
+    print('\n== %s (%s), settling band %g %% of the step (>= %g rad)' % (
+        label, launch_file, SETTLING_BAND * 100, SETTLING_MIN_BAND))
+    print(format_table(steps))
+    print('plot: %s\n%s' % (png, 'converged' if report['converged'] else 'DID NOT CONVERGE'))
+    return report
+
+
+def main(argv=None):
+    import rospy
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('labels', nargs='*', help='experiments to run (default: all)')
+    parser.add_argument('--rtf', type=float, default=1.0, help='simulator real-time factor (0: flat out)')
+    parser.add_argument('--out', default=os.path.join(checkout_root(), 'output', 'demo'))
+    args = parser.parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
+    chosen = [e for e in EXPERIMENTS if not args.labels or e[0] in args.labels]
+    if not chosen:
+        parser.error('no experiment named %s; known: %s' % (args.labels, [e[0] for e in EXPERIMENTS]))
+    session = RosSession('demo')
+    ok = True
+    try:
+        for label, launch_file, setpoints, hold_s in chosen:
+            ok = run_servo_experiment(launch_file, setpoints, hold_s, label, args.out, args.rtf)['converged'] and ok
+    except RuntimeError as error:
+        print('demo: %s' % error, file=sys.stderr)
+        ok = False
+    finally:
+        rospy.signal_shutdown('demo done')
+        session.stop()
+    sys.exit(0 if ok else 1)

@@ -1,0 +1,106 @@
+"""What the servo rostests share: a probe that records the server's topics and drives it through a real
+action client. Deadlines are wall-clock (the test's own patience), the data carries ROS time.
+"""
+import threading
+import time
+
+import actionlib
+import rospy
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Vector3
+from std_msgs.msg import Float64
+
+STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
+TERMINAL = (GoalStatus.PREEMPTED, GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.REJECTED,
+            GoalStatus.RECALLED, GoalStatus.LOST)
+
+
+def wait_until(predicate, timeout, poll=0.005):
+    """True once predicate() holds, False after timeout wall seconds."""
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline or rospy.is_shutdown():
+            return bool(predicate())
+        time.sleep(poll)
+    return True
+
+
+class ServoProbe(object):
+    def __init__(self, action_name='pid_control', action_class=None, goal_class=None):
+        if action_class is None:
+            from tutorial_controller.msg import TutorialAction, TutorialGoal
+            action_class, goal_class = TutorialAction, TutorialGoal
+        self.goal_class = goal_class
+        self.lock = threading.Lock()
+        self.errors = []     # (ros time s, wall s, setpoint, feedback, error)
+        self.commands = []   # (ros time s, wall s, command)
+        self.client = actionlib.ActionClient(action_name, action_class)
+        self.cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+        rospy.Subscriber('/control/error', Vector3, self._on_error, queue_size=1000, tcp_nodelay=True)
+        rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1000, tcp_nodelay=True)
+        self._handles = []
+
+    def _on_error(self, msg):
+        with self.lock:
+            self.errors.append((rospy.get_rostime().to_sec(), time.monotonic(), msg.x, msg.y, msg.z))
+
+    def _on_command(self, msg):
+        with self.lock:
+            self.commands.append((rospy.get_rostime().to_sec(), time.monotonic(), msg.data))
+
+    def wait_for_server(self, timeout=30.0):
+        return wait_until(lambda: self.client.wait_for_server(rospy.Duration(0.05)), timeout)
+
+    def wait_for_encoder(self, timeout=30.0):
+        from sensor_msgs.msg import JointState
+        try:
+            rospy.wait_for_message('/sensor/encoder/servo', JointState, timeout)
+            return True
+        except rospy.ROSException:
+            return False
+
+    def send(self, position):
+        goal = self.goal_class()
+        goal.position = position
+        handle = self.client.send_goal(goal)
+        self._handles.append(handle)
+        return handle
+
+    @staticmethod
+    def status(handle):
+        try:
+            return handle.get_goal_status()
+        except Exception:
+            return None
+
+    def wait_terminal(self, handle, timeout):
+        wait_until(lambda: handle.get_comm_state() == actionlib.CommState.DONE, timeout)
+        result = handle.get_result()
+        return (self.status(handle), handle.get_goal_status_text(),
+                None if result is None else result.ok)
+
+    def wait_active(self, handle, timeout=10.0):
+        return wait_until(lambda: self.status(handle) == GoalStatus.ACTIVE, timeout)
+
+    def samples_since(self, wall):
+        with self.lock:
+            return [s for s in self.errors if s[1] >= wall]
+
+    def commands_since(self, wall):
+        with self.lock:
+            return [c for c in self.commands if c[1] >= wall]
+
+    def last_error(self):
+        with self.lock:
+            return self.errors[-1] if self.errors else None
+
+    def wait_settled_near(self, setpoint, tolerance, timeout):
+        def near():
+            last = self.last_error()
+            return last is not None and last[2] == setpoint and abs(last[3] - setpoint) <= tolerance
+        return wait_until(near, timeout)
+
+    def cancel_all(self):
+        for handle in self._handles:
+            if handle.get_comm_state() != actionlib.CommState.DONE:
+                handle.cancel()
