@@ -104,3 +104,34 @@ class ServoProbe(object):
         for handle in self._handles:
             if handle.get_comm_state() != actionlib.CommState.DONE:
                 handle.cancel()
+
+
+class EncoderRelay(object):
+    """Stands between the simulator's encoder (remapped to /sim/encoder) and the server: passes the
+    readings on, stops them (a silent encoder), or sends malformed JointStates in their place."""
+
+    def __init__(self, joint_name='servo_joint'):
+        from sensor_msgs.msg import JointState
+        self.JointState = JointState
+        self.joint_name = joint_name
+        self.mode = 'off'
+        self.last_sent = None   # ROS time s of the last valid reading passed on
+        self._pub = rospy.Publisher('/sensor/encoder/servo', JointState, queue_size=10)
+        rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
+
+    def malformed(self, msg):
+        value = msg.position[0] if msg.position else 0.0
+        J = self.JointState
+        return [J(name=[], position=[]), J(name=['other_joint'], position=[value]),
+                J(name=[self.joint_name], position=[]), J(name=[self.joint_name], position=[float('nan')]),
+                J(name=[self.joint_name], position=[float('inf')])]
+
+    def _on_reading(self, msg):
+        mode = self.mode
+        if mode in ('malformed', 'mixed'):
+            for bad in self.malformed(msg):
+                bad.header.stamp = msg.header.stamp
+                self._pub.publish(bad)
+        if mode in ('pass', 'mixed'):
+            self._pub.publish(msg)
+            self.last_sent = rospy.get_rostime().to_sec()

@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""Malformed JointStates (no names, another joint, no position, NaN, inf) are ignored: alone they leave
+the server with no reading (a goal aborts, saying so); mixed with good ones they change nothing."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe
+
+
+class MalformedEncoder(unittest.TestCase):
+    def test_malformed_readings_are_ignored(self):
+        probe = ServoProbe()
+        relay = EncoderRelay()
+        self.assertTrue(probe.wait_for_server())
+        relay.mode = 'malformed'
+        time.sleep(1.0)
+        handle = probe.send(0.5)
+        status, text, ok = probe.wait_terminal(handle, 10)
+        self.assertEqual(status, GoalStatus.ABORTED, STATE_NAMES.get(status))
+        self.assertIn('no reading of servo_joint', text)
+        self.assertFalse(ok)
+
+        relay.mode = 'mixed'
+        time.sleep(0.5)
+        handle = probe.send(0.5)
+        self.assertTrue(probe.wait_active(handle), 'the server no longer accepts goals')
+        self.assertTrue(probe.wait_settled_near(0.5, 0.05, 30), 'good readings among bad ones do not drive the servo')
+        with probe.lock:
+            self.assertTrue(all(math.isfinite(e[3]) for e in probe.errors))
+        self.assertEqual(probe.status(handle), GoalStatus.ACTIVE)
+        probe.cancel_all()
+
+
+if __name__ == '__main__':
+    rospy.init_node('pid_encoder_malformed_test')
+    rostest.rosrun('tutorial_controller', 'pid_encoder_malformed', MalformedEncoder)
