@@ -23,6 +23,7 @@ PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's F
 PID_HOLD_S = 10.0                         # simulated s per setpoint
 EXPERIMENTS = [
     ('pid', 'tutorial.launch', PID_SETPOINTS, PID_HOLD_S),
+    ('fuzzy', 'fuzzycontrol.launch', PID_SETPOINTS, PID_HOLD_S),   # the chapter's Fig. 20, same steps
 ]
 SETTLING_BAND = 0.05      # settling band: 5 % of the step ...
 SETTLING_MIN_BAND = 0.02  # ... and at least 0.02 rad

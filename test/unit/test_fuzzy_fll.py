@@ -1,49 +1,34 @@
 """FLL export cross-checked by an independent engine: Debian's fuzzylite 6 command-line program."""
 import os
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
 from tutorial_controller.fuzzy import compile_definition, load_definition, to_fll
+from tutorial_controller.fuzzy.fll import run_fuzzylite
 
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
 SERVO = load_definition(SERVO_YAML)
-FUZZYLITE = shutil.which('fuzzylite')
-TOLERANCE = 1e-3   # the issue's budget; measured max difference: about 1e-9 (fuzzylite's printed decimals)
+TOLERANCE = 1e-3   # the issue's budget; measured max difference: 5e-13 (fuzzylite printed with 12 decimals)
+GRID = [(float(e), float(ce)) for e in np.linspace(-8.0, 8.0, 41) for ce in np.linspace(-8.0, 8.0, 41)]
 
 
-def fuzzylite_grid(definition, tmp_path, grid):
-    """Runs `fuzzylite -i x.fll -of fld -d inputs.fld -o out.fld` on every (e, ce) of ``grid``."""
-    fll, inputs, outputs = tmp_path / 'x.fll', tmp_path / 'inputs.fld', tmp_path / 'out.fld'
-    fll.write_text(to_fll(definition))
-    names = ' '.join(v.name for v in definition.inputs)
-    inputs.write_text(names + '\n' + ''.join('%r %r\n' % (float(e), float(ce)) for e in grid for ce in grid))
-    subprocess.run([FUZZYLITE, '-i', str(fll), '-of', 'fld', '-d', str(inputs), '-o', str(outputs),
-                    '-decimals', '12'], check=True, capture_output=True, timeout=60)
-    rows = [line.split() for line in outputs.read_text().splitlines() if line.strip()]
-    assert rows[0] == names.split() + [definition.output.name]
-    return np.array(rows[1:], dtype=float)
-
-
-@pytest.mark.skipif(FUZZYLITE is None, reason='Debian package fuzzylite not installed')
+@pytest.mark.skipif(shutil.which('fuzzylite') is None, reason='Debian package fuzzylite not installed')
 @pytest.mark.parametrize('mode', ['zero', 'clamp'])
-def test_export_evaluates_like_the_compiled_engine_on_the_41x41_grid(tmp_path, mode):
+def test_export_evaluates_like_the_compiled_engine_on_the_41x41_grid(mode):
     definition = SERVO.with_out_of_range(mode)
-    grid = np.linspace(-8.0, 8.0, 41)
-    table = fuzzylite_grid(definition, tmp_path, grid)
-    assert len(table) == 41 * 41
+    theirs = np.array(run_fuzzylite(definition, GRID))
     controller = compile_definition(definition)
-    ours = np.array([controller.evaluate(e, ce) for e, ce in table[:, :2]])
-    difference = np.abs(ours - table[:, 2])
-    assert difference.max() <= TOLERANCE, 'worst at %s' % table[difference.argmax()]
+    ours = np.array([controller.evaluate(e, ce) for e, ce in GRID])
+    difference = np.abs(ours - theirs)
+    assert difference.max() <= TOLERANCE, 'worst at %s' % (GRID[int(difference.argmax())],)
     # The modes really differ at the edge (and the check above covered both sides of it).
-    outside = (np.abs(table[:, 0]) > 7) | (np.abs(table[:, 1]) > 7)
+    outside = np.array([abs(e) > 7 or abs(ce) > 7 for e, ce in GRID])
     if mode == 'zero':
-        assert np.all(table[outside, 2] == 0.0)
+        assert np.all(theirs[outside] == 0.0)
     else:
-        assert np.count_nonzero(table[outside, 2]) > 100
+        assert np.count_nonzero(theirs[outside]) > 100
 
 
 def test_fll_text_names_every_term_and_rule():

@@ -13,9 +13,10 @@ Modules: ``definition`` (YAML format, validation, ``build_skfuzzy``), ``membersh
 """
 from tutorial_controller.fuzzy.compiled import CompiledController, compile_definition, evaluate_reference
 from tutorial_controller.fuzzy.definition import (OUT_OF_RANGE_MODES, FuzzyDefinition, build_skfuzzy,
-                                                  load_definition)
+                                                  load_definition, package_definition_path)
 from tutorial_controller.fuzzy.fll import to_fll
 from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 
 __all__ = ['CompiledController', 'FuzzyDefinition', 'IncrementalFuzzyLaw', 'OUT_OF_RANGE_MODES',
-           'build_skfuzzy', 'compile_definition', 'evaluate_reference', 'load_definition', 'to_fll']
+           'build_skfuzzy', 'compile_definition', 'evaluate_reference', 'load_definition',
+           'package_definition_path', 'to_fll']

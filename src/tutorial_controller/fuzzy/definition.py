@@ -26,7 +26,7 @@ The YAML (see config/fuzzy/servo.yaml) is the contract every fuzzy controller in
 Shapes are ``[triangle, a, b, c]`` and ``[trapezoid, a, b, c, d]``; their vertices must lie within the
 variable's range (so both out-of-range modes mean the same in every evaluator, fuzzylite included).
 
-API: ``load_definition(path)`` or ``FuzzyDefinition.from_dict(d)``; ``definition.with_out_of_range(mode)``;
+API: ``load_definition(path)`` (``package_definition_path('servo')`` finds the package's files) or ``FuzzyDefinition.from_dict(d)``; ``definition.with_out_of_range(mode)``;
 ``definition.digest`` (hash of the canonical content, the compile cache key); ``build_skfuzzy(definition)``.
 Evaluate with ``tutorial_controller.fuzzy.compiled.compile_definition(definition)``.
 """
@@ -86,6 +86,17 @@ class FuzzyDefinition(object):
     def __repr__(self):
         return 'FuzzyDefinition(%r, %d inputs, %d rules, out_of_range=%s)' % (
             self.name, len(self.inputs), len(self.rules), self.out_of_range)
+
+
+def package_definition_path(name='servo'):
+    """Path of config/fuzzy/<name>.yaml in this package (found by rospkg, else next to the sources)."""
+    import os
+    try:
+        import rospkg
+        root = rospkg.RosPack().get_path('tutorial_controller')
+    except Exception:   # rospkg missing or the package not on ROS_PACKAGE_PATH (plain pytest)
+        root = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')
+    return os.path.normpath(os.path.join(root, 'config', 'fuzzy', name + '.yaml'))
 
 
 def load_definition(path):

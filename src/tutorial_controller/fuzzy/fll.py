@@ -4,6 +4,11 @@
 fires nothing and the output takes its default); ``clamp`` becomes ``lock-range: true`` on the inputs,
 which makes fuzzylite bound the value to the range. Numbers are written with full precision (repr).
 """
+import os
+import shutil
+import subprocess
+import tempfile
+
 from tutorial_controller.fuzzy.membership import SHAPES
 
 _FLL_SHAPES = {'triangle': 'Triangle', 'trapezoid': 'Trapezoid'}
@@ -46,3 +51,30 @@ def to_fll(definition):
                                   for variable, index in zip(definition.inputs, antecedent))
         lines.append('  rule: if %s then %s is %s' % (conditions, output.name, output_names[consequent]))
     return '\n'.join(lines) + '\n'
+
+
+def run_fuzzylite(definition, points, program=None, decimals=12):
+    """Evaluates ``definition`` at ``points`` (tuples of input values) with the fuzzylite CLI.
+
+    Runs ``fuzzylite -i x.fll -of fld -d inputs.fld -o out.fld`` (Debian package ``fuzzylite``) on the
+    exported FLL; returns the output values in the order of ``points``. The independent cross-check.
+    """
+    program = program or shutil.which('fuzzylite')
+    if program is None:
+        raise RuntimeError('the fuzzylite command is not installed (Debian package fuzzylite)')
+    names = [v.name for v in definition.inputs]
+    with tempfile.TemporaryDirectory(prefix='fll_') as folder:
+        fll, inputs, outputs = (os.path.join(folder, name) for name in ('x.fll', 'inputs.fld', 'out.fld'))
+        with open(fll, 'w') as stream:
+            stream.write(to_fll(definition))
+        with open(inputs, 'w') as stream:
+            stream.write(' '.join(names) + '\n')
+            stream.writelines(' '.join(repr(float(v)) for v in point) + '\n' for point in points)
+        subprocess.run([program, '-i', fll, '-of', 'fld', '-d', inputs, '-o', outputs,
+                        '-decimals', str(decimals)], check=True, capture_output=True, timeout=120)
+        with open(outputs) as stream:
+            rows = [line.split() for line in stream if line.strip()]
+    if rows[0] != names + [definition.output.name] or len(rows) != len(points) + 1:
+        raise RuntimeError('unexpected fuzzylite output: header %r, %d rows for %d points'
+                           % (rows[0], len(rows) - 1, len(points)))
+    return [float(row[-1]) for row in rows[1:]]

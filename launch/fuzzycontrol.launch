@@ -1,0 +1,37 @@
+<launch>
+  <!-- The chapter's fuzzy experiment (tutorial2_controller's fuzzycontrol.launch): the servo simulator on
+       position commands (the fuzzy law's output is a target angle), FuzzyServer (action fuzzy_control)
+       and FuzzyClient (/cmd_pos -> goals). Afterwards:
+         rostopic pub -1 /cmd_pos std_msgs/Float64 "data: 1.0"
+         rqt_plot /control/error/x /control/error/y /control/error/z -->
+  <arg name="use_sim_time" default="true" doc="run on the simulator's /clock"/>
+  <arg name="gui" default="false" doc="open the PyBullet GUI"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
+  <arg name="record" default="false" doc="record a rosbag of the servo topics"/>
+  <arg name="bag" default="$(env HOME)/.ros/tutorial_fuzzy.bag" doc="rosbag file when record is true"/>
+  <arg name="definition" default="$(find tutorial_controller)/config/fuzzy/servo.yaml" doc="fuzzy definition YAML"/>
+  <arg name="out_of_range" default="zero" doc="zero (fuzzylite, the original) or clamp (scikit-fuzzy)"/>
+  <arg name="rate" default="100.0" doc="control rate of FuzzyServer, Hz"/>
+  <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
+  <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+
+  <include file="$(find tutorial_controller)/launch/servo_sim.launch">
+    <arg name="command_mode" value="position"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node pkg="tutorial_controller" type="FuzzyServer" name="FuzzyServer" output="$(arg output)">
+    <param name="command_mode" value="position"/>
+    <param name="definition" value="$(arg definition)"/>
+    <param name="out_of_range" value="$(arg out_of_range)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+  </node>
+  <node pkg="tutorial_controller" type="FuzzyClient" name="FuzzyClient" output="$(arg output)"/>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record_fuzzy"
+        args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /fuzzy_control/goal /fuzzy_control/result /fuzzy_control/feedback /fuzzy_control/status"/>
+</launch>

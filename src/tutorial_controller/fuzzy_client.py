@@ -1,0 +1,11 @@
+"""Node FuzzyClient: the chapter's fuzzy client, ``servo_client`` on action ``fuzzy_control``.
+
+Each ``/cmd_pos`` (std_msgs/Float64) value becomes a FuzzyControl goal; see ``servo_client`` for the
+topics, the ``~feedback_log_period`` param and the logging.
+"""
+from tutorial_controller.servo_client import run
+
+
+def main():
+    from tutorial_controller.msg import FuzzyControlAction, FuzzyControlGoal
+    run('FuzzyClient', 'fuzzy_control', FuzzyControlAction, FuzzyControlGoal)
