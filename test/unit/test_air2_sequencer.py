@@ -109,3 +109,24 @@ def test_bad_construction(args):
 def test_request_needs_four_angles(seq):
     with pytest.raises(ValueError):
         seq.request([0.0] * 3)
+
+
+def test_a_wheel_that_keeps_turning_is_taken_as_stopped_after_the_timeout():
+    seq = StopSteerDrive(stop_speed=0.05, steer_tolerance=0.02, resteer_threshold=0.05, stop_timeout=1.0)
+    drive_to(seq, FORWARD)
+    seq.request(SIDEWAYS)
+    spinning = [0.0, 0.0, 0.15, 0.0]          # a free-spinning wheel, commanded 0
+    for _ in range(9):
+        assert seq.update(FORWARD, spinning, 0.1) == STOPPING
+    assert seq.update(FORWARD, spinning, 0.1) == STEERING
+    assert seq.stop_timed_out
+    # the next stop starts its own count, and ends on the encoders when they read still
+    seq.update(SIDEWAYS, [0.0] * 4, 0.1)
+    seq.request(FORWARD)
+    assert seq.update(SIDEWAYS, [0.0] * 4, 0.01) == STEERING and not seq.stop_timed_out
+
+
+def test_no_timeout_by_default(seq):
+    drive_to(seq, FORWARD)
+    seq.request(SIDEWAYS)
+    assert seq.update(FORWARD, [0.0, 0.0, 0.15, 0.0], 1000.0) == STOPPING

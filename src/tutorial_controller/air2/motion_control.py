@@ -11,7 +11,8 @@ Feedback, as in the chapter:
 * linear motion: the body's linear velocities x_dot_R, y_dot_R (odometry from the encoders);
 * orientation motion: theta_dot_R of the IMU, low-pass filtered by the caller (``filters.LowPass``);
 * free motion: the linear velocities and the steering rates beta_dot_R (the steering controllers' change
-  of error); theta_dot comes from the same odometry.
+  of error); its theta_dot comes from the filtered IMU, as in orientation motion (measured: closing it on
+  the encoders' theta_dot let the real rotation fall 40 % short, the wheels slip while they turn the body).
 
 Each wheel-speed controller sees its own wheel's share of the body-velocity error: the error of the
 feedback components, mapped through the kinematics onto the wheel's rolling direction. Its output corrects
@@ -106,7 +107,7 @@ class MotionController(object):
     def feedback(self, measurement):
         """The xi_R this controller closes its loop on (its unused axes filled with the odometry's)."""
         x_dot, y_dot, theta_dot = measurement.odometry
-        if self.mode == ORIENTATION:
+        if self.mode in (ORIENTATION, FREE):
             theta_dot = measurement.imu_theta_dot
         return (x_dot, y_dot, theta_dot)
 
@@ -196,7 +197,7 @@ class ScheduledFuzzyControl(object):
         if self._new_goal:
             self._plan(measurement)
             self._new_goal = False
-        phase = self.sequencer.update(measurement.steering, measurement.wheel_speeds)
+        phase = self.sequencer.update(measurement.steering, measurement.wheel_speeds, dt)
         targets, speeds = self.sequencer.setpoints(self._feed_forward)
         controller = self.active
         if controller is None:   # nothing has moved yet: hold the servos, wheels at 0

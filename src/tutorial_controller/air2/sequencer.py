@@ -7,6 +7,10 @@ so that a slightly different goal in the same direction does not stop the robot.
 
 Phases: ``stopping`` (wheel set-points 0, steering held where it was), ``steering`` (wheel set-points 0,
 steering toward the new angles), ``driving`` (the new angles and the wheel speeds of the goal).
+
+``stop_timeout``: a wheel whose encoder still reads a speed after the wheels have been commanded to 0 for
+this long is taken as stopped (``stop_timed_out`` tells), so that one creeping or free-spinning wheel
+(e.g. lifted off the surface) cannot hold the robot in ``stopping`` for ever. 0 disables it.
 """
 STOPPING, STEERING, DRIVING = 'stopping', 'steering', 'driving'
 PHASES = (STOPPING, STEERING, DRIVING)
@@ -20,11 +24,16 @@ class StopSteerDrive(object):
     ``resteer_threshold``: a steering change up to this angle (rad) is made while driving.
     """
 
-    def __init__(self, stop_speed, steer_tolerance, resteer_threshold):
+    def __init__(self, stop_speed, steer_tolerance, resteer_threshold, stop_timeout=0.0):
         for name, value in (('stop_speed', stop_speed), ('steer_tolerance', steer_tolerance),
                             ('resteer_threshold', resteer_threshold)):
             if not value > 0:
                 raise ValueError('%s must be > 0, got %r' % (name, value))
+        if not stop_timeout >= 0:
+            raise ValueError('stop_timeout must be >= 0, got %r' % (stop_timeout,))
+        self.stop_timeout = float(stop_timeout)
+        self.stopping_for = 0.0      # s spent in the present stopping phase
+        self.stop_timed_out = False  # the last stop ended by the timeout, not by the encoders
         self.stop_speed = float(stop_speed)
         self.steer_tolerance = float(steer_tolerance)
         self.resteer_threshold = float(resteer_threshold)
@@ -45,17 +54,24 @@ class StopSteerDrive(object):
             # Keep the servos where they were told to be until the wheels have stopped.
             self.held = self.target
             self.phase = STOPPING
+            self.stopping_for = 0.0
         self.target = steering
         return self.phase
 
-    def update(self, measured_steering, measured_wheel_speeds):
-        """Advances the phase from the encoders (angles in rad, speeds in rad/s). Returns the phase."""
+    def update(self, measured_steering, measured_wheel_speeds, dt=0.0):
+        """Advances the phase from the encoders (angles in rad, speeds in rad/s), ``dt`` s after the last
+        update. Returns the phase."""
         if self.target is None:
             return self.phase
         if self.held is None:
             self.held = [float(a) for a in measured_steering]
-        if self.phase == STOPPING and all(abs(w) <= self.stop_speed for w in measured_wheel_speeds):
-            self.phase = STEERING
+        if self.phase == STOPPING:
+            self.stopping_for += dt
+            still = all(abs(w) <= self.stop_speed for w in measured_wheel_speeds)
+            timed_out = 0 < self.stop_timeout <= self.stopping_for + 1e-9   # summed steps round down
+            if still or timed_out:
+                self.stop_timed_out = not still
+                self.phase = STEERING
         if self.phase == STEERING and all(abs(m - t) <= self.steer_tolerance
                                           for m, t in zip(measured_steering, self.target)):
             self.phase = DRIVING

@@ -27,8 +27,11 @@ the servos at their last commands.
     ``~max_linear_speed`` (float, 0.1), ``~max_angular_speed`` (float, 0.2): m/s, rad/s; goals beyond
     are aborted (the chapter's inspection speeds; the first AIR was capped at 0.1 m/s).
     ``~max_wheel_speed`` (float, 4.0): rad/s, wheel commands are clamped to it (the URDF's limit).
-    ``~wheel_radius`` (float, 0.05), ``~half_span`` (float, 0.18): m, the kinematics (as the simulator's).
+    ``~wheel_radius`` (float, 0.05), ``~half_span`` (float, 0.18): m, the kinematics
+    (``kinematics.GEOMETRY_PARAMS``; the launch file loads config/air2.yaml, as for the simulator).
     ``~stop_speed`` (float, 0.05): rad/s below which a wheel counts as stopped.
+    ``~stop_timeout`` (float, 1.0): s after which wheels commanded to 0 count as stopped even if an
+    encoder still reads a speed (a wheel spinning off the surface must not block the sequence); 0: never.
     ``~steer_tolerance`` (float, 0.03): rad within which a servo counts as steered.
     ``~resteer_threshold`` (float, 0.05): rad of steering change made while driving.
     ``~imu_time_constant`` (float, 0.3): s, low-pass filter of the IMU's theta_dot.
@@ -60,14 +63,17 @@ from std_msgs.msg import Float64
 from tutorial_controller import params as P
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.filters import LowPass
-from tutorial_controller.air2.kinematics import WHEELS, CrossKinematics
+from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, WHEEL_JOINTS, WHEELS,
+                                                 CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
-from tutorial_controller.air2.sim_node import STEER_COMMAND, WHEEL_COMMAND
-from tutorial_controller.air2.plant import STEER_JOINTS, WHEEL_JOINTS
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
+# The simulator's command topics (sim_node.WHEEL_COMMAND / STEER_COMMAND), not imported from it so that
+# the controller does not load the simulator (PyBullet) to learn two names.
+WHEEL_COMMAND = '%s_wheel/command'
+STEER_COMMAND = '%s_steer/command'
 
 
 def _is_file(value):
@@ -95,9 +101,8 @@ SERVER_PARAMS = [
     P.Param('max_linear_speed', 0.1, float, P.positive, 'm/s'),
     P.Param('max_angular_speed', 0.2, float, P.positive, 'rad/s'),
     P.Param('max_wheel_speed', 4.0, float, P.positive, 'rad/s'),
-    P.Param('wheel_radius', 0.05, float, P.positive, 'm'),
-    P.Param('half_span', 0.18, float, P.positive, 'm'),
     P.Param('stop_speed', 0.05, float, P.positive, 'rad/s'),
+    P.Param('stop_timeout', 1.0, float, P.non_negative, 's; 0: wait for the encoders for ever'),
     P.Param('steer_tolerance', 0.03, float, P.positive, 'rad'),
     P.Param('resteer_threshold', 0.05, float, P.positive, 'rad'),
     P.Param('imu_time_constant', 0.3, float, P.positive, 's'),
@@ -106,7 +111,7 @@ SERVER_PARAMS = [
     P.Param('gains', {}, dict, _is_gains, 'mode -> {wheel, steering} law gains'),
     P.Param('goal_tolerance', 0.0, float, P.non_negative, 'fraction of the set-point; 0: until preempted'),
     P.Param('settle_time', 1.0, float, P.non_negative, 's'),
-]
+] + GEOMETRY_PARAMS
 
 
 def build_control(settings):
@@ -114,7 +119,8 @@ def build_control(settings):
     kinematics = CrossKinematics(settings['half_span'], settings['wheel_radius'])
     switcher = Switcher(settings['linear_threshold'], settings['angular_threshold'],
                         settings['max_linear_speed'], settings['max_angular_speed'])
-    sequencer = StopSteerDrive(settings['stop_speed'], settings['steer_tolerance'], settings['resteer_threshold'])
+    sequencer = StopSteerDrive(settings['stop_speed'], settings['steer_tolerance'], settings['resteer_threshold'],
+                               settings['stop_timeout'])
     return mc.build(kinematics, switcher, sequencer, settings['wheel_definition'],
                     settings['steering_definition'], settings['gains'], settings['max_wheel_speed'])
 

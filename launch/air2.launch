@@ -1,0 +1,36 @@
+<launch>
+  <!-- AIR-2's scheduled fuzzy controllers (issue 5; docs/air2_control.md): the simulator with its encoder
+       odometry (launch/air2_sim.launch), the action server air2_control and the cmd_vel client, all in
+       the robot's namespace. Then drive it, e.g. sideways at 5 cm/s:
+         rostopic pub -1 /air2/cmd_vel geometry_msgs/Twist '{linear: {x: 0.0, y: 0.05}}'
+       and watch /air2/air2_control/feedback (mode, phase, xi_R, per-wheel set-points). -->
+  <arg name="ns" default="air2" doc="the robot's namespace"/>
+  <arg name="use_sim_time" default="true" doc="run on the simulator's /clock"/>
+  <arg name="gui" default="false" doc="open the PyBullet GUI"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
+  <arg name="imu_gyro_noise" default="0.02" doc="std dev of the gyro noise, rad/s"/>
+  <arg name="seed" default="0" doc="seed of the IMU noise"/>
+  <arg name="client" default="true" doc="start the cmd_vel client"/>
+  <arg name="goal_tolerance" default="0.0" doc="fraction of the set-point; > 0: goals succeed once settled"/>
+  <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+
+  <include file="$(find tutorial_controller)/launch/air2_sim.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="imu_gyro_noise" value="$(arg imu_gyro_noise)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <group ns="$(arg ns)">
+    <node pkg="tutorial_controller" type="air2_server" name="air2_server" output="$(arg output)">
+      <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
+      <rosparam command="load" file="$(find tutorial_controller)/config/air2_control.yaml"/>
+      <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+    </node>
+    <node if="$(arg client)" pkg="tutorial_controller" type="air2_client" name="air2_client"
+          output="$(arg output)"/>
+  </group>
+</launch>

@@ -1,0 +1,254 @@
+"""The chapter's AIR-2 experiment (its Figs. 22-25): five set-points in sequence on the tank, node
+``air2_experiment``.
+
+1. x_dot (linear motion), 2. y_dot (linear), 3. x_dot + y_dot (linear), 4. x_dot with theta_dot (free),
+5. theta_dot alone (orientation), each held ``~hold`` seconds of ROS time through the ``air2_control``
+action, at an inspection robot's low speeds. Records the ground truth (``ground_truth/odom``: evaluation
+only, the controllers never see it) and the server's feedback, then writes to ``~output_dir``:
+
+* ``air2_path.png``: the path on the sphere (3D, and unrolled as longitude/latitude);
+* ``air2_velocities.png``: desired against obtained x_dot, y_dot and theta_dot against time;
+* ``air2_table.txt`` and ``air2_results.json``: per set-point and commanded component, rise time,
+  overshoot, steady-state error (``step_metrics``), the time spent re-orienting the wheels (phases
+  stopping + steering), the modes the switcher chose, and the largest air gap to the tank.
+
+The targets of issue 5 are checked and printed: steady-state error <= 5 % of each commanded component,
+the expected mode throughout every set-point, the robot attached (gap below ``~detach_gap``) all along.
+Exits 0 when every target is met, 1 otherwise.
+
+:ROS Parameters:
+    ``~hold`` (float, 20.0): s each set-point is held.
+    ``~ss_window`` (float, 5.0): s at the end of a set-point averaged for the steady-state error.
+    ``~speed`` (float, 0.05): m/s of the linear set-points; ``~turn_rate`` (float, 0.1): rad/s.
+    ``~output_dir`` (str, <package>/output/air2).
+    ``~tank_radius`` (float, 7.5), ``~wheel_radius`` (float, 0.05): m, to measure the air gap.
+    ``~detach_gap`` (float, 0.01): m of air gap under the wheels that counts as detached.
+    ``~server_timeout`` (float, 30.0): wall s to wait for the action server.
+:Subscribed topics:
+    ``ground_truth/odom`` (nav_msgs/Odometry), ``air2_control/feedback``.
+"""
+import json
+import math
+import os
+import threading
+
+import actionlib
+import rospy
+from nav_msgs.msg import Odometry
+
+from tutorial_controller import params as P
+from tutorial_controller.air2.motion_control import package_path
+from tutorial_controller.air2.server import ACTION_NAME
+from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
+from tutorial_controller.step_metrics import step_metrics
+
+AXES = ('x_dot', 'y_dot', 'theta_dot')
+TARGET_SS_ERROR = 0.05
+
+PARAMS = [
+    P.Param('hold', 20.0, float, P.positive, 's per set-point'),
+    P.Param('ss_window', 5.0, float, P.positive, 's averaged for the steady-state error'),
+    P.Param('speed', 0.05, float, P.positive, 'm/s'),
+    P.Param('turn_rate', 0.1, float, P.positive, 'rad/s'),
+    P.Param('output_dir', package_path('output', 'air2'), str, None),
+    P.Param('tank_radius', 7.5, float, P.positive, 'm'),
+    P.Param('wheel_radius', 0.05, float, P.positive, 'm'),
+    P.Param('detach_gap', 0.01, float, P.positive, 'm'),
+    P.Param('server_timeout', 30.0, float, P.positive, 'wall s'),
+]
+
+
+def chapter_setpoints(speed, turn_rate):
+    """The five set-points: (label, (x_dot, y_dot, theta_dot), the mode the switcher must pick)."""
+    diagonal = speed / math.sqrt(2.0)
+    return [
+        ('x_dot', (speed, 0.0, 0.0), LINEAR),
+        ('y_dot', (0.0, speed, 0.0), LINEAR),
+        ('x_dot + y_dot', (diagonal, diagonal, 0.0), LINEAR),
+        ('x_dot + theta_dot', (speed, 0.0, turn_rate), FREE),
+        ('theta_dot', (0.0, 0.0, turn_rate), ORIENTATION),
+    ]
+
+
+def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, detach_gap):
+    """Figures per set-point from the recordings (pure).
+
+    ``setpoints``: (label, goal, mode, t_start, t_end); ``truth``: (t, xi, position) samples;
+    ``feedback``: (t, mode, phase) samples. Returns a list of dicts.
+    """
+    rows = []
+    previous_goal = (0.0, 0.0, 0.0)
+    for label, goal, mode, start, end in setpoints:
+        samples = [(t, xi, pos) for t, xi, pos in truth if start <= t < end]
+        fb = [(t, m, ph) for t, m, ph in feedback if start <= t < end]
+        row = {'label': label, 'goal': list(goal), 'expected_mode': mode, 'start': start, 'end': end,
+               'modes': sorted({m for _, m, _ in fb}), 'axes': {}}
+        # Re-orienting: feedback samples outside the driving phase, each worth its interval.
+        reorienting = 0.0
+        for (t0, _, phase), (t1, _, _) in zip(fb, fb[1:]):
+            if phase != 'driving':
+                reorienting += t1 - t0
+        row['reorienting_time'] = reorienting
+        gaps = [math.sqrt(sum(c * c for c in pos)) - tank_radius - wheel_radius for _, _, pos in samples]
+        row['max_gap'] = max(gaps) if gaps else None
+        row['attached'] = bool(gaps) and max(gaps) < detach_gap
+        row['mode_ok'] = bool(fb) and row['modes'] == [mode]
+        ok = row['mode_ok'] and row['attached']
+        for k, axis in enumerate(AXES):
+            if goal[k] == 0.0 or not samples:
+                continue
+            times = [t for t, _, _ in samples]
+            values = [xi[k] for _, xi, _ in samples]
+            # A set-point that re-oriented the wheels starts from standstill (the sequencer stopped them);
+            # one that did not, from the previous set-point.
+            origin = 0.0 if reorienting > 0 else previous_goal[k]
+            figures = step_metrics(times, values, start=origin, setpoint=goal[k], ss_window=ss_window)
+            figures['ss_error_pct'] = 100.0 * abs(figures['steady_state_error']) / abs(goal[k])
+            figures['ss_ok'] = figures['ss_error_pct'] <= 100.0 * TARGET_SS_ERROR
+            ok = ok and figures['ss_ok']
+            row['axes'][axis] = figures
+        row['ok'] = ok and bool(row['axes'])
+        rows.append(row)
+        previous_goal = goal
+    return rows
+
+
+def format_rows(rows):
+    def cell(value, fmt):
+        return '-' if value is None else fmt % value
+    lines = ['%-18s %-11s %-9s %8s %9s %10s %10s %12s %9s %7s' % (
+        'set-point', 'mode', 'axis', 'goal', 'rise (s)', 'overshoot', 'ss error', 'reorient (s)',
+        'gap (mm)', 'ok')]
+    for row in rows:
+        for axis, f in row['axes'].items():
+            lines.append('%-18s %-11s %-9s %8.4f %9s %9s%% %9s%% %12.2f %9s %7s' % (
+                row['label'], '/'.join(row['modes']) or '-', axis, f['setpoint'], cell(f['rise_time'], '%.2f'),
+                cell(f['overshoot_pct'], '%.1f'), cell(f['ss_error_pct'], '%.2f'), row['reorienting_time'],
+                cell(None if row['max_gap'] is None else 1000 * row['max_gap'], '%.2f'),
+                'yes' if (f['ss_ok'] and row['mode_ok'] and row['attached']) else 'NO'))
+    return '\n'.join(lines)
+
+
+def plot(rows, truth, output_dir, tank_radius):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    times = np.array([t for t, _, _ in truth])
+    xi = np.array([x for _, x, _ in truth])
+    pos = np.array([p for _, _, p in truth])
+    colours = plt.rcParams['axes.prop_cycle'].by_key()['color']
+
+    def span(row):
+        return (times >= row['start']) & (times < row['end'])
+
+    # Path on the sphere
+    fig = plt.figure(figsize=(12, 5.5))
+    ax = fig.add_subplot(1, 2, 1, projection='3d')
+    lon = np.arctan2(pos[:, 1], pos[:, 0])
+    lat = np.arcsin(np.clip(pos[:, 2] / np.linalg.norm(pos, axis=1), -1, 1))
+    pad = max(0.05, 0.6 * max(np.ptp(lon), np.ptp(lat)))
+    u = np.linspace(lon.mean() - pad, lon.mean() + pad, 20)
+    v = np.linspace(lat.mean() - pad, lat.mean() + pad, 20)
+    uu, vv = np.meshgrid(u, v)
+    ax.plot_wireframe(tank_radius * np.cos(vv) * np.cos(uu), tank_radius * np.cos(vv) * np.sin(uu),
+                      tank_radius * np.sin(vv), color='0.8', linewidth=0.5)
+    for n, row in enumerate(rows):
+        sel = span(row)
+        ax.plot(pos[sel, 0], pos[sel, 1], pos[sel, 2], color=colours[n % len(colours)], label=row['label'])
+    ax.set_xlabel('x (m)'), ax.set_ylabel('y (m)'), ax.set_zlabel('z (m)')
+    ax.set_title('AIR-2 path on the %.0f m sphere' % (2 * tank_radius))
+    ax.legend(fontsize=8)
+    ax2 = fig.add_subplot(1, 2, 2)
+    for n, row in enumerate(rows):
+        sel = span(row)
+        ax2.plot(tank_radius * lon[sel], tank_radius * lat[sel], color=colours[n % len(colours)], label=row['label'])
+    ax2.plot(tank_radius * lon[:1], tank_radius * lat[:1], 'ko', label='start')
+    ax2.set_xlabel('along the equator, R * longitude (m)'), ax2.set_ylabel('up the tank, R * latitude (m)')
+    ax2.set_aspect('equal', adjustable='datalim'), ax2.grid(True), ax2.legend(fontsize=8)
+    ax2.set_title('unrolled')
+    fig.tight_layout()
+    fig.savefig(os.path.join(output_dir, 'air2_path.png'), dpi=110)
+    plt.close(fig)
+
+    # Desired against obtained velocities
+    fig, axes = plt.subplots(3, 1, figsize=(11, 8.5), sharex=True)
+    units = ('m/s', 'm/s', 'rad/s')
+    for k, (axis, ax) in enumerate(zip(AXES, axes)):
+        ax.plot(times, xi[:, k], color='tab:blue', linewidth=0.8, label='obtained (ground truth)')
+        desired_t, desired_v = [], []
+        for row in rows:
+            desired_t += [row['start'], row['end']]
+            desired_v += [row['goal'][k]] * 2
+        ax.plot(desired_t, desired_v, color='tab:red', linewidth=1.5, label='desired')
+        for row in rows:
+            ax.axvline(row['start'], color='0.7', linewidth=0.5)
+        ax.set_ylabel('%s (%s)' % (axis, units[k])), ax.grid(True)
+        ax.legend(loc='upper right', fontsize=8)
+    axes[0].set_title('AIR-2: desired and obtained x_dot, y_dot, theta_dot (set-points: %s)'
+                      % ', '.join(r['label'] for r in rows), fontsize=9)
+    axes[-1].set_xlabel('time (s, simulated)')
+    fig.tight_layout()
+    fig.savefig(os.path.join(output_dir, 'air2_velocities.png'), dpi=110)
+    plt.close(fig)
+
+
+class Experiment(object):
+    def __init__(self, settings):
+        from tutorial_controller.msg import MotionControlAction
+        self.settings = settings
+        self._lock = threading.Lock()
+        self.truth, self.feedback = [], []
+        self.client = actionlib.SimpleActionClient(ACTION_NAME, MotionControlAction)
+        rospy.Subscriber('ground_truth/odom', Odometry, self._on_truth, queue_size=50)
+
+    def _on_truth(self, msg):
+        t = msg.header.stamp.to_sec()
+        tw, p = msg.twist.twist, msg.pose.pose.position
+        with self._lock:
+            self.truth.append((t, (tw.linear.x, tw.linear.y, tw.angular.z), (p.x, p.y, p.z)))
+
+    def _on_feedback(self, fb):
+        with self._lock:
+            self.feedback.append((rospy.get_rostime().to_sec(), fb.mode, fb.phase))
+
+    def run(self):
+        from tutorial_controller.msg import MotionControlGoal
+        s = self.settings
+        if not self.client.wait_for_server(rospy.Duration(s['server_timeout'])):
+            raise RuntimeError('no action server %s' % rospy.resolve_name(ACTION_NAME))
+        done = []
+        for label, goal, mode in chapter_setpoints(s['speed'], s['turn_rate']):
+            start = rospy.get_rostime().to_sec()
+            rospy.loginfo('%s: set-point %s = %r (%s motion expected) for %.0f s', rospy.get_name(), label,
+                          goal, mode, s['hold'])
+            self.client.send_goal(MotionControlGoal(*goal), feedback_cb=self._on_feedback)
+            rospy.sleep(s['hold'])
+            done.append((label, goal, mode, start, rospy.get_rostime().to_sec()))
+        self.client.cancel_all_goals()
+        with self._lock:
+            truth, feedback = list(self.truth), list(self.feedback)
+        return evaluate(done, truth, feedback, s['ss_window'], s['wheel_radius'], s['tank_radius'],
+                        s['detach_gap']), truth
+
+
+def main():
+    rospy.init_node('air2_experiment')
+    settings = P.read_private(PARAMS)
+    rows, truth = Experiment(settings).run()
+    output_dir = settings['output_dir']
+    os.makedirs(output_dir, exist_ok=True)
+    table = format_rows(rows)
+    met = all(row['ok'] for row in rows)
+    verdict = 'targets %s: steady-state error <= %.0f %% in every mode, the right mode every time, attached' % (
+        'MET' if met else 'NOT MET', 100 * TARGET_SS_ERROR)
+    with open(os.path.join(output_dir, 'air2_table.txt'), 'w') as stream:
+        stream.write(table + '\n' + verdict + '\n')
+    with open(os.path.join(output_dir, 'air2_results.json'), 'w') as stream:
+        json.dump(rows, stream, indent=1)
+    plot(rows, truth, output_dir, settings['tank_radius'])
+    print(table)
+    print(verdict)
+    print('written: %s/{air2_path.png, air2_velocities.png, air2_table.txt, air2_results.json}' % output_dir)
+    raise SystemExit(0 if met else 1)
