@@ -1,0 +1,144 @@
+"""Fuzzy benchmarks for the bench command (``bench.BENCHES``): they print what they measured.
+
+* ``bench_fuzzy_inference``: per-call time of scikit-fuzzy's stock ``ControlSystemSimulation.compute()``
+  (cache on and off) against the package's compiled evaluation, side by side on the same inputs, with the
+  ratio; and the largest difference between the two on those inputs.
+* ``bench_fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
+  the time of one tick and whether 100 Hz fits.
+* ``bench_fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
+  system every step (what porting the original's engine-per-step literally would do).
+
+Times are wall-clock medians on a shared machine: noisy, compare the ratio rather than the absolutes.
+"""
+import gc
+import math
+import random
+import statistics
+import time
+
+from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path
+
+
+def _inputs(count, seed=7):
+    """Inputs a servo loop sees: errors over the range, small changes of error (all distinct)."""
+    rng = random.Random(seed)
+    return [(rng.uniform(-3.0, 3.0), rng.uniform(-0.2, 0.2)) for _ in range(count)]
+
+
+def _per_call_us(function, points):
+    """Median, p99 (us) of single timed calls (includes ~0.1 us of timer overhead)."""
+    times = []
+    clock = time.perf_counter_ns
+    for point in points:
+        start = clock()
+        function(*point)
+        times.append((clock() - start) / 1000.0)
+    times.sort()
+    return statistics.median(times), times[int(0.99 * (len(times) - 1))]
+
+
+def _stock_evaluator(definition, cache=True):
+    from skfuzzy import control as ctrl
+    system, antecedents, consequent = build_skfuzzy(definition)
+    simulation = ctrl.ControlSystemSimulation(system, cache=cache)
+    names = [a.label for a in antecedents]
+    out = consequent.label
+
+    def evaluate(*values):
+        for name, value in zip(names, values):
+            simulation.input[name] = value
+        simulation.compute()
+        return simulation.output.get(out, definition.default)
+    return evaluate
+
+
+def _servo(definition=None):
+    return definition or load_definition(package_definition_path('servo')).with_out_of_range('clamp')
+
+
+def bench_fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None):
+    import warnings
+    warnings.filterwarnings('ignore', category=DeprecationWarning)   # skfuzzy's np.maximum call
+    definition = _servo(definition)   # clamp: the mode both engines share
+    compiled = compile_definition(definition)
+    stock = _stock_evaluator(definition)
+    stock_uncached = _stock_evaluator(definition, cache=False)
+    points = _inputs(stock_calls)
+    difference = max(abs(stock(*p) - compiled.evaluate(*p)) for p in points[:100])
+    stock_median, stock_p99 = _per_call_us(stock, points)
+    uncached_median, _ = _per_call_us(stock_uncached, points[: stock_calls // 2])
+    compiled_median, compiled_p99 = _per_call_us(compiled.evaluate, _inputs(compiled_calls, seed=8))
+    return {
+        'skfuzzy_compute_median_us': round(stock_median, 1), 'skfuzzy_compute_p99_us': round(stock_p99, 1),
+        'skfuzzy_compute_cache_off_median_us': round(uncached_median, 1),
+        'compiled_median_us': round(compiled_median, 2), 'compiled_p99_us': round(compiled_p99, 2),
+        'speedup_median': round(stock_median / compiled_median, 1),
+        'max_abs_difference_compiled_vs_skfuzzy': float('%.3g' % difference),
+        'calls': {'skfuzzy': stock_calls, 'compiled': compiled_calls},
+    }
+
+
+def bench_fuzzy_eight_per_tick(ticks=50, definition=None):
+    import warnings
+    warnings.filterwarnings('ignore', category=DeprecationWarning)
+    definition = _servo(definition)
+    stock = [_stock_evaluator(definition) for _ in range(8)]   # one simulation each: no shared state
+    compiled = [compile_definition(definition) for _ in range(8)]
+    points = _inputs(8 * ticks, seed=9)
+
+    def tick_times(evaluators, count):
+        times = []
+        for tick in range(count):
+            start = time.perf_counter()
+            for index, evaluate in enumerate(evaluators):
+                evaluate(*points[(tick * 8 + index) % len(points)])
+            times.append((time.perf_counter() - start) * 1e3)
+        return statistics.median(times)
+    stock_ms = tick_times(stock, ticks)
+    compiled_ms = tick_times([c.evaluate for c in compiled], ticks * 20)
+    return {'skfuzzy_8_controllers_tick_median_ms': round(stock_ms, 2),
+            'compiled_8_controllers_tick_median_ms': round(compiled_ms, 4),
+            'skfuzzy_fits_100hz': stock_ms < 10.0, 'compiled_fits_100hz': compiled_ms < 10.0}
+
+
+def _rss_kb():
+    import psutil
+    return psutil.Process().memory_info().rss / 1024.0
+
+
+def bench_fuzzy_memory(evaluations=200000, rebuilds=100, definition=None):
+    import warnings
+    warnings.filterwarnings('ignore', category=DeprecationWarning)
+    definition = _servo(definition)
+    compiled = compile_definition(definition)
+    points = _inputs(1000, seed=10)
+    for point in points:   # warm up allocator pools before the baseline
+        compiled.evaluate(*point)
+    gc.collect()
+    before = _rss_kb()
+    for i in range(evaluations):
+        compiled.evaluate(*points[i % 1000])
+    gc.collect()
+    compiled_growth = _rss_kb() - before
+    stock_first = _stock_evaluator(definition)   # imports and first-build costs outside the measurement
+    stock_first(0.1, 0.0)
+    gc.collect()
+    before = _rss_kb()
+    for i in range(rebuilds):
+        _stock_evaluator(definition)(*points[i])
+    gc.collect()
+    rebuild_growth = _rss_kb() - before
+    return {'compiled_rss_growth_kb': round(compiled_growth, 1), 'compiled_evaluations': evaluations,
+            'skfuzzy_rebuild_per_step_rss_growth_kb_per_step': round(rebuild_growth / rebuilds, 1),
+            'skfuzzy_rebuilds': rebuilds,
+            'compiled_evaluations_equivalent_at_100hz_min': round(evaluations / 100.0 / 60.0, 1)}
+
+
+FUZZY_BENCHES = [('fuzzy_inference', bench_fuzzy_inference), ('fuzzy_eight_per_tick', bench_fuzzy_eight_per_tick),
+                 ('fuzzy_memory', bench_fuzzy_memory)]
+
+
+if __name__ == '__main__':
+    import json
+    for name, bench in FUZZY_BENCHES:
+        print(json.dumps({name: bench()}, indent=1))
