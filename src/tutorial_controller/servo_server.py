@@ -17,7 +17,8 @@ to 0.1 s after a callback returns before it takes the next goal. This server use
 instead: the new goal is accepted in the goal callback, the replaced one ends PREEMPTED, and the first
 command for the new setpoint is published right there; a control thread on ``rospy.Rate`` runs the
 following steps. Every goal ends in a terminal state with a reason text, and every end leaves the servo
-safe (``~command_mode`` velocity: 0; position: hold the measured angle).
+safe (``~command_mode`` velocity: 0; position: hold the measured angle). A ROS time jump back (simulator
+restart) ends the active goal (ABORTED) and the server takes new goals on the new clock.
 
 :ROS Parameters:
     ``~rate`` (float, 100.0): control rate, Hz (ROS time).
@@ -41,6 +42,7 @@ import threading
 
 import actionlib
 import rospy
+from actionlib.server_goal_handle import ServerGoalHandle
 from geometry_msgs.msg import Vector3
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
@@ -61,6 +63,23 @@ SERVO_PARAMS = [
 WARN_PERIOD = 5.0   # s between repeated warnings about bad encoder messages
 
 
+class _RestartableSimpleActionServer(actionlib.SimpleActionServer):
+    """SimpleActionServer that notices a ROS time jump back when a goal arrives.
+
+    SimpleActionServer drops any goal stamped before its last goal's stamp; after a simulator restart
+    every new goal is "older" than the goals from before it, so it would drop them all. ``on_time_jump``
+    gets the chance to end and forget those goals first.
+    """
+    on_time_jump = None
+
+    def internal_goal_callback(self, goal):
+        now = rospy.get_rostime()
+        last = self.current_goal
+        if self.on_time_jump and last.get_goal() and last.get_goal_id().stamp > now:
+            self.on_time_jump(now)
+        actionlib.SimpleActionServer.internal_goal_callback(self, goal)
+
+
 class ServoActionServer(object):
     """Runs ``law`` on the servo for each goal of ``action_name`` (see the module docstring)."""
 
@@ -73,7 +92,8 @@ class ServoActionServer(object):
         self._result_class = type(spec.action_result.result)
         self._feedback_class = type(spec.action_feedback.feedback)
 
-        self._server = actionlib.SimpleActionServer(action_name, action_class, auto_start=False)
+        self._server = _RestartableSimpleActionServer(action_name, action_class, auto_start=False)
+        self._server.on_time_jump = self._time_jumped
         self._server.register_goal_callback(self._on_goal)
         self._server.register_preempt_callback(self._on_preempt)
         # The action server's lock: actionlib holds it around the goal/preempt callbacks, so the control
@@ -220,6 +240,7 @@ class ServoActionServer(object):
         now = rospy.get_rostime()
         if now < self._last_step:
             self._time_jumped(now)
+            return
         position, problem = self._reading(now)
         if problem:
             self._finish('abort', problem)
@@ -229,17 +250,23 @@ class ServoActionServer(object):
         self._step(now, position, dt)
 
     def _time_jumped(self, now):
-        """A sim restart: time-based state restarts from now; the goal goes on."""
-        rospy.logwarn('%s: ROS time moved backwards to %.3f s; control restarts from there',
-                      rospy.get_name(), now.to_sec())
-        with self._sensor_lock:
-            if self._heard_at is not None and self._heard_at > now:
-                self._heard_at = now   # a fresh ~sensor_timeout window for the restarted encoder
-            position = self._position
-        self._last_step = now
-        self._settle.reset()
-        if position is not None:
-            self.law.reset(position)
+        """ROS time moved backwards (a simulator restart): the world the goal was started in is gone.
+
+        The active goal ends ABORTED and the servo is left safe; the goals stamped before the jump are
+        forgotten so that SimpleActionServer takes the new ones; the encoder gets a fresh timeout window.
+        """
+        with self.lock:
+            rospy.logwarn('%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
+            if self._setpoint is not None:
+                self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
+                             % now.to_sec())
+            if not self._server.is_new_goal_available():
+                self._server.current_goal = ServerGoalHandle()
+                self._server.next_goal = ServerGoalHandle()
+            with self._sensor_lock:
+                if self._heard_at is not None and self._heard_at > now:
+                    self._heard_at = now
+            self._last_step = now
 
     def _control_loop(self):
         period = 1.0 / self._settings['rate']
@@ -256,9 +283,7 @@ class ServoActionServer(object):
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
-                with self.lock:
-                    if self._setpoint is not None:
-                        self._time_jumped(rospy.get_rostime())
+                self._time_jumped(rospy.get_rostime())
                 rate = None
                 continue
             except rospy.ROSInterruptException:

@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""A simulator restart makes ROS time jump back: the goal that was running ends ABORTED with a reason and
+the servo is left safe; the server stays visible to new clients (actionlib status goes on) and takes
+new goals, which SimpleActionServer alone would drop as older than the goals before the jump."""
+import unittest
+
+import actionlib
+import rosnode
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+from servo_test_support import STATE_NAMES, ServoProbe, wait_until
+from tutorial_controller.msg import TutorialAction
+
+
+class TimeJump(unittest.TestCase):
+    def test_sim_restart(self):
+        probe = ServoProbe()
+        self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
+        first = probe.send(1.0)
+        self.assertTrue(probe.wait_active(first))
+        self.assertTrue(wait_until(lambda: rospy.get_rostime().to_sec() > 3.0, 30))
+        before = rospy.get_rostime().to_sec()
+
+        rosnode.kill_nodes(['/servo_sim'])   # roslaunch respawns it, its clock from 0
+        self.assertTrue(wait_until(lambda: 0 < rospy.get_rostime().to_sec() < before, 30), 'time never jumped back')
+        status, text, ok = probe.wait_terminal(first, 20)
+        self.assertEqual(status, GoalStatus.ABORTED, '%s: %s' % (STATE_NAMES.get(status), text))
+        self.assertIn('ROS time jumped back', text)
+        self.assertTrue(wait_until(lambda: probe.commands[-1][2] == 0.0, 5), probe.commands[-3:])
+
+        fresh = actionlib.SimpleActionClient('pid_control', TutorialAction)
+        self.assertTrue(wait_until(lambda: fresh.wait_for_server(rospy.Duration(0.1)), 20),
+                        'a client started after the jump never sees the server')
+        second = probe.send(-0.5)
+        self.assertTrue(probe.wait_active(second), STATE_NAMES.get(probe.status(second)))
+        self.assertTrue(probe.wait_settled_near(-0.5, 0.05, 40), 'the goal after the jump does not converge')
+        self.assertEqual(probe.status(second), GoalStatus.ACTIVE)
+        probe.cancel_all()
+
+
+if __name__ == '__main__':
+    rospy.init_node('pid_time_jump_test')
+    rostest.rosrun('tutorial_controller', 'pid_time_jump', TimeJump)
