@@ -119,11 +119,11 @@ class ServoSim(object):
         self._warn_bad = WallThrottle(2.0)
         self.rejected = 0
 
-        self.encoder_pub = _nodelay_publisher('/sensor/encoder/servo', JointState, queue_size=10)
+        self.encoder_pub = _sim_publisher('/sensor/encoder/servo', JointState)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _nodelay_publisher('/clock', Clock, queue_size=10, latch=True)
+            self.clock_pub = _sim_publisher('/clock', Clock, latch=True)
             self._own_clock_only()
         self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
                                             tcp_nodelay=True)
@@ -153,10 +153,7 @@ class ServoSim(object):
         return value
 
     def publish_clock(self):
-        t = stamp(self.clock.now_ns)
-        if self._set_rostime is not None:
-            self._set_rostime(t)
-        self.clock_pub.publish(self._Clock(clock=t))
+        self.clock_pub.publish(self._Clock(clock=stamp(self.clock.now_ns)))
 
     def _sample(self):
         if self.use_sim_time:
@@ -169,6 +166,9 @@ class ServoSim(object):
         t, position, velocity = sample
         if self._noise > 0:
             position += self._rng.gauss(0.0, self._noise)
+        if self._set_rostime is not None:
+            # this node's own ROS time (its log stamps), at the encoder's rate rather than the clock's
+            self._set_rostime(stamp(self.clock.now_ns))
         msg = self._JointState()
         msg.header.stamp = t
         msg.name = [self.plant.joint_name]
@@ -191,6 +191,19 @@ class ServoSim(object):
         self._samples.append(self._sample())
         self.publish_encoder(self._samples[0])
         self.clock.reset(self.clock.start_ns)   # pace from now, not from construction
+        wall0, cpu0 = time.monotonic(), time.process_time()
+        try:
+            self._loop()
+        finally:
+            wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
+            sim = self.clock.step_index * self.step_s
+            rospy.loginfo('servo_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
+                          '(%.3f s per simulated s), %d pacing overruns, %d commands ignored',
+                          sim, wall, sim / wall if wall > 0 else math.inf, cpu, cpu / sim if sim > 0 else 0.0,
+                          self.clock.overruns, self.rejected)
+
+    def _loop(self):
+        rospy = self._rospy
         plant, clock = self.plant, self.clock
         delayed = self.delay_steps > 0
         while not rospy.is_shutdown():
@@ -227,10 +240,21 @@ class _NoDelayListener(object):
         pass
 
 
-def _nodelay_publisher(topic, msg_class, **kwargs):
+def _sim_publisher(topic, msg_class, latch=False):
+    """A synchronous publisher with TCP_NODELAY on each connection.
+
+    Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
+    connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
+    the loop about 2.5 times the CPU of writing to the sockets directly (measured: 0.26 against 0.10 CPU s
+    per simulated s). The messages are a few bytes and rospy subscribers drain their sockets continuously,
+    so a write does not block.
+    """
+    import warnings
     import rospy
     listener = _NoDelayListener()
-    listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener, **kwargs)
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
+        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener, latch=latch)
     return listener.publisher
 
 

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""servo_sim's encoder model on sim time: ~encoder_rate, ~encoder_delay and ~encoder_noise have the effect
+asked (the launch file sets 50 Hz, 50 ms, 0.01 rad)."""
+import math
+import unittest
+
+import rospy
+import rostest
+
+from servo_sim_support import SimProbe, wait_until
+
+RATE, DELAY, NOISE = 50.0, 0.05, 0.01
+
+
+class EncoderModel(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.probe = SimProbe(clock=False)
+        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
+
+    def test_1_rate_in_sim_time(self):
+        start = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(start + 2.0))
+        stamps = [r[1] for r in self.probe.encoder_between(start + 0.51, start + 1.51)]   # off the 20 ms grid
+        self.assertEqual(len(stamps), int(RATE))
+        self.assertTrue(all(abs(b - a - 1.0 / RATE) < 1e-6 for a, b in zip(stamps, stamps[1:])))
+
+    def test_2_readings_arrive_delay_after_they_were_sampled(self):
+        start = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(start + 2.0))
+        lags = sorted(r[0] - r[1] for r in self.probe.encoder_between(start, start + 2.0))
+        self.assertAlmostEqual(lags[len(lags) // 2], DELAY, delta=0.005)
+
+    def test_3_noise_std_within_20_percent_at_rest(self):
+        start = rospy.get_time()
+        n = 400
+        self.assertTrue(self.probe.wait_stamp(start + (n + 1) / RATE, 30.0))
+        positions = [r[3][0] for r in self.probe.encoder_between(start, start + n / RATE)]
+        self.assertGreaterEqual(len(positions), n - 1)
+        mean = sum(positions) / len(positions)
+        std = math.sqrt(sum((p - mean) ** 2 for p in positions) / (len(positions) - 1))
+        self.assertAlmostEqual(mean, 0.0, delta=3 * NOISE / math.sqrt(len(positions)) + 1e-3)
+        self.assertTrue(0.8 * NOISE <= std <= 1.2 * NOISE, std)
+        # the velocity is the model's, noise-free
+        self.assertTrue(all(r[4][0] == 0.0 for r in self.probe.encoder_between(start, start + n / RATE)))
+
+    def test_4_a_command_shows_up_delay_later(self):
+        self.probe.send(2.0)
+        sent = rospy.get_time()
+        self.assertTrue(wait_until(lambda: self.probe.last()[4][0] > 1.0, 10.0), 'the joint never moved')
+        with self.probe.lock:
+            first = next(r for r in self.probe.encoder if r[0] >= sent and r[4][0] > 1.0)
+        # it was sampled after the command reached the simulator, and arrived DELAY after that
+        self.assertGreaterEqual(first[0] - sent, DELAY - 0.005)
+        self.probe.send(0.0)
+
+
+if __name__ == '__main__':
+    rospy.init_node('servo_sim_encoder_test')
+    rostest.rosrun('tutorial_controller', 'servo_sim_encoder', EncoderModel)

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""servo_sim on sim time, velocity mode: /clock, the encoder's rate and stamps, commands, bad commands."""
+import math
+import unittest
+
+import rospy
+import rostest
+from rosgraph_msgs.msg import Clock
+
+from servo_sim_support import SimProbe, wait_until
+
+ENCODER_RATE = 100.0
+CLOCK_RATE = 1000.0
+
+
+class VelocityMode(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.probe = SimProbe()
+        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
+
+    def test_1_clock_is_latched_for_late_starters(self):
+        msg = rospy.wait_for_message('/clock', Clock, timeout=5.0)   # a new subscriber gets one at once
+        self.assertGreater(msg.clock.to_sec(), 0.0)
+
+    def test_2_clock_advances_at_its_rate(self):
+        start = rospy.get_time()
+        self.assertTrue(wait_until(lambda: rospy.get_time() >= start + 2.0, 10.0), 'simulated time stalled')
+        with self.probe.lock:
+            ticks = [t for t in self.probe.clock if start + 0.5 <= t < start + 1.5]
+        # rospy shares one /clock connection per node, with its own time subscriber's queue of 1, so a busy
+        # test node drops some ticks: count a lower bound only, and check the grid
+        self.assertGreaterEqual(len(ticks), 0.5 * CLOCK_RATE)
+        self.assertLessEqual(len(ticks), CLOCK_RATE)
+        steps = [int(round((b - a) * 1e6)) for a, b in zip(ticks, ticks[1:])]
+        self.assertTrue(all(s > 0 and s % 1000 == 0 for s in steps), 'clock not on the 1 ms grid')
+        self.assertEqual(min(steps), 1000)                          # published every 1 ms step
+        self.assertLess(rospy.get_time() - start, 2.0 + 1.0)      # it stays near what was asked, not AFAP
+
+    def test_3_encoder_rate_and_message_in_sim_time(self):
+        start = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(start + 2.0))
+        readings = self.probe.encoder_between(start + 0.505, start + 1.505)   # off the 10 ms grid
+        self.assertEqual(len(readings), int(ENCODER_RATE))          # exactly one every 10 ms, none lost
+        stamps = [r[1] for r in readings]
+        self.assertTrue(all(abs(b - a - 0.01) < 1e-6 for a, b in zip(stamps, stamps[1:])))
+        for received, stamp, name, position, velocity in readings:
+            self.assertEqual(name, ['servo_joint'])
+            self.assertEqual((len(position), len(velocity)), (1, 1))
+            self.assertTrue(math.isfinite(position[0]) and math.isfinite(velocity[0]))
+        lags = sorted(r[0] - r[1] for r in readings)
+        self.assertLess(abs(lags[len(lags) // 2]), 0.005)           # fresh: sampled when published
+
+    def test_4_a_speed_command_moves_the_joint(self):
+        self.probe.send(1.5)
+        sent = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(sent + 1.5))
+        moving = self.probe.encoder_between(sent + 0.3, sent + 1.3)
+        speeds = [r[4][0] for r in moving]
+        self.assertTrue(all(abs(v - 1.5) < 1e-3 for v in speeds), speeds[:5])
+        travel = moving[-1][3][0] - moving[0][3][0]
+        self.assertAlmostEqual(travel / (moving[-1][1] - moving[0][1]), 1.5, delta=0.01)
+        self.probe.send(-20.0)                                    # beyond the 6 rad/s limit
+        sent = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(sent + 0.5))
+        self.assertAlmostEqual(self.probe.last()[4][0], -6.0, delta=1e-3)
+        self.probe.send(0.0)
+        sent = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(sent + 0.3))
+        self.assertAlmostEqual(self.probe.last()[4][0], 0.0, delta=1e-3)
+
+    def test_5_non_finite_commands_are_ignored_and_the_node_lives_on(self):
+        self.probe.send(0.5)
+        sent = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(sent + 0.3))
+        for bad in (float('nan'), float('inf'), -float('inf')):
+            self.probe.send(bad)
+        sent = rospy.get_time()
+        self.assertTrue(self.probe.wait_stamp(sent + 0.5), 'the simulator stopped publishing')
+        readings = self.probe.encoder_between(sent, sent + 0.5)
+        self.assertTrue(readings)
+        self.assertTrue(all(abs(r[4][0] - 0.5) < 1e-3 for r in readings))
+        self.assertTrue(all(math.isfinite(r[3][0]) for r in readings))
+        self.probe.send(0.0)
+
+
+if __name__ == '__main__':
+    rospy.init_node('servo_sim_velocity_test')
+    rostest.rosrun('tutorial_controller', 'servo_sim_velocity', VelocityMode)
