@@ -40,3 +40,19 @@ def test_fll_text_names_every_term_and_rule():
     assert text.count('  rule: ') == 9 and '  rule: if e is Z and ce is P then out is PS' in text
     assert 'lock-range: true' in to_fll(SERVO.with_out_of_range('clamp'))
     assert 'lock-range: true' not in text
+
+
+@pytest.mark.skipif(shutil.which('fuzzylite') is None, reason='Debian package fuzzylite not installed')
+def test_export_command_writes_and_verifies(tmp_path, capsys):
+    from tutorial_controller.export_fll import run
+    target = tmp_path / 'servo.fll'
+    assert run([SERVO_YAML, '-o', str(target), '--out-of-range', 'clamp', '--verify']) == 0
+    assert target.read_text() == to_fll(SERVO.with_out_of_range('clamp'))
+    assert 'on 1681 points: max |difference|' in capsys.readouterr().err
+
+
+def test_export_command_reports_a_bad_definition(tmp_path):
+    from tutorial_controller.export_fll import run
+    with pytest.raises(SystemExit) as exit_info:
+        run([str(tmp_path / 'missing.yaml')])
+    assert exit_info.value.code == 2
