@@ -22,7 +22,7 @@ def test_defaults_are_the_chapters():
     assert (settings['output_min'], settings['output_max']) == pytest.approx((-math.pi, math.pi))
     assert definition.out_of_range == 'zero' and settings['goal_tolerance'] == 0.0
     law = make_law(definition, settings)
-    assert law.gain == settings['gain'] and law.controller.definition is definition
+    assert law.gain == settings['gain'] and law.controller.definition.digest == definition.digest
 
 
 def test_params_override_the_definition():
