@@ -20,7 +20,7 @@ if [ $run_unit -eq 1 ] && [ ${#only[@]} -eq 0 ]; then
   echo "=== unit tests (pytest)"
   "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" --junitxml="$out/unit.xml" 2>&1 \
     | tee "$out/unit.log"
-  read -r p f < <("$root/tools/env.sh" python "$root/tools/junit_counts.py" "$out/unit.xml")
+  read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
   passed=$((passed + p)); failed=$((failed + f))
   [ "$f" -eq 0 ] && [ "$p" -gt 0 ] || failures+=("unit tests")
 fi
@@ -32,14 +32,15 @@ if [ $run_ros -eq 1 ]; then
     name=$(basename "$t" .test)
     echo "=== rostest $name"
     start=$(date +%s)
-    rm -f "$out/rostest/tutorial_controller/rostest-test_rostest_$name.xml"
+    results="$out/rostest/tutorial_controller"
+    rm -f "$results/rostest-test_rostest_$name.xml"
+    for tn in $(grep -o 'test-name="[^"]*"' "$root/test/rostest/$name.test" | cut -d'"' -f2); do
+      rm -f "$results/rosunit-$tn.xml"
+    done
     "$root/tools/env.sh" rostest --results-base-dir="$out/rostest" tutorial_controller "$name.test" \
       > "$out/$name.log" 2>&1
     rc=$?
-    xml=$(ls -t "$out"/rostest/tutorial_controller/rostest-test_rostest_"$name".xml 2>/dev/null | head -n 1)
-    if [ -n "$xml" ]; then
-      read -r p f < <("$root/tools/env.sh" python "$root/tools/junit_counts.py" "$xml")
-    else p=0; f=1; fi
+    read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" --rostest "$root/test/rostest/$name.test" "$results")
     [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
     passed=$((passed + p)); failed=$((failed + f))
     echo "    $p passed, $f failed in $(( $(date +%s) - start )) s (log: $out/$name.log)"
