@@ -57,17 +57,16 @@ def free_port():
 class RosSession(object):
     """A private ROS master for the driver process, with /use_sim_time set before this node starts."""
 
-    def __init__(self, node_name):
+    def __init__(self, node_name, use_sim_time=True):
         port = free_port()
         os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % port
-        self.core = subprocess.Popen(['roscore', '-p', str(port)], stdout=subprocess.DEVNULL,
-                                     stderr=subprocess.DEVNULL, start_new_session=True)
+        self.core = start_process(['roscore', '-p', str(port)])
         import rosgraph
         master = rosgraph.Master('/' + node_name)
         if not wait_until(lambda: rosgraph.is_master_online(), 30.0, 0.1):
             self.stop()
             raise RuntimeError('the ROS master did not start')
-        master.setParam('/use_sim_time', True)
+        master.setParam('/use_sim_time', use_sim_time)
         import rospy
         rospy.init_node(node_name, disable_signals=True)
 
@@ -75,10 +74,15 @@ class RosSession(object):
         stop_process(self.core)
 
 
-def start_launch(launch_file, *args):
-    """roslaunch tutorial_controller <launch_file> headless on sim time, its own process group."""
-    command = ['roslaunch', 'tutorial_controller', launch_file, 'use_sim_time:=true', 'gui:=false',
-               'output:=log'] + list(args)
+def start_launch(launch_file, **args):
+    """roslaunch tutorial_controller <launch_file> arg:=value..., by default headless on sim time, in
+    its own process group (see stop_process)."""
+    args = dict({'use_sim_time': 'true', 'gui': 'false', 'output': 'log'}, **args)
+    command = ['roslaunch', 'tutorial_controller', launch_file] + ['%s:=%s' % kv for kv in sorted(args.items())]
+    return start_process(command)
+
+
+def start_process(command):
     return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
 
@@ -146,7 +150,7 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
     from std_msgs.msg import Float64
     from tutorial_controller.step_metrics import format_table, split_steps, step_metrics
     rtf = real_time_factor if real_time_factor > 0 else 50.0   # for the driver's patience only
-    launch = start_launch(launch_file, 'real_time_factor:=%g' % real_time_factor)
+    launch = start_launch(launch_file, real_time_factor='%g' % real_time_factor)
     recorder = ErrorRecorder()
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     try:

@@ -1,0 +1,251 @@
+"""Benchmarks that print what they measured, as JSON (not timed tests).
+
+``rosrun tutorial_controller bench [name ...]`` runs the benches of ``BENCHES`` (all, or those named)
+against a private ROS master, each launching what it needs and stopping it after. Every bench is a
+function returning a dict of measured figures; other engineers append theirs to ``BENCHES``.
+The figures are wall-clock, measured from this process (a subscriber's arrival times include its own
+scheduling), on whatever else the machine is running: they are noisy on a shared machine.
+The JSON is also written to ``output/bench/bench.json`` of the checkout.
+"""
+import json
+import os
+import sys
+import threading
+import time
+
+from tutorial_controller.demo import RosSession, checkout_root, start_launch, start_process, stop_process, wait_until
+
+SWITCHES = 60            # goal switches per latency bench
+LOOP_SECONDS = 60.0      # 100 Hz loop run: period, CPU and RSS figures
+FAST_LOOP_SECONDS = 10.0  # 1 kHz loop run
+RTF_SECONDS = 10.0       # simulator real-time-factor window
+
+
+def percentile(values, q):
+    """Nearest-rank percentile of a non-empty list."""
+    ordered = sorted(values)
+    rank = max(1, int(round(q / 100.0 * len(ordered) + 0.4999)))
+    return ordered[min(rank, len(ordered)) - 1]
+
+
+def summary_ms(seconds):
+    return {'n': len(seconds), 'median_ms': round(1000 * percentile(seconds, 50), 3),
+            'p1_ms': round(1000 * percentile(seconds, 1), 3), 'p99_ms': round(1000 * percentile(seconds, 99), 3),
+            'max_ms': round(1000 * max(seconds), 3), 'mean_ms': round(1000 * sum(seconds) / len(seconds), 3)}
+
+
+class Arrivals(object):
+    """Wall-clock arrival times (and a value) of one topic's messages."""
+
+    def __init__(self, topic, msg_class, value=lambda m: None):
+        import rospy
+        self._lock = threading.Lock()
+        self._value = value
+        self.items = []
+        self._sub = rospy.Subscriber(topic, msg_class, self._on_msg, queue_size=10000, tcp_nodelay=True)
+
+    def _on_msg(self, msg):
+        now = time.perf_counter()
+        with self._lock:
+            self.items.append((now, self._value(msg)))
+
+    def since(self, t):
+        with self._lock:
+            return [item for item in self.items if item[0] >= t]
+
+    def close(self):
+        self._sub.unregister()
+
+
+def node_process(node_name):
+    """psutil.Process of a running ROS node, asked through its XML-RPC API."""
+    import psutil
+    import rosgraph
+    import rosnode
+    from xmlrpc.client import ServerProxy
+    uri = rosnode.get_api_uri(rosgraph.Master('/bench'), node_name, skip_cache=True)
+    code, _, pid = ServerProxy(uri).getPid('/bench')
+    if code != 1:
+        raise RuntimeError('no pid for %s' % node_name)
+    return psutil.Process(pid)
+
+
+def wait_for_node(node_name, timeout=60.0):
+    def up():
+        try:
+            node_process(node_name)
+            return True
+        except Exception:
+            return False
+    if not wait_until(up, timeout, 0.2):
+        raise RuntimeError('%s did not come up' % node_name)
+
+
+class Running(object):
+    """Processes started for one bench, stopped (SIGINT to their group) on exit."""
+
+    def __init__(self, *processes):
+        self.processes = processes
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        for process in reversed(self.processes):
+            stop_process(process)
+
+
+def measure_goal_switches(switches=SWITCHES):
+    """Publishes /cmd_pos setpoints; returns latencies to the first /control/error with each, and the
+    statuses of the replaced goals."""
+    import rospy
+    from geometry_msgs.msg import Vector3
+    from std_msgs.msg import Float64
+    from tutorial_controller.msg import TutorialActionResult
+    errors = Arrivals('/control/error', Vector3, lambda m: m.x)
+    results = Arrivals('/pid_control/result', TutorialActionResult, lambda m: (m.status.status, m.status.text))
+    cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+    try:
+        if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
+            raise RuntimeError('no client on /cmd_pos')
+        latencies = []
+        for n in range(switches + 1):
+            setpoint = round((0.3 + 0.005 * n) * (1 if n % 2 else -1), 4)
+            sent = time.perf_counter()
+            cmd_pos.publish(Float64(setpoint))
+            if not wait_until(lambda: any(x == setpoint for _, x in errors.since(sent)), 5.0, 0.0005):
+                raise RuntimeError('setpoint %r never reached /control/error' % setpoint)
+            if n:   # the first goal replaces nothing
+                latencies.append(next(t for t, x in errors.since(sent) if x == setpoint) - sent)
+            time.sleep(0.15 + 0.0013 * (n % 8))   # land at different phases of the control period
+        time.sleep(0.5)
+        ended = [value for _, value in results.items]
+    finally:
+        errors.close()
+        results.close()
+        cmd_pos.unregister()
+    from actionlib_msgs.msg import GoalStatus
+    preempted = sum(1 for status, _ in ended if status == GoalStatus.PREEMPTED)
+    return dict(summary_ms(latencies), replaced_goals=switches, replaced_goals_preempted=preempted)
+
+
+def goal_switch_latency():
+    """/cmd_pos publish -> first /control/error with the new setpoint, through TutorialClient, at 100 Hz,
+    sim time at real-time factor 1 (tutorial.launch)."""
+    with Running(start_launch('tutorial.launch', real_time_factor='1')):
+        return dict(measure_goal_switches(), server='servo_server (goal callback)')
+
+
+def goal_switch_latency_stock():
+    """The same with the stock execute-callback port (stock_pid_server) in place of TutorialServer."""
+    with Running(start_launch('servo_sim.launch', command_mode='velocity', real_time_factor='1')):
+        wait_for_node('/servo_sim')   # it sets /use_sim_time, which the nodes below read at start
+        with Running(start_process([sys.executable, '-m', 'tutorial_controller.stock_pid_server']),
+                     start_process(['rosrun', 'tutorial_controller', 'TutorialClient'])):
+            return dict(measure_goal_switches(), server='stock SimpleActionServer execute_cb port')
+
+
+def run_loop(rate, seconds, switch_every=None):
+    """TutorialServer at ``rate`` Hz on wall time with a goal running; command periods, CPU, RSS."""
+    import rospy
+    from std_msgs.msg import Float64
+    with Running(start_launch('tutorial.launch', use_sim_time='false', rate='%g' % rate)):
+        cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+        commands = Arrivals('/motor/servo', Float64)
+        try:
+            if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
+                raise RuntimeError('no client on /cmd_pos')
+            server = node_process('/TutorialServer')
+            cmd_pos.publish(Float64(1.0))
+            time.sleep(5.0)   # warm-up
+            start, cpu0, rss0 = time.perf_counter(), server.cpu_times(), server.memory_info().rss
+            switches = []
+            while time.perf_counter() - start < seconds:
+                time.sleep(switch_every or seconds)
+                if switch_every and time.perf_counter() - start < seconds:
+                    switches.append(time.perf_counter())
+                    cmd_pos.publish(Float64(-1.0 if len(switches) % 2 else 1.0))
+            end, cpu1, rss1 = time.perf_counter(), server.cpu_times(), server.memory_info().rss
+            arrivals = [t for t, _ in commands.since(start) if t <= end]
+        finally:
+            commands.close()
+            cmd_pos.unregister()
+    # a switch sends one extra command at once: leave out the periods around each switch
+    periods = [b - a for a, b in zip(arrivals, arrivals[1:])
+               if not any(a - 0.001 <= s <= b + 0.03 for s in switches)]
+    wall = end - start
+    cpu = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall
+    return {'rate_hz': rate, 'seconds': round(wall, 1), 'achieved_rate_hz': round(len(arrivals) / wall, 2),
+            'command_period': summary_ms(periods), 'cpu_percent_of_a_core': round(100 * cpu, 2),
+            'rss_start_mb': round(rss0 / 2 ** 20, 3), 'rss_end_mb': round(rss1 / 2 ** 20, 3),
+            'rss_growth_mb': round((rss1 - rss0) / 2 ** 20, 3),
+            'rss_growth_mb_per_10min_extrapolated': round((rss1 - rss0) / 2 ** 20 * 600.0 / wall, 3),
+            'goal_switches': len(switches)}
+
+
+def server_loop_100hz():
+    """Command period at 100 Hz (wall time, measured at a subscriber), server CPU and RSS growth over
+    LOOP_SECONDS with a goal switch every 5 s, RSS extrapolated linearly to 10 minutes."""
+    return run_loop(100.0, LOOP_SECONDS, switch_every=5.0)
+
+
+def server_loop_1khz():
+    """Whether the server holds 1 kHz: achieved command rate and period over FAST_LOOP_SECONDS."""
+    figures = run_loop(1000.0, FAST_LOOP_SECONDS)
+    figures['holds_1khz'] = figures['achieved_rate_hz'] >= 990.0
+    return figures
+
+
+def sim_real_time_factor():
+    """The simulator alone, headless, as fast as it goes (servo_sim.launch real_time_factor 0):
+    simulated seconds per wall second over RTF_SECONDS."""
+    import rospy
+    from rosgraph_msgs.msg import Clock
+
+    def clock():
+        return rospy.wait_for_message('/clock', Clock, 30.0).clock.to_sec(), time.perf_counter()
+    with Running(start_launch('servo_sim.launch', real_time_factor='0')):
+        sim0, wall0 = clock()
+        time.sleep(RTF_SECONDS)
+        sim1, wall1 = clock()
+    return {'real_time_factor': round((sim1 - sim0) / (wall1 - wall0), 2), 'wall_seconds': round(wall1 - wall0, 2)}
+
+
+BENCHES = [
+    ('goal_switch_latency', goal_switch_latency),
+    ('goal_switch_latency_stock', goal_switch_latency_stock),
+    ('server_loop_100hz', server_loop_100hz),
+    ('server_loop_1khz', server_loop_1khz),
+    ('sim_real_time_factor', sim_real_time_factor),
+]
+
+
+def main(argv=None):
+    import rospy
+    names = rospy.myargv(argv if argv is not None else sys.argv)[1:]
+    known = [name for name, _ in BENCHES]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        sys.exit('bench: unknown %s; known: %s' % (unknown, known))
+    session = RosSession('bench', use_sim_time=False)
+    figures, failed = {}, False
+    try:
+        for name, bench in BENCHES:
+            if names and name not in names:
+                continue
+            print('bench: running %s ...' % name, file=sys.stderr)
+            try:
+                figures[name] = dict(bench(), what=bench.__doc__.split('\n')[0].strip())
+            except Exception as error:   # one broken bench must not hide the others' figures
+                figures[name] = {'error': str(error)}
+                failed = True
+    finally:
+        rospy.signal_shutdown('bench done')
+        session.stop()
+    text = json.dumps(figures, indent=2)
+    print(text)
+    out_dir = os.path.join(checkout_root(), 'output', 'bench')
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, 'bench.json'), 'w') as out:
+        out.write(text + '\n')
+    sys.exit(1 if failed else 0)
