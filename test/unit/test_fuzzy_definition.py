@@ -49,6 +49,8 @@ def broken(change):
     (lambda r: r['rules'].append(['N', 'NB']), 'expected'),
     (lambda r: r['output'].update(default=float('nan')), 'finite'),
     (lambda r: r['law'].update(limits=[1, 1]), 'low < high'),
+    (lambda r: r['inputs'][0].update(name='angle error'), 'identifier'),
+    (lambda r: r['output']['terms'].update({'is': ['triangle', 0, 1, 2]}), 'identifier'),
 ])
 def test_nonsense_is_rejected_with_a_reason(change, message):
     with pytest.raises(ValueError, match=message):

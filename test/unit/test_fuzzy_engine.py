@@ -166,8 +166,8 @@ def test_product_and_three_inputs_take_the_generic_path():
     assert strengths[names.index('NS')] == pytest.approx(mu_e * mu_ce)
     raw = SERVO.to_dict()
     raw['inputs'].append({'name': 'bias', 'range': [-1, 1],
-                          'terms': {'any': ['trapezoid', -1, -1, 1, 1]}})
-    raw['rules'] = [row[:2] + ['any', row[2]] for row in raw['rules']]
+                          'terms': {'whole': ['trapezoid', -1, -1, 1, 1]}})
+    raw['rules'] = [row[:2] + ['whole', row[2]] for row in raw['rules']]
     three = CompiledController(type(SERVO).from_dict(raw))
     servo = compile_definition(SERVO)
     for e, ce in [(0.5, 0.3), (-2.0, 1.0), (3.0, -0.2)]:

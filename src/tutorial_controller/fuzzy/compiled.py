@@ -159,6 +159,7 @@ class CompiledController(object):
         return self.defuzzify(strengths)
 
     def evaluate(self, *inputs):
+        """The crisp output for one value per input (replaced by a specialised path for two min-AND inputs)."""
         return self.defuzzify(self.firing_strengths(*inputs))
 
 

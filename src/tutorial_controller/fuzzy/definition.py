@@ -33,11 +33,15 @@ Evaluate with ``tutorial_controller.fuzzy.compiled.compile_definition(definition
 import hashlib
 import json
 import math
+import re
 
 from tutorial_controller.fuzzy.membership import parse_shape
 
 OUT_OF_RANGE_MODES = ('zero', 'clamp')
 AND_OPERATORS = ('min', 'product')
+# Names go verbatim into FLL rules ("if e is N and ..."): identifiers, not fuzzylite's rule keywords or hedges.
+_NAME = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$')
+_RESERVED = {'if', 'is', 'and', 'or', 'then', 'with', 'not', 'any', 'very', 'somewhat', 'seldom', 'extremely'}
 _FIXED_CHOICES = {'implication': ('min',), 'aggregation': ('max',), 'defuzzifier': ('centroid',)}
 
 
@@ -179,10 +183,18 @@ def _ordered_pair(value, where):
     return low, high
 
 
+def _identifier(name, where):
+    name = str(name)
+    if not _NAME.match(name) or name.lower() in _RESERVED:
+        raise ValueError('%s name %r: must be an identifier (letters, digits, _) and not one of %s'
+                         % (where, name, ', '.join(sorted(_RESERVED))))
+    return name
+
+
 def _parse_variable(data, role, with_default):
     if not isinstance(data, dict) or 'name' not in data:
         raise ValueError('%s: expected a mapping with name, range and terms, got %r' % (role, data))
-    name = str(data['name'])
+    name = _identifier(data['name'], role)
     where = '%s %r' % (role, name)
     allowed = {'name', 'range', 'terms'} | ({'default'} if with_default else set())
     if set(data) - allowed:
@@ -195,7 +207,7 @@ def _parse_variable(data, role, with_default):
         raise ValueError('%s: terms must be a non-empty mapping name -> [shape, vertices...]' % where)
     shapes = {}
     for term_name, spec in terms.items():
-        shape = parse_shape(str(term_name), spec, where)
+        shape = parse_shape(_identifier(term_name, where + ' term'), spec, where)
         if shape.vertices[0] < low or shape.vertices[-1] > high:
             raise ValueError('%s term %r: vertices %r leave the range [%g, %g]'
                              % (where, term_name, list(shape.vertices), low, high))
