@@ -7,7 +7,7 @@
   <arg name="gui" default="false" doc="open the PyBullet GUI"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s with sim time; 0: as fast as possible"/>
   <arg name="physics_rate" default="200.0" doc="physics steps per simulated second"/>
-  <arg name="clock_rate" default="200.0" doc="/clock messages per simulated second"/>
+  <arg name="clock_rate" default="100.0" doc="/clock messages per simulated second (the controllers tick at 100 Hz)"/>
   <arg name="joint_state_rate" default="50.0" doc="encoder readings per simulated second"/>
   <arg name="imu_rate" default="100.0" doc="IMU readings per simulated second"/>
   <arg name="imu_gyro_noise" default="0.02" doc="std dev of the gyro noise, rad/s"/>

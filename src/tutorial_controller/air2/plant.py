@@ -216,15 +216,18 @@ class Air2Plant(object):
     def step(self):
         """Adhesion on every wheel, then one physics step (an external force lasts one step)."""
         if self.adhesion is not None:
-            centres = self.wheel_centres()
-            distances = np.linalg.norm(centres, axis=1)
-            gaps = distances - self.p['tank_radius'] - self.p['wheel_radius']
-            for link, centre, distance, gap in zip(self.wheel_ids, centres, distances, gaps):
-                pull = self.adhesion.force(gap)
+            c = self.client
+            surface = self.p['tank_radius'] + self.p['wheel_radius']
+            # Plain floats, not numpy: four 3-vectors per step, where numpy's call overhead dominates.
+            for link, state in zip(self.wheel_ids, pybullet.getLinkStates(self.robot, self.wheel_ids,
+                                                                             physicsClientId=c)):
+                x, y, z = state[0]
+                distance = math.sqrt(x * x + y * y + z * z)
+                pull = self.adhesion.force(distance - surface)
                 if pull > 0.0:
-                    force = (-pull / distance) * centre
-                    pybullet.applyExternalForce(self.robot, link, force.tolist(), centre.tolist(),
-                                                pybullet.WORLD_FRAME, physicsClientId=self.client)
+                    k = -pull / distance
+                    pybullet.applyExternalForce(self.robot, link, (k * x, k * y, k * z), (x, y, z),
+                                                pybullet.WORLD_FRAME, physicsClientId=c)
         pybullet.stepSimulation(physicsClientId=self.client)
         self.step_count += 1
 

@@ -36,6 +36,7 @@ All topic names are relative: the launch file pushes the robot's namespace (``/a
 import math
 import os
 import threading
+import time
 
 import numpy as np
 
@@ -44,8 +45,9 @@ from tutorial_controller.air2.kinematics import JOINT_NAMES, WHEELS
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
-# The servo simulator's ROS helpers (stamps, wall throttle, TCP_NODELAY publishers, owning the clock).
-from tutorial_controller.servo_sim_node import ServoSim, WallThrottle, _nodelay_publisher, stamp
+# The servo simulator's ROS helpers: stamps, a wall-clock throttle, synchronous TCP_NODELAY publishers,
+# owning the clock without receiving it.
+from tutorial_controller.servo_sim_node import ServoSim, WallThrottle, _sim_publisher, stamp
 
 WHEEL_COMMAND = '%s_wheel/command'
 STEER_COMMAND = '%s_steer/command'
@@ -61,7 +63,8 @@ NODE_PARAMS = [
     P.Param('imu_gyro_noise', 0.02, float, P.non_negative, 'std dev of the gyro noise, rad/s'),
     P.Param('imu_accel_noise', 0.1, float, P.non_negative, 'std dev of the accelerometer noise, m/s^2'),
     P.Param('ground_truth_rate', 50.0, float, P.positive, 'ground_truth/odom (and TF) per simulated second'),
-    P.Param('clock_rate', 200.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
+    P.Param('clock_rate', 100.0, float, P.positive, '/clock messages per simulated second (sim time only); '
+            'the controllers tick at 100 Hz, and each /clock goes to every node: at 200 Hz it was 80 percent of the sends'),
     P.Param('seed', 0, int, None, 'seed of the IMU noise'),
     P.Param('command_timeout', 1.0, float, P.non_negative,
             'a wheel speed command older than this (s of sim time) is replaced by a hold; 0: never'),
@@ -129,15 +132,15 @@ class Air2Sim(object):
         self._pending = {}
         self._warn = {kind: WallThrottle(2.0) for kind in ('bad', 'clipped', 'timeout')}
 
-        self.joint_pub = _nodelay_publisher('joint_states', JointState, queue_size=10)
-        self.imu_pub = _nodelay_publisher('imu', Imu, queue_size=10)
-        self.truth_pub = _nodelay_publisher('ground_truth/odom', Odometry, queue_size=10)
-        self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=10) if cfg['publish_tf'] else None
+        self.joint_pub = _sim_publisher('joint_states', JointState)
+        self.imu_pub = _sim_publisher('imu', Imu)
+        self.truth_pub = _sim_publisher('ground_truth/odom', Odometry)
+        self.tf_pub = _sim_publisher('/tf', TFMessage) if cfg['publish_tf'] else None
         self.marker_pub = rospy.Publisher('tank_marker', Marker, queue_size=1, latch=True)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _nodelay_publisher('/clock', Clock, queue_size=10, latch=True)
+            self.clock_pub = _sim_publisher('/clock', Clock, latch=True)
             ServoSim._own_clock_only(self)   # sets self._set_rostime; same reasoning as the servo simulator
         self.subscribers = []
         for i, wheel in enumerate(WHEELS):
@@ -273,8 +276,21 @@ class Air2Sim(object):
         t = self._now()
         for _, publish in outputs:
             publish(t)
-        clock_schedule = self.schedules['clock']
         self.clock.reset(self.clock.start_ns)   # pace from now, not from construction
+        wall0, cpu0 = time.monotonic(), time.process_time()
+        try:
+            self._loop(outputs)
+        finally:
+            wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
+            sim = self.clock.step_index * self.step_s
+            rospy.loginfo('air2_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
+                          '(%.3f s per simulated s), %d pacing overruns', sim, wall,
+                          sim / wall if wall > 0 else math.inf, cpu, cpu / sim if sim > 0 else 0.0,
+                          self.clock.overruns)
+
+    def _loop(self, outputs):
+        rospy = self._rospy
+        clock_schedule = self.schedules['clock']
         plant, clock = self.plant, self.clock
         while not rospy.is_shutdown():
             self._apply_commands(clock.step_index)

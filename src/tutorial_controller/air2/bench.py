@@ -1,0 +1,129 @@
+"""Speed of the AIR-2 simulator: bare physics, and the whole headless launch with every topic at its rate.
+
+``bench_air2_sim()`` returns a dict of what it measured (the lead's ``rosrun tutorial_controller bench``
+prints it). The launch part starts ``air2_sim.launch`` (simulator, odometry, robot_state_publisher) with
+``real_time_factor:=0`` (as fast as possible) on a master of its own, and a probe process that subscribes
+to every output the way the controllers would; it measures simulated seconds per wall second between
+two ground-truth stamps. Wall-clock use is the bench's own business: it times, it does not pace.
+"""
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+TOPICS = ('joint_states', 'imu', 'ground_truth/odom', 'odom')
+
+
+def bare_physics_rtf(sim_seconds=10.0, physics_rate=200.0):
+    """Simulated s per wall s of Air2Plant.step alone (adhesion on, robot held on the wall)."""
+    from tutorial_controller import params as P
+    from tutorial_controller.air2.plant import PHYSICAL_PARAMS, Air2Plant, default_urdf_path
+    plant = Air2Plant(default_urdf_path(), P.validate(PHYSICAL_PARAMS, {}), 1.0 / physics_rate)
+    try:
+        steps = int(round(sim_seconds * physics_rate))
+        start = time.perf_counter()
+        for _ in range(steps):
+            plant.step()
+        return sim_seconds / (time.perf_counter() - start)
+    finally:
+        plant.close()
+
+
+def probe(namespace, warmup_s, sim_seconds, timeout_s):
+    """Runs in its own process (a ROS node): prints one JSON line with the measured figures."""
+    import threading
+    import rospy
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import Imu, JointState
+    import psutil
+    rospy.init_node('air2_bench_probe', anonymous=True)
+    simulator = [p for p in psutil.process_iter(['cmdline'])
+                 if any(a == '__name:=air2_sim' for a in (p.info['cmdline'] or []))]
+    def simulator_cpu():
+        try:
+            return sum(p.cpu_times().user + p.cpu_times().system for p in simulator)
+        except psutil.Error:
+            return float('nan')
+    lock = threading.Lock()
+    stamps = {topic: [] for topic in TOPICS}
+    window = {}   # 'start' and 'end': (wall, sim) of the first ground truth past warmup_s and past the window
+
+    def recorder(topic):
+        def callback(msg):
+            t = msg.header.stamp.to_sec()
+            with lock:
+                stamps[topic].append(t)
+                if topic == 'ground_truth/odom':
+                    if 'start' not in window and t >= warmup_s:
+                        window['start'] = (time.monotonic(), t, simulator_cpu())
+                    elif 'start' in window and 'end' not in window and t >= window['start'][1] + sim_seconds:
+                        window['end'] = (time.monotonic(), t, simulator_cpu())
+        return callback
+
+    kinds = {'joint_states': JointState, 'imu': Imu, 'ground_truth/odom': Odometry, 'odom': Odometry}
+    subs = [rospy.Subscriber('/%s/%s' % (namespace, topic), kinds[topic], recorder(topic), queue_size=1000,
+                             tcp_nodelay=True) for topic in TOPICS]
+    deadline = time.monotonic() + timeout_s
+    while 'end' not in window and time.monotonic() < deadline and not rospy.is_shutdown():
+        time.sleep(0.05)
+    for sub in subs:
+        sub.unregister()
+    if 'end' not in window:
+        print(json.dumps({'error': 'no %.1f s of sim time within %.0f s wall' % (sim_seconds, timeout_s)}))
+        return
+    (wall0, sim0, cpu0), (wall1, sim1, cpu1) = window['start'], window['end']
+    with lock:
+        rates = {t: sum(sim0 < s <= sim1 for s in stamps[t]) / (sim1 - sim0) for t in TOPICS}
+    cpu = cpu1 - cpu0
+    print(json.dumps({'sim_s': sim1 - sim0, 'wall_s': wall1 - wall0, 'rtf': (sim1 - sim0) / (wall1 - wall0),
+                      'simulator_cpu_s_per_sim_s': cpu / (sim1 - sim0),
+                      'rtf_on_a_free_core': (sim1 - sim0) / cpu if cpu > 0 else None,
+                      'rates_hz': rates}))
+    sys.stdout.flush()
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(('localhost', 0))
+        return s.getsockname()[1]
+
+
+def bench_air2_sim(sim_seconds=30.0, warmup_s=3.0, timeout_s=120.0):
+    """Measures the simulator's speed; returns a dict: ``bare_physics_rtf`` (Air2Plant.step alone),
+    ``rtf`` (the launch, over ``sim_s`` simulated seconds in ``wall_s``), ``simulator_cpu_s_per_sim_s``
+    (the air2_sim process's CPU time per simulated second) and ``rtf_on_a_free_core`` (its inverse: the
+    real-time factor the simulator would reach with a core to itself), ``rates_hz`` (messages per
+    simulated second the probe received on each topic), the machine's ``load_average_1min`` and ``cpus``
+    (the figures are only as quiet as the machine), or ``error``."""
+    result = {'bare_physics_rtf': bare_physics_rtf()}
+    port = _free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    launch = subprocess.Popen(
+        ['roslaunch', '-p', str(port), 'tutorial_controller', 'air2_sim.launch', 'real_time_factor:=0',
+         'output:=log'], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        out = subprocess.run(
+            [sys.executable, '-c', 'import sys; from tutorial_controller.air2.bench import probe; '
+             'probe(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]))',
+             'air2', str(warmup_s), str(sim_seconds), str(timeout_s)],
+            env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, timeout=timeout_s + 30, text=True).stdout
+        lines = [line for line in out.splitlines() if line.startswith('{')]
+        result.update(json.loads(lines[-1]) if lines else {'error': 'the probe printed nothing'})
+    except subprocess.TimeoutExpired:
+        result['error'] = 'the probe did not finish'
+    finally:
+        launch.send_signal(signal.SIGINT)   # roslaunch then stops its nodes, then its master
+        try:
+            launch.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(launch.pid, signal.SIGKILL)
+    result['load_average_1min'] = os.getloadavg()[0]
+    result['cpus'] = os.cpu_count()
+    return result
+
+
+if __name__ == '__main__':
+    print(json.dumps(bench_air2_sim(), indent=2))
