@@ -77,9 +77,8 @@ class Air2Probe(object):
         return -1.0 if last is None else last[0]
 
     # --- waiting and commanding ---------------------------------------------------------------------
-    def wait_for_topics(self, timeout=30.0):
-        return wait_until(lambda: all(self.latest(s) is not None for s in ('truth', 'odom', 'imu', 'joints')),
-                          timeout)
+    def wait_for_topics(self, timeout=30.0, series=('truth', 'odom', 'imu', 'joints')):
+        return wait_until(lambda: all(self.latest(s) is not None for s in series), timeout)
 
     def wait_sim_time(self, t, timeout):
         """True once ground truth stamped >= t (sim s) has arrived."""

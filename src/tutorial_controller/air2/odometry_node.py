@@ -75,13 +75,14 @@ class Air2Odometry(object):
         self.reader = EncoderReader()
         self.pose = DeadReckoning()
         self._last_stamp = None
+        self._integrated = 0   # readings integrated so far (a gap before the first is the start-up)
         self.tf_pub = None
         if cfg['publish_tf']:
             from tf2_msgs.msg import TFMessage
             self._TFMessage = TFMessage
-            self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=10)
-        self.odom_pub = rospy.Publisher('odom', Odometry, queue_size=10)
-        self.sub = rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=10,
+            self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=100)
+        self.odom_pub = rospy.Publisher('odom', Odometry, queue_size=100)   # bursts at high real-time factors
+        self.sub = rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=100,
                                     tcp_nodelay=True)
 
     def _on_joint_states(self, msg):
@@ -97,7 +98,8 @@ class Air2Odometry(object):
             dt = (stamp - self._last_stamp).to_sec()
             if 0.0 < dt <= self.cfg['max_gap']:
                 self.pose.update(x_dot, y_dot, theta_dot, dt)
-            elif dt != 0.0:
+                self._integrated += 1
+            elif dt != 0.0 and self._integrated:
                 rospy.logwarn_throttle(5.0, 'air2_odometry: %.3f s between readings: not integrated' % dt)
         self._last_stamp = stamp
         self.publish(stamp, x_dot, y_dot, theta_dot)
