@@ -12,6 +12,8 @@
   <arg name="seed" default="0" doc="seed of the IMU noise"/>
   <arg name="client" default="true" doc="start the cmd_vel client"/>
   <arg name="goal_tolerance" default="0.0" doc="fraction of the set-point; > 0: goals succeed once settled"/>
+  <arg name="sensor_timeout" default="0.5" doc="s of sensor silence that aborts a goal (sim time)"/>
+  <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
@@ -29,6 +31,8 @@
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2_control.yaml"/>
       <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+      <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
+      <remap from="imu" to="$(arg imu_topic)"/>
     </node>
     <node if="$(arg client)" pkg="tutorial_controller" type="air2_client" name="air2_client"
           output="$(arg output)"/>

@@ -74,13 +74,13 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
     """Figures per set-point from the recordings (pure).
 
     ``setpoints``: (label, goal, mode, t_start, t_end); ``truth``: (t, xi, position) samples;
-    ``feedback``: (t, mode, phase) samples. Returns a list of dicts.
+    ``feedback``: (t, set-point index, mode, phase) samples. Returns a list of dicts.
     """
     rows = []
     previous_goal = (0.0, 0.0, 0.0)
-    for label, goal, mode, start, end in setpoints:
+    for index, (label, goal, mode, start, end) in enumerate(setpoints):
         samples = [(t, xi, pos) for t, xi, pos in truth if start <= t < end]
-        fb = [(t, m, ph) for t, m, ph in feedback if start <= t < end]
+        fb = [(t, m, ph) for t, i, m, ph in feedback if i == index]
         row = {'label': label, 'goal': list(goal), 'expected_mode': mode, 'start': start, 'end': end,
                'modes': sorted({m for _, m, _ in fb}), 'axes': {}}
         # Re-orienting: feedback samples outside the driving phase, each worth its interval.
@@ -209,9 +209,9 @@ class Experiment(object):
         with self._lock:
             self.truth.append((t, (tw.linear.x, tw.linear.y, tw.angular.z), (p.x, p.y, p.z)))
 
-    def _on_feedback(self, fb):
+    def _on_feedback(self, index, fb):
         with self._lock:
-            self.feedback.append((rospy.get_rostime().to_sec(), fb.mode, fb.phase))
+            self.feedback.append((rospy.get_rostime().to_sec(), index, fb.mode, fb.phase))
 
     def run(self):
         from tutorial_controller.msg import MotionControlGoal
@@ -219,11 +219,13 @@ class Experiment(object):
         if not self.client.wait_for_server(rospy.Duration(s['server_timeout'])):
             raise RuntimeError('no action server %s' % rospy.resolve_name(ACTION_NAME))
         done = []
-        for label, goal, mode in chapter_setpoints(s['speed'], s['turn_rate']):
+        for index, (label, goal, mode) in enumerate(chapter_setpoints(s['speed'], s['turn_rate'])):
             start = rospy.get_rostime().to_sec()
             rospy.loginfo('%s: set-point %s = %r (%s motion expected) for %.0f s', rospy.get_name(), label,
                           goal, mode, s['hold'])
-            self.client.send_goal(MotionControlGoal(*goal), feedback_cb=self._on_feedback)
+            # the feedback is filed under its goal: the previous goal's may still arrive after ``start``
+            self.client.send_goal(MotionControlGoal(*goal),
+                                  feedback_cb=lambda fb, index=index: self._on_feedback(index, fb))
             rospy.sleep(s['hold'])
             done.append((label, goal, mode, start, rospy.get_rostime().to_sec()))
         self.client.cancel_all_goals()
