@@ -70,6 +70,10 @@ class ServoPlant(object):
         try:
             self._load(joint_name)
             self.reset(initial_position)
+            if gui:
+                pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=self._cid)
+                pybullet.resetDebugVisualizerCamera(cameraDistance=0.12, cameraYaw=35.0, cameraPitch=-35.0,
+                                                    cameraTargetPosition=[0.0, 0.0, 0.03], physicsClientId=self._cid)
         except Exception:
             self.close()
             raise

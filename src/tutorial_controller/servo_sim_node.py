@@ -123,7 +123,8 @@ class ServoSim(object):
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _sim_publisher('/clock', Clock, latch=True)
+            self.clock_pub = _sim_publisher('/clock', Clock)
+            self._clock_msg = Clock()
             self._own_clock_only()
         self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
                                             tcp_nodelay=True)
@@ -153,7 +154,11 @@ class ServoSim(object):
         return value
 
     def publish_clock(self):
-        self.clock_pub.publish(self._Clock(clock=stamp(self.clock.now_ns)))
+        # One message, updated in place: the publisher is synchronous and not latched, so it is serialised
+        # here and now, and the loop saves building a Clock and a Time at every step (a fifth of its cost).
+        t = self._clock_msg.clock
+        t.secs, t.nsecs = divmod(self.clock.now_ns, 1000000000)
+        self.clock_pub.publish(self._clock_msg)
 
     def _sample(self):
         if self.use_sim_time:
@@ -240,21 +245,22 @@ class _NoDelayListener(object):
         pass
 
 
-def _sim_publisher(topic, msg_class, latch=False):
+def _sim_publisher(topic, msg_class):
     """A synchronous publisher with TCP_NODELAY on each connection.
 
     Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
     connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
-    the loop about 2.5 times the CPU of writing to the sockets directly (measured: 0.26 against 0.10 CPU s
-    per simulated s). The messages are a few bytes and rospy subscribers drain their sockets continuously,
-    so a write does not block.
+    the loop five times the CPU of writing to the sockets directly (measured as fast as possible with one
+    100 Hz controller listening: 0.093 against 0.018 CPU s per simulated s, 5x against 32x real time). The
+    messages are a few bytes and rospy subscribers drain their sockets continuously, so a write does not
+    block.
     """
     import warnings
     import rospy
     listener = _NoDelayListener()
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
-        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener, latch=latch)
+        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
     return listener.publisher
 
 

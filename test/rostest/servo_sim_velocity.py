@@ -19,8 +19,8 @@ class VelocityMode(unittest.TestCase):
         cls.probe = SimProbe()
         assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
 
-    def test_1_clock_is_latched_for_late_starters(self):
-        msg = rospy.wait_for_message('/clock', Clock, timeout=5.0)   # a new subscriber gets one at once
+    def test_1_a_late_subscriber_gets_the_clock_at_once(self):
+        msg = rospy.wait_for_message("/clock", Clock, timeout=5.0)
         self.assertGreater(msg.clock.to_sec(), 0.0)
 
     def test_2_clock_advances_at_its_rate(self):

@@ -198,3 +198,44 @@ def test_the_chapter_pid_converges_only_on_velocity_commands():
 
 def test_default_urdf_is_the_package_one():
     assert default_urdf_path().endswith('urdf/servo.urdf')
+
+
+def _urdf():
+    import xml.etree.ElementTree as ET
+    return ET.parse(default_urdf_path()).getroot()
+
+
+def test_urdf_is_one_revolute_servo_joint_with_hobby_servo_limits():
+    robot = _urdf()
+    links = {link.get('name') for link in robot.findall('link')}
+    joints = robot.findall('joint')
+    assert links == {'servo_body', 'horn'} and len(joints) == 1
+    joint = joints[0]
+    assert joint.get('name') == 'servo_joint' and joint.get('type') == 'revolute'
+    assert (joint.find('parent').get('link'), joint.find('child').get('link')) == ('servo_body', 'horn')
+    limit = joint.find('limit')
+    assert float(limit.get('effort')) == pytest.approx(0.2)
+    assert float(limit.get('velocity')) == pytest.approx(6.0)
+    assert float(limit.get('lower')) < -math.pi and float(limit.get('upper')) > math.pi
+
+
+def test_urdf_inertias_are_physical():
+    for link in _urdf().findall('link'):
+        inertial = link.find('inertial')
+        assert float(inertial.find('mass').get('value')) > 0
+        i = {k: float(v) for k, v in inertial.find('inertia').attrib.items()}
+        ixx, iyy, izz = i['ixx'], i['iyy'], i['izz']
+        assert min(ixx, iyy, izz) > 0
+        # principal moments obey the triangle inequality (the tensor of a real body)
+        assert ixx + iyy >= izz and iyy + izz >= ixx and ixx + izz >= iyy, link.get('name')
+
+
+def test_urdf_passes_check_urdf_when_installed():
+    import shutil
+    import subprocess
+    tool = shutil.which('check_urdf')
+    if tool is None:
+        pytest.skip('check_urdf (liburdfdom-tools) not installed')
+    out = subprocess.run([tool, default_urdf_path()], capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert 'Successfully Parsed' in out.stdout
