@@ -13,6 +13,7 @@ import sys
 import threading
 import time
 
+from tutorial_controller import fuzzy_bench
 from tutorial_controller.demo import RosSession, checkout_root, start_launch, start_process, stop_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
@@ -95,15 +96,16 @@ class Running(object):
             stop_process(process)
 
 
-def measure_goal_switches(switches=SWITCHES):
+def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=None):
     """Publishes /cmd_pos setpoints; returns latencies to the first /control/error with each, and the
-    statuses of the replaced goals."""
+    statuses of the replaced goals (``result_class``: the action's ActionResult, Tutorial's by default)."""
     import rospy
     from geometry_msgs.msg import Vector3
     from std_msgs.msg import Float64
-    from tutorial_controller.msg import TutorialActionResult
+    if result_class is None:
+        from tutorial_controller.msg import TutorialActionResult as result_class
     errors = Arrivals('/control/error', Vector3, lambda m: m.x)
-    results = Arrivals('/pid_control/result', TutorialActionResult, lambda m: (m.status.status, m.status.text))
+    results = Arrivals('/%s/result' % action, result_class, lambda m: (m.status.status, m.status.text))
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     try:
         if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
@@ -145,19 +147,20 @@ def goal_switch_latency_stock():
             return dict(measure_goal_switches(), server='stock SimpleActionServer execute_cb port')
 
 
-def run_loop(rate, seconds, switch_every=None):
-    """TutorialServer at ``rate`` Hz on wall time with a goal running; command periods, CPU, RSS."""
+def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', server_node='/TutorialServer'):
+    """``server_node`` of ``launch_file`` at ``rate`` Hz on wall time with a goal running; command
+    periods, CPU, RSS."""
     import rospy
     from geometry_msgs.msg import Vector3
     from std_msgs.msg import Float64
-    with Running(start_launch('tutorial.launch', use_sim_time='false', rate='%g' % rate)):
+    with Running(start_launch(launch_file, use_sim_time='false', rate='%g' % rate)):
         cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
         commands = Arrivals('/motor/servo', Float64)
         errors = Arrivals('/control/error', Vector3)   # published with a deeper queue than the command
         try:
             if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
                 raise RuntimeError('no client on /cmd_pos')
-            server = node_process('/TutorialServer')
+            server = node_process(server_node)
             cmd_pos.publish(Float64(1.0))
             time.sleep(5.0)   # warm-up
             start, cpu0, rss0 = time.perf_counter(), server.cpu_times(), server.memory_info().rss
@@ -222,7 +225,7 @@ BENCHES = [
     ('server_loop_100hz', server_loop_100hz),
     ('server_loop_1khz', server_loop_1khz),
     ('sim_real_time_factor', sim_real_time_factor),
-]
+] + fuzzy_bench.BENCHES   # issue 3: inference stock vs compiled, eight per tick, memory, FuzzyServer
 
 
 def main(argv=None):

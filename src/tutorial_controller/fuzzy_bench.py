@@ -1,17 +1,19 @@
 """Fuzzy benchmarks for the bench command (``bench.BENCHES``): they print what they measured.
 
-* ``bench_fuzzy_inference``: per-call time of scikit-fuzzy's stock ``ControlSystemSimulation.compute()``
+* ``fuzzy_inference``: per-call time of scikit-fuzzy's stock ``ControlSystemSimulation.compute()``
   (cache on and off) against the package's compiled evaluation, side by side on the same inputs, with the
   ratio; and the largest difference between the two on those inputs.
-* ``bench_fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
+* ``fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
   the time of one tick and whether 100 Hz fits.
-* ``bench_fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
+* ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
   system every step (what porting the original's engine-per-step literally would do).
+* ``fuzzy_goal_switch_latency`` and ``fuzzy_server_loop_100hz``: FuzzyServer (fuzzycontrol.launch) through
+  the PID bench's own measurements (``bench.measure_goal_switches``, ``bench.run_loop``): goal-switch
+  latency, command period, CPU and RSS growth.
 
 Times are wall-clock medians on a shared machine: noisy, compare the ratio rather than the absolutes.
 """
 import gc
-import math
 import random
 import statistics
 import time
@@ -56,7 +58,8 @@ def _servo(definition=None):
     return definition or load_definition(package_definition_path('servo')).with_out_of_range('clamp')
 
 
-def bench_fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None):
+def fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None):
+    """Per-call inference: stock scikit-fuzzy compute() vs the compiled evaluation, same servo inputs."""
     import warnings
     warnings.filterwarnings('ignore', category=DeprecationWarning)   # skfuzzy's np.maximum call
     definition = _servo(definition)   # clamp: the mode both engines share
@@ -78,7 +81,8 @@ def bench_fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None
     }
 
 
-def bench_fuzzy_eight_per_tick(ticks=50, definition=None):
+def fuzzy_eight_per_tick(ticks=50, definition=None):
+    """Eight fuzzy controllers per control tick (one simulation each): stock scikit-fuzzy vs compiled."""
     import warnings
     warnings.filterwarnings('ignore', category=DeprecationWarning)
     definition = _servo(definition)
@@ -106,7 +110,8 @@ def _rss_kb():
     return psutil.Process().memory_info().rss / 1024.0
 
 
-def bench_fuzzy_memory(evaluations=200000, rebuilds=100, definition=None):
+def fuzzy_memory(evaluations=200000, rebuilds=100, definition=None):
+    """RSS growth: compiled evaluations vs rebuilding a scikit-fuzzy system every step."""
     import warnings
     warnings.filterwarnings('ignore', category=DeprecationWarning)
     definition = _servo(definition)
@@ -134,11 +139,30 @@ def bench_fuzzy_memory(evaluations=200000, rebuilds=100, definition=None):
             'compiled_evaluations_equivalent_at_100hz_min': round(evaluations / 100.0 / 60.0, 1)}
 
 
-FUZZY_BENCHES = [('fuzzy_inference', bench_fuzzy_inference), ('fuzzy_eight_per_tick', bench_fuzzy_eight_per_tick),
-                 ('fuzzy_memory', bench_fuzzy_memory)]
+def fuzzy_goal_switch_latency():
+    """/cmd_pos publish -> first /control/error with the new setpoint, through FuzzyClient, at 100 Hz,
+    sim time at real-time factor 1 (fuzzycontrol.launch)."""
+    from tutorial_controller import bench
+    from tutorial_controller.msg import FuzzyControlActionResult
+    with bench.Running(bench.start_launch('fuzzycontrol.launch', real_time_factor='1')):
+        return dict(bench.measure_goal_switches(action='fuzzy_control', result_class=FuzzyControlActionResult),
+                    server='FuzzyServer (servo_server goal callback)')
+
+
+def fuzzy_server_loop_100hz():
+    """FuzzyServer's command period at 100 Hz (wall time), CPU and RSS growth over bench.LOOP_SECONDS with
+    a goal switch every 5 s, RSS extrapolated linearly to 10 minutes."""
+    from tutorial_controller import bench
+    return bench.run_loop(100.0, bench.LOOP_SECONDS, switch_every=5.0, launch_file='fuzzycontrol.launch',
+                          server_node='/FuzzyServer')
+
+
+# (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
+BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_eight_per_tick, fuzzy_memory,
+                                     fuzzy_goal_switch_latency, fuzzy_server_loop_100hz)]
+IN_PROCESS = BENCHES[:3]   # need no ROS master: `python -m tutorial_controller.fuzzy_bench` runs these
 
 
 if __name__ == '__main__':
     import json
-    for name, bench in FUZZY_BENCHES:
-        print(json.dumps({name: bench()}, indent=1))
+    print(json.dumps({name: bench() for name, bench in IN_PROCESS}, indent=2))
