@@ -140,7 +140,7 @@ class Air2Sim(object):
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _sim_publisher('/clock', Clock, latch=True)
+            self.clock_pub = _sim_publisher('/clock', Clock)
             ServoSim._own_clock_only(self)   # sets self._set_rostime; same reasoning as the servo simulator
         self.subscribers = []
         for i, wheel in enumerate(WHEELS):
