@@ -16,8 +16,8 @@ friction: 0.5
 adhesion: true
 # Sizing (issue 4): friction must hold twice the weight on a vertical wall, mu * 4 * F0 >= 2 * m * g,
 # with m = 10 kg: F0 >= 2 * 10 * 9.81 / (0.5 * 4) = 98.1 N. 150 N gives mu * sum(N) = 300 N = 3.06 m g,
-# and a pull-off margin against the 4.9 N m peel moment of the weight (10 kg * 9.81 * 0.05 m lever) of
-# 150 N * 0.18 m = 27 N m per wheel pair.
+# and the weight's peel-off moment about the lower wheel (10 kg * 9.81 * 0.05 m = 4.9 N m) is small
+# against the upper wheel's pull about it (150 N * 0.36 m = 54 N m).
 adhesion_peak_force: 150.0
 # Permanent-magnet wheels lose pull fast with the air gap: half of it at 5 mm,
 adhesion_characteristic_gap: 0.005
