@@ -132,6 +132,11 @@ class Air2Plant(object):
                                     rollingFriction=0.0, physicsClientId=c)
         self.step_count = 0
         self.reset()
+        if gui:   # look at the robot from outside the tank, not at the tank's centre
+            pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=c)
+            pybullet.resetDebugVisualizerCamera(cameraDistance=1.5, cameraYaw=90, cameraPitch=-15,
+                                                cameraTargetPosition=self.base_state()[0].tolist(),
+                                                physicsClientId=c)
 
     # --- set-up -----------------------------------------------------------------------------------
     def _read_urdf_limits_and_check_geometry(self, urdf_path):
