@@ -279,10 +279,14 @@ def main(argv=None):
     except (ValueError, RuntimeError) as e:
         rospy.logfatal('servo_sim: %s', e)
         sys.exit(2)
+    import pybullet
     try:
         sim.run()
     except rospy.ROSInterruptException:
         pass
+    except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
+        rospy.logfatal('servo_sim: PyBullet stopped: %s', e)
+        sys.exit(1)
     finally:
         sim.close()
 
