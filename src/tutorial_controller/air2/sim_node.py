@@ -30,8 +30,9 @@ All topic names are relative: the launch file pushes the robot's namespace (``/a
     without sim time the node runs in real time on wall time.
 
 :ROS Parameters:
-    The node's own (``NODE_PARAMS``) and the physical ones (``plant.PHYSICAL_PARAMS``, with their reasons
-    in config/air2.yaml); each ``~name`` with its default and unit is listed below the code's specs.
+    The node's own (``NODE_PARAMS`` below) and the physical ones (``plant.PHYSICAL_PARAMS``, with their
+    reasons in config/air2.yaml). The list that follows here (see ``pydoc``) is appended from those specs,
+    so that it cannot drift from them: each ``~name``, its default and its meaning with the unit.
 """
 import math
 import os
@@ -63,8 +64,9 @@ NODE_PARAMS = [
     P.Param('imu_gyro_noise', 0.02, float, P.non_negative, 'std dev of the gyro noise, rad/s'),
     P.Param('imu_accel_noise', 0.1, float, P.non_negative, 'std dev of the accelerometer noise, m/s^2'),
     P.Param('ground_truth_rate', 50.0, float, P.positive, 'ground_truth/odom (and TF) per simulated second'),
-    P.Param('clock_rate', 100.0, float, P.positive, '/clock messages per simulated second (sim time only); '
-            'the controllers tick at 100 Hz, and each /clock goes to every node: at 200 Hz it was 80 percent of the sends'),
+    P.Param('clock_rate', 100.0, float, P.positive,
+            '/clock messages per simulated second (sim time only); the controllers tick at 100 Hz, and each '
+            '/clock goes to every node: at 200 Hz it was 80 percent of the sends'),
     P.Param('seed', 0, int, None, 'seed of the IMU noise'),
     P.Param('command_timeout', 1.0, float, P.non_negative,
             'a wheel speed command older than this (s of sim time) is replaced by a hold; 0: never'),
@@ -75,7 +77,8 @@ NODE_PARAMS = [
 ]
 PARAMS = NODE_PARAMS + PHYSICAL_PARAMS
 
-__doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
+if __doc__:   # absent under python -OO
+    __doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
 
 
 def package_urdf_path():
