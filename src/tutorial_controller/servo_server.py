@@ -38,6 +38,7 @@ restart) ends the active goal (ABORTED) and the server takes new goals on the ne
 :Action: ``<action_name>`` with goal ``position``, feedback ``position``, result ``ok``.
 """
 import math
+import sys
 import threading
 
 import actionlib
@@ -48,6 +49,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
+from tutorial_controller.servo_sim_node import _sim_publisher
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
@@ -61,6 +63,9 @@ SERVO_PARAMS = [
 ]
 
 WARN_PERIOD = 5.0   # s between repeated warnings about bad encoder messages
+# A thread waiting for the GIL waits up to the switch interval (5 ms by default) while another runs
+# Python: rospy's receive threads (the /clock at 1 kHz, the encoder) would delay a new goal by that much.
+GIL_SWITCH_INTERVAL = 0.0005
 
 
 class _RestartableSimpleActionServer(actionlib.SimpleActionServer):
@@ -109,8 +114,10 @@ class ServoActionServer(object):
         self._position = None
         self._heard_at = None          # ROS time of the last valid encoder reading
 
-        self._command_pub = rospy.Publisher('/motor/servo', Float64, queue_size=1)
-        self._error_pub = rospy.Publisher('/control/error', Vector3, queue_size=10)
+        # Synchronous publishers (see servo_sim_node._sim_publisher): a queued rospy publisher hands each
+        # message to a writer thread, which costs a GIL hand-over per message and delays it.
+        self._command_pub = _sim_publisher('/motor/servo', Float64)
+        self._error_pub = _sim_publisher('/control/error', Vector3)
         self._sensor_sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_joint_state,
                                             queue_size=1, tcp_nodelay=True)
         self._thread = threading.Thread(target=self._control_loop, name='control_loop')
@@ -118,6 +125,7 @@ class ServoActionServer(object):
 
     # --- life cycle -------------------------------------------------------------------------------
     def start(self):
+        sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
         self._restart_status_timer_on_time_jumps()
@@ -158,6 +166,8 @@ class ServoActionServer(object):
         if heard_at is None:
             return None, 'no reading of %s on /sensor/encoder/servo yet' % joint
         age = (now - heard_at).to_sec()
+        if age < 0 and heard_at <= rospy.get_rostime():
+            age = 0.0   # the reading came in after ``now`` was taken
         if age < 0:
             return None, 'no reading of %s since ROS time jumped back' % joint
         if age > self._settings['sensor_timeout']:
@@ -173,8 +183,10 @@ class ServoActionServer(object):
             self._finish('preempt', 'canceled by a client')
 
     def _on_goal(self):
+        replaced = None
         if self._server.is_active():
-            self._finish('preempt', 'preempted by a new goal', safe=False)
+            replaced = self._setpoint
+            self._finish('preempt', 'preempted by a new goal', safe=False, log=False)
         goal = self._server.accept_new_goal()
         if goal is None:
             return
@@ -193,30 +205,32 @@ class ServoActionServer(object):
         self.law.reset(position)
         self._settle.reset()
         self._last_step = now
-        rospy.logdebug('%s: new goal %.4f rad', rospy.get_name(), goal.position)
         self._step(now, position, 0.0)
         self._wake.notify_all()
+        if replaced is not None:   # logged after the new goal's first command: logging takes milliseconds
+            rospy.loginfo('%s: goal %.4f preempted by a new goal %.4f', rospy.get_name(), replaced, goal.position)
 
-    def _finish(self, how, reason, safe=True):
+    def _finish(self, how, reason, safe=True, log=True):
         """Ends the active goal ('succeed', 'abort', 'preempt') with a reason and leaves the servo safe."""
         result = self._result_class()
         result.ok = how == 'succeed'
         if how == 'succeed':
             self._server.set_succeeded(result, reason)
-            rospy.loginfo('%s: goal %.4f succeeded: %s', rospy.get_name(), self._setpoint, reason)
         elif how == 'abort':
             self._server.set_aborted(result, reason)
-            rospy.logerr('%s: goal aborted: %s', rospy.get_name(), reason)
         else:
             self._server.set_preempted(result, reason)
-            rospy.loginfo('%s: goal %.4f preempted: %s', rospy.get_name(), self._setpoint, reason)
-        self._setpoint = None
+        setpoint, self._setpoint = self._setpoint, None
         if safe:
             with self._sensor_lock:
                 position = self._position
             command = safe_command(self._settings['command_mode'], position)
             if command is not None:
                 self._command_pub.publish(Float64(command))
+        if log:   # after the safe command: logging takes milliseconds
+            log_line = rospy.logerr if how == 'abort' else rospy.loginfo
+            log_line('%s: goal %.4f %s: %s', rospy.get_name(), setpoint,
+                     {'succeed': 'succeeded', 'abort': 'aborted', 'preempt': 'preempted'}[how], reason)
 
     # --- control ----------------------------------------------------------------------------------
     def _step(self, now, position, dt):

@@ -8,6 +8,7 @@ import unittest
 
 import rospy
 import rostest
+from actionlib_msgs.msg import GoalStatus
 
 from servo_test_support import ServoProbe, wait_until
 from tutorial_controller.demo import PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND, SETTLING_MIN_BAND, converged
@@ -24,8 +25,9 @@ class Convergence(unittest.TestCase):
             start = rospy.get_rostime().to_sec()
             handle = probe.send(setpoint)
             self.assertTrue(probe.wait_active(handle), 'goal %.2f never went active' % setpoint)
-            self.assertTrue(wait_until(lambda: (probe.last_error() or (0,))[0] >= start + PID_HOLD_S, 120),
+            self.assertTrue(wait_until(lambda: rospy.get_rostime().to_sec() >= start + PID_HOLD_S, 20),
                             'simulated time stalled')
+            self.assertEqual(probe.status(handle), GoalStatus.ACTIVE, handle.get_goal_status_text())
             with probe.lock:
                 samples = [s for s in probe.errors if s[0] >= start and s[2] == setpoint]
             times = [s[0] for s in samples]

@@ -40,9 +40,10 @@ class Reconfigure(unittest.TestCase):
         with probe.lock:
             old_error = [e for e in probe.errors if e[2] == 1.0][-1]
             new_error = next(e for e in probe.errors if e[1] >= started and e[2] == 0.0)
-            # each step publishes its command, then its error: pair an error with the command before it
-            old_command = [c for c in probe.commands if c[1] <= old_error[1]][-1][2]
-            new_command = [c for c in probe.commands if c[1] <= new_error[1]][-1][2]
+            # the new goal's first command is the one that jumps (the integral does not move at once)
+            after = [c[2] for c in probe.commands if c[1] >= started - 0.05]
+            jump = next(i for i in range(1, len(after)) if abs(after[i] - after[i - 1]) > 1.0)
+            old_command, new_command = after[jump - 1], after[jump]
         kp = (new_command - old_command) / (new_error[4] - old_error[4])
         self.assertAlmostEqual(kp, 3.0, delta=0.3, msg='command %.4f -> %.4f for error %.4f -> %.4f' % (
             old_command, new_command, old_error[4], new_error[4]))
