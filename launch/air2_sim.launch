@@ -19,6 +19,7 @@
   <arg name="command_timeout" default="1.0" doc="wheels stop and hold when their command is older, s"/>
   <arg name="odometry" default="true" doc="start the encoder odometry node"/>
   <arg name="state_publisher" default="true" doc="start robot_state_publisher (TF of the wheels)"/>
+  <arg name="tf_rate" default="10.0" doc="robot_state_publisher's TF of the wheels per simulated second"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -48,7 +49,11 @@
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
     </node>
 
+    <!-- robot_state_publisher 1.15 asks the master for tf_prefix (two XML-RPC calls) each time it publishes:
+         at 50 Hz and 10x real time that kept the master at a quarter of a core, so it publishes at tf_rate. -->
     <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
-          name="robot_state_publisher" output="$(arg output)"/>
+          name="robot_state_publisher" output="$(arg output)">
+      <param name="publish_frequency" value="$(arg tf_rate)"/>
+    </node>
   </group>
 </launch>
