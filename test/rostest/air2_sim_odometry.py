@@ -65,10 +65,8 @@ class OpenLoop(unittest.TestCase):
         self.assertLessEqual(error[1], 0.02 * speed + 0.001)
         self.assertLessEqual(error[2], 0.005)
         # displacement: dead reckoning against the arc along the tank between the ground-truth positions
-        o0 = self.probe.between('odom', start - 0.05, start + 0.05)[0][1]
-        o1 = self.probe.between('odom', end - 0.05, end + 0.05)[-1][1]
-        p0 = self.probe.between('truth', start - 0.05, start + 0.05)[0][1]
-        p1 = self.probe.between('truth', end - 0.05, end + 0.05)[-1][1]
+        o0, o1 = (self.probe.nearest('odom', t)[1] for t in (start, end))
+        p0, p1 = (self.probe.nearest('truth', t)[1] for t in (start, end))
         arc = self.surface * math.acos(np.clip(np.dot(p0, p1) / np.linalg.norm(p0) / np.linalg.norm(p1), -1, 1))
         dead_reckoned = math.hypot(o1[0] - o0[0], o1[1] - o0[1])
         rospy.loginfo('climb: %.4f m along the tank, %.4f m dead-reckoned, commanded %.4f m', arc, dead_reckoned,

@@ -67,6 +67,12 @@ class Air2Probe(object):
         with self.lock:
             return [s for s in getattr(self, series) if start <= s[0] <= end]
 
+    def nearest(self, series, t):
+        """The sample of ``series`` stamped nearest to ``t`` (None when there is none)."""
+        with self.lock:
+            data = getattr(self, series)
+            return min(data, key=lambda s: abs(s[0] - t)) if data else None
+
     def latest(self, series):
         with self.lock:
             data = getattr(self, series)
