@@ -38,7 +38,6 @@ restart) ends the active goal (ABORTED) and the server takes new goals on the ne
 :Action: ``<action_name>`` with goal ``position``, feedback ``position``, result ``ok``.
 """
 import math
-import sys
 import threading
 
 import actionlib
@@ -63,9 +62,6 @@ SERVO_PARAMS = [
 ]
 
 WARN_PERIOD = 5.0   # s between repeated warnings about bad encoder messages
-# A thread waiting for the GIL waits up to the switch interval (5 ms by default) while another runs
-# Python: rospy's receive threads (the /clock at 1 kHz, the encoder) would delay a new goal by that much.
-GIL_SWITCH_INTERVAL = 0.0005
 
 
 class _RestartableSimpleActionServer(actionlib.SimpleActionServer):
@@ -125,7 +121,6 @@ class ServoActionServer(object):
 
     # --- life cycle -------------------------------------------------------------------------------
     def start(self):
-        sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
         self._restart_status_timer_on_time_jumps()

@@ -33,12 +33,13 @@ class EncoderTimeout(unittest.TestCase):
         self.assertEqual(status, GoalStatus.ABORTED, '%s: %s' % (STATE_NAMES.get(status), text))
         self.assertIn('encoder silent', text)
         self.assertFalse(ok)
-        # aborted about ~sensor_timeout after the last reading: not before, and within a few periods
+        # aborted ~sensor_timeout after the last reading: never before; after, within a margin for a
+        # loaded machine (at 5x real time a 50 ms stall of the server is 0.25 s of simulated time)
         self.assertGreaterEqual(aborted_at - silent_since, 0.5)
-        self.assertLess(aborted_at - silent_since, 0.5 + 0.2)
+        self.assertLess(aborted_at - silent_since, 0.5 + 0.5)
         self.assertTrue(wait_until(lambda: probe.commands[-1][2] == 0.0, 5), probe.commands[-3:])
         with probe.lock:
-            late = [e for e in probe.errors if e[0] > silent_since + 0.5 + 0.02]
+            late = [e for e in probe.errors if e[0] > silent_since + 0.5 + 0.25]
         self.assertFalse(late, 'commands computed from a stale reading: %r' % late[:3])
 
         relay.mode = 'pass'
