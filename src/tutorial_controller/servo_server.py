@@ -272,6 +272,9 @@ class ServoActionServer(object):
             if not self._server.is_new_goal_available():
                 self._server.current_goal = ServerGoalHandle()
                 self._server.next_goal = ServerGoalHandle()
+            inner = self._server.action_server
+            if inner.last_cancel > now:   # a "cancel all before t" from before the jump would cancel them too
+                inner.last_cancel = now
             with self._sensor_lock:
                 if self._heard_at is not None and self._heard_at > now:
                     self._heard_at = now
