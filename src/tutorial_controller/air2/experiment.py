@@ -24,6 +24,8 @@ Exits 0 when every target is met, 1 otherwise.
     ``~tank_radius`` (float, 7.5), ``~wheel_radius`` (float, 0.05): m, to measure the air gap.
     ``~detach_gap`` (float, 0.01): m of air gap under the wheels that counts as detached.
     ``~server_timeout`` (float, 30.0): wall s to wait for the action server.
+    ``~stall_timeout`` (float, 20.0): wall s without a ground-truth message that ends the run with an
+    error (the simulator died: sim time stopped, and a sim-time sleep would wait for ever).
 :Subscribed topics:
     ``ground_truth/odom`` (nav_msgs/Odometry), ``air2_control/feedback``.
 """
@@ -34,12 +36,14 @@ import threading
 
 import actionlib
 import rospy
+from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
 from tutorial_controller import params as P
 from tutorial_controller.air2.motion_control import package_path
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
+from tutorial_controller.servo_client import STATE_NAMES
 from tutorial_controller.step_metrics import step_metrics
 
 AXES = ('x_dot', 'y_dot', 'theta_dot')
@@ -55,6 +59,7 @@ PARAMS = [
     P.Param('wheel_radius', 0.05, float, P.positive, 'm'),
     P.Param('detach_gap', 0.01, float, P.positive, 'm'),
     P.Param('server_timeout', 30.0, float, P.positive, 'wall s'),
+    P.Param('stall_timeout', 20.0, float, P.positive, 'wall s without ground truth that ends the run'),
 ]
 
 
@@ -73,16 +78,16 @@ def chapter_setpoints(speed, turn_rate):
 def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, detach_gap):
     """Figures per set-point from the recordings (pure).
 
-    ``setpoints``: (label, goal, mode, t_start, t_end); ``truth``: (t, xi, position) samples;
+    ``setpoints``: (label, goal, mode, t_start, t_end, how the goal ended early or None); ``truth``: (t, xi, position) samples;
     ``feedback``: (t, set-point index, mode, phase) samples. Returns a list of dicts.
     """
     rows = []
     previous_goal = (0.0, 0.0, 0.0)
-    for index, (label, goal, mode, start, end) in enumerate(setpoints):
+    for index, (label, goal, mode, start, end, ended_early) in enumerate(setpoints):
         samples = [(t, xi, pos) for t, xi, pos in truth if start <= t < end]
         fb = [(t, m, ph) for t, i, m, ph in feedback if i == index]
         row = {'label': label, 'goal': list(goal), 'expected_mode': mode, 'start': start, 'end': end,
-               'modes': sorted({m for _, m, _ in fb}), 'axes': {}}
+               'modes': sorted({m for _, m, _ in fb}), 'axes': {}, 'ended_early': ended_early}
         # Re-orienting: feedback samples outside the driving phase, each worth its interval.
         reorienting = 0.0
         for (t0, _, phase), (t1, _, _) in zip(fb, fb[1:]):
@@ -93,7 +98,7 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
         row['max_gap'] = max(gaps) if gaps else None
         row['attached'] = bool(gaps) and max(gaps) < detach_gap
         row['mode_ok'] = bool(fb) and row['modes'] == [mode]
-        ok = row['mode_ok'] and row['attached']
+        ok = row['mode_ok'] and row['attached'] and ended_early is None
         for k, axis in enumerate(AXES):
             if goal[k] == 0.0 or not samples:
                 continue
@@ -126,10 +131,13 @@ def format_rows(rows):
                 cell(f['overshoot_pct'], '%.1f'), cell(f['ss_error_pct'], '%.2f'), row['reorienting_time'],
                 cell(None if row['max_gap'] is None else 1000 * row['max_gap'], '%.2f'),
                 'yes' if (f['ss_ok'] and row['mode_ok'] and row['attached']) else 'NO'))
+    for row in rows:
+        if row['ended_early']:
+            lines.append('%s: the goal ended early: %s' % (row['label'], row['ended_early']))
     return '\n'.join(lines)
 
 
-def plot(rows, truth, output_dir, tank_radius):
+def plot(rows, truth, output_dir, tank_radius, odometry=()):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -177,6 +185,9 @@ def plot(rows, truth, output_dir, tank_radius):
     units = ('m/s', 'm/s', 'rad/s')
     for k, (axis, ax) in enumerate(zip(AXES, axes)):
         ax.plot(times, xi[:, k], color='tab:blue', linewidth=0.8, label='obtained (ground truth)')
+        if len(odometry):
+            ax.plot([t for t, _ in odometry], [v[k] for _, v in odometry], color='tab:green', linewidth=0.6,
+                    alpha=0.7, label='odometry (encoders)')
         desired_t, desired_v = [], []
         for row in rows:
             desired_t += [row['start'], row['end']]
@@ -199,9 +210,12 @@ class Experiment(object):
         from tutorial_controller.msg import MotionControlAction
         self.settings = settings
         self._lock = threading.Lock()
-        self.truth, self.feedback = [], []
+        self.truth, self.feedback, self.odometry = [], [], []
+        self.imu_heard = threading.Event()
         self.client = actionlib.SimpleActionClient(ACTION_NAME, MotionControlAction)
         rospy.Subscriber('ground_truth/odom', Odometry, self._on_truth, queue_size=50)
+        rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=50)
+        rospy.Subscriber('imu', rospy.AnyMsg, lambda _: self.imu_heard.set(), queue_size=1)
 
     def _on_truth(self, msg):
         t = msg.header.stamp.to_sec()
@@ -209,15 +223,41 @@ class Experiment(object):
         with self._lock:
             self.truth.append((t, (tw.linear.x, tw.linear.y, tw.angular.z), (p.x, p.y, p.z)))
 
+    def _on_odometry(self, msg):
+        tw = msg.twist.twist
+        with self._lock:
+            self.odometry.append((msg.header.stamp.to_sec(), (tw.linear.x, tw.linear.y, tw.angular.z)))
+
     def _on_feedback(self, index, fb):
         with self._lock:
             self.feedback.append((rospy.get_rostime().to_sec(), index, fb.mode, fb.phase))
+
+    def _hold(self, until):
+        """Waits until ROS time ``until``. The experiment is a driver: its patience with a simulator that
+        stopped publishing is wall-clock (``~stall_timeout``); what it records is all ROS time."""
+        import time
+        heard, heard_at = len(self.truth), time.monotonic()
+        while rospy.get_rostime().to_sec() < until and not rospy.is_shutdown():
+            time.sleep(0.01)
+            if len(self.truth) != heard:
+                heard, heard_at = len(self.truth), time.monotonic()
+            elif time.monotonic() - heard_at > self.settings['stall_timeout']:
+                raise RuntimeError('no ground truth for %.0f wall s: the simulator stopped'
+                                   % self.settings['stall_timeout'])
 
     def run(self):
         from tutorial_controller.msg import MotionControlGoal
         s = self.settings
         if not self.client.wait_for_server(rospy.Duration(s['server_timeout'])):
             raise RuntimeError('no action server %s' % rospy.resolve_name(ACTION_NAME))
+        # the server aborts a goal before it has heard the odometry and the IMU
+        import time
+        deadline = time.monotonic() + s['server_timeout']
+        while not (self.odometry and self.truth and self.imu_heard.is_set()):
+            if time.monotonic() > deadline or rospy.is_shutdown():
+                raise RuntimeError('no odom, imu or ground_truth/odom within %.0f s' % s['server_timeout'])
+            time.sleep(0.01)
+        rospy.sleep(0.5)
         done = []
         for index, (label, goal, mode) in enumerate(chapter_setpoints(s['speed'], s['turn_rate'])):
             start = rospy.get_rostime().to_sec()
@@ -226,11 +266,16 @@ class Experiment(object):
             # the feedback is filed under its goal: the previous goal's may still arrive after ``start``
             self.client.send_goal(MotionControlGoal(*goal),
                                   feedback_cb=lambda fb, index=index: self._on_feedback(index, fb))
-            rospy.sleep(s['hold'])
-            done.append((label, goal, mode, start, rospy.get_rostime().to_sec()))
+            self._hold(start + s['hold'])
+            state = self.client.get_state()
+            ended_early = None if state == GoalStatus.ACTIVE else '%s: %s' % (
+                STATE_NAMES.get(state, state), self.client.get_goal_status_text())
+            if ended_early:
+                rospy.logerr('%s: set-point %s ended early: %s', rospy.get_name(), label, ended_early)
+            done.append((label, goal, mode, start, rospy.get_rostime().to_sec(), ended_early))
         self.client.cancel_all_goals()
         with self._lock:
-            truth, feedback = list(self.truth), list(self.feedback)
+            truth, feedback, self.recorded_odometry = list(self.truth), list(self.feedback), list(self.odometry)
         return evaluate(done, truth, feedback, s['ss_window'], s['wheel_radius'], s['tank_radius'],
                         s['detach_gap']), truth
 
@@ -238,8 +283,9 @@ class Experiment(object):
 def main():
     rospy.init_node('air2_experiment')
     settings = P.read_private(PARAMS)
-    rows, truth = Experiment(settings).run()
-    output_dir = settings['output_dir']
+    experiment = Experiment(settings)
+    rows, truth = experiment.run()
+    output_dir = os.path.normpath(settings['output_dir'])
     os.makedirs(output_dir, exist_ok=True)
     table = format_rows(rows)
     met = all(row['ok'] for row in rows)
@@ -249,7 +295,7 @@ def main():
         stream.write(table + '\n' + verdict + '\n')
     with open(os.path.join(output_dir, 'air2_results.json'), 'w') as stream:
         json.dump(rows, stream, indent=1)
-    plot(rows, truth, output_dir, settings['tank_radius'])
+    plot(rows, truth, output_dir, settings['tank_radius'], experiment.recorded_odometry)
     print(table)
     print(verdict)
     print('written: %s/{air2_path.png, air2_velocities.png, air2_table.txt, air2_results.json}' % output_dir)

@@ -11,8 +11,11 @@ Feedback, as in the chapter:
 * linear motion: the body's linear velocities x_dot_R, y_dot_R (odometry from the encoders);
 * orientation motion: theta_dot_R of the IMU, low-pass filtered by the caller (``filters.LowPass``);
 * free motion: the linear velocities and the steering rates beta_dot_R (the steering controllers' change
-  of error); its theta_dot comes from the filtered IMU, as in orientation motion (measured: closing it on
-  the encoders' theta_dot let the real rotation fall 40 % short, the wheels slip while they turn the body).
+  of error); its theta_dot comes from the same encoder odometry. Not from the IMU: with the steering
+  fixed (side-slip constraint), the only wheel-speed change that keeps the four wheels kinematically
+  consistent is a common scale of xi; an IMU correction of theta_dot alone is not one, so the wheels
+  fight and slip (measured: ground-truth x_dot off by up to 18 % as the heading turned; with the
+  encoder odometry 0.6 %).
 
 Each wheel-speed controller sees its own wheel's share of the body-velocity error: the error of the
 feedback components, mapped through the kinematics onto the wheel's rolling direction. Its output corrects
@@ -57,8 +60,9 @@ Command = collections.namedtuple('Command', [
 
 
 def package_path(*parts):
-    """A path inside the package (this file sits in src/tutorial_controller/air2/)."""
-    here = os.path.dirname(os.path.abspath(__file__))
+    """A path inside the package checkout (this file sits in src/tutorial_controller/air2/; the real path,
+    so that output/ lands in the checkout, not in a workspace's folder of links)."""
+    here = os.path.dirname(os.path.realpath(__file__))
     return os.path.join(here, '..', '..', '..', *parts)
 
 
@@ -107,7 +111,7 @@ class MotionController(object):
     def feedback(self, measurement):
         """The xi_R this controller closes its loop on (its unused axes filled with the odometry's)."""
         x_dot, y_dot, theta_dot = measurement.odometry
-        if self.mode in (ORIENTATION, FREE):
+        if self.mode == ORIENTATION:
             theta_dot = measurement.imu_theta_dot
         return (x_dot, y_dot, theta_dot)
 
@@ -129,11 +133,34 @@ class MotionController(object):
 
     def drive(self, goal, feed_forward, measurement, dt):
         """Wheel commands: the feed-forward speeds plus each wheel's fuzzy correction (rad/s)."""
+        if self.mode == FREE:
+            return self._drive_scaled(goal, feed_forward, measurement, dt)
         used = [g if on else 0.0 for g, on in zip(goal, self.axes)]
         fed_back = [f if on else 0.0 for f, on in zip(self.feedback(measurement), self.axes)]
         wanted = _rolling_speeds(self.kinematics, used, measurement.steering)
         obtained = _rolling_speeds(self.kinematics, fed_back, measurement.steering)
         return [ff + c.update(w, o, dt) for c, ff, w, o in zip(self.wheels, feed_forward, wanted, obtained)]
+
+    def _drive_scaled(self, goal, feed_forward, measurement, dt):
+        """Free motion: with the steering fixed, the wheel speeds stay kinematically consistent (no
+        wheel fights the others and slips) only when all four change by one factor. So each wheel
+        controller works on the same error - the body-velocity error's component along the goal, as a
+        fraction of it, in rad/s of the fastest wheel - and scales its wheel's feed-forward by the
+        common correction. (In linear and orientation motion the wheels' own shares of the error are
+        already one value, up to the sign of a reversed wheel.)"""
+        span2 = self.kinematics.half_span ** 2   # theta_dot weighted as the rim speed it makes
+        weights = (1.0, 1.0, span2)
+        norm = sum(w * g * g for w, g in zip(weights, goal))
+        reference = max(abs(ff) for ff in feed_forward)
+        if norm <= 0.0 or reference <= 0.0:
+            return list(feed_forward)
+        fed_back = self.feedback(measurement)
+        scale = sum(w * g * f for w, g, f in zip(weights, goal, fed_back)) / norm   # 1 when on target
+        commands = []
+        for controller, ff in zip(self.wheels, feed_forward):
+            correction = controller.update(reference, scale * reference, dt)
+            commands.append(ff * (1.0 + correction / reference))
+        return commands
 
 
 class ScheduledFuzzyControl(object):
