@@ -11,10 +11,11 @@ from tutorial_controller.fuzzy.fll import run_fuzzylite
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
 SERVO = load_definition(SERVO_YAML)
 TOLERANCE = 1e-3   # the budget; measured max difference: 5e-13 (fuzzylite printed with 12 decimals)
+# The independent cross-check must run, not skip: tools/setup.sh installs Debian's fuzzylite (apt-packages.txt).
+assert shutil.which('fuzzylite'), 'the fuzzylite command is missing: run bash tools/setup.sh'
 GRID = [(float(e), float(ce)) for e in np.linspace(-8.0, 8.0, 41) for ce in np.linspace(-8.0, 8.0, 41)]
 
 
-@pytest.mark.skipif(shutil.which('fuzzylite') is None, reason='Debian package fuzzylite not installed')
 @pytest.mark.parametrize('mode', ['zero', 'clamp'])
 def test_export_evaluates_like_the_compiled_engine_on_the_41x41_grid(mode):
     definition = SERVO.with_out_of_range(mode)
@@ -42,7 +43,6 @@ def test_fll_text_names_every_term_and_rule():
     assert 'lock-range: true' not in text
 
 
-@pytest.mark.skipif(shutil.which('fuzzylite') is None, reason='Debian package fuzzylite not installed')
 def test_export_command_writes_and_verifies(tmp_path, capsys):
     from tutorial_controller.export_fll import run
     target = tmp_path / 'servo.fll'
