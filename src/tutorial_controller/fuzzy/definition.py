@@ -24,9 +24,11 @@ The YAML (see config/fuzzy/servo.yaml) is the contract every fuzzy controller in
     law: {gain: 0.0111111, limits: [-3.14159265, 3.14159265]}   # optional: defaults of the incremental law
 
 Shapes are ``[triangle, a, b, c]`` and ``[trapezoid, a, b, c, d]``; their vertices must lie within the
-variable's range (so both out-of-range modes mean the same in every evaluator, fuzzylite included).
+variable's range (so each out-of-range mode means the same in every evaluator, fuzzylite included).
+Variable and term names are identifiers (they go verbatim into FLL rules).
 
-API: ``load_definition(path)`` (``package_definition_path('servo')`` finds the package's files) or ``FuzzyDefinition.from_dict(d)``; ``definition.with_out_of_range(mode)``;
+API: ``load_definition(path)`` (``package_definition_path('servo')`` finds the package's files) or
+``FuzzyDefinition.from_dict(d)``; ``definition.with_out_of_range(mode)``;
 ``definition.digest`` (hash of the canonical content, the compile cache key); ``build_skfuzzy(definition)``.
 Evaluate with ``tutorial_controller.fuzzy.compiled.compile_definition(definition)``.
 """
