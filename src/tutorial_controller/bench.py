@@ -9,6 +9,7 @@ The JSON is also written to ``output/bench/bench.json`` of the checkout.
 """
 import json
 import os
+import struct
 import sys
 import threading
 import time
@@ -147,9 +148,17 @@ def goal_switch_latency_stock():
             return dict(measure_goal_switches(), server='stock SimpleActionServer execute_cb port')
 
 
-def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', server_node='/TutorialServer'):
+def feedback_stamp(msg):
+    """header.stamp (s) of a serialised action feedback: the server's clock when it sent the step's feedback."""
+    secs, nsecs = struct.unpack_from('<II', msg._buff, 4)   # after header.seq
+    return secs + 1e-9 * nsecs
+
+
+def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', server_node='/TutorialServer',
+             action='pid_control'):
     """``server_node`` of ``launch_file`` at ``rate`` Hz on wall time with a goal running; command
-    periods, CPU, RSS."""
+    periods (at a subscriber, and from the server's own stamps on the action feedback of each step),
+    CPU, RSS."""
     import rospy
     from geometry_msgs.msg import Vector3
     from std_msgs.msg import Float64
@@ -157,6 +166,7 @@ def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', se
         cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
         commands = Arrivals('/motor/servo', Float64)
         errors = Arrivals('/control/error', Vector3)   # published with a deeper queue than the command
+        feedback = Arrivals('/%s/feedback' % action, rospy.AnyMsg, feedback_stamp)
         try:
             if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
                 raise RuntimeError('no client on /cmd_pos')
@@ -173,18 +183,25 @@ def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', se
             end, cpu1, rss1 = time.perf_counter(), server.cpu_times(), server.memory_info().rss
             arrivals = [t for t, _ in commands.since(start) if t <= end]
             error_count = len([t for t, _ in errors.since(start) if t <= end])
+            stamps = [stamp for t, stamp in feedback.since(start) if t <= end]
         finally:
             commands.close()
             errors.close()
+            feedback.close()
             cmd_pos.unregister()
     # a switch sends one extra command at once: leave out the periods around each switch
     periods = [b - a for a, b in zip(arrivals, arrivals[1:])
                if not any(a - 0.001 <= s <= b + 0.03 for s in switches)]
+    # the same from the server's stamps (wall time: use_sim_time false); a switch's extra step is a
+    # period far below nominal, so periods under half of it are left out
+    stamped = [b - a for a, b in zip(stamps, stamps[1:]) if b - a >= 0.5 / rate]
     wall = end - start
     cpu = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / wall
     return {'rate_hz': rate, 'seconds': round(wall, 1), 'achieved_rate_hz': round(len(arrivals) / wall, 2),
             'control_error_rate_hz': round(error_count / wall, 2),
-            'command_period': summary_ms(periods), 'cpu_percent_of_a_core': round(100 * cpu, 2),
+            'command_period': summary_ms(periods),
+            'server_stamped_period': summary_ms(stamped) if stamped else None,
+            'cpu_percent_of_a_core': round(100 * cpu, 2),
             'rss_start_mb': round(rss0 / 2 ** 20, 3), 'rss_end_mb': round(rss1 / 2 ** 20, 3),
             'rss_growth_mb': round((rss1 - rss0) / 2 ** 20, 3),
             'rss_growth_mb_per_10min_extrapolated': round((rss1 - rss0) / 2 ** 20 * 600.0 / wall, 3),
