@@ -24,10 +24,16 @@ adhesion_characteristic_gap: 0.005
 # and nothing worth modelling beyond 30 mm (F(30 mm) = 0.7 N).
 adhesion_max_gap: 0.03
 
-# PyBullet's gain on the position error of a held wheel (its default, 0.1): with it the robot creeps
-# 0.1-0.2 mm in 9 s on the vertical wall at 200-500 Hz.
+# A wheel at speed 0 is braked (velocity 0 at the motor's full 3 N m). With 150 solver iterations the
+# robot held on the vertical wall creeps 0.09-0.25 mm in 10 s at every heading tried (0-90 degrees);
+# holding the wheels' angles by position control instead made it slip and turn at headings between the
+# axes (24 mm and 20 degrees in 10 s at 15 degrees), and 50 iterations let the brake creep 2.4 mm/s.
+wheel_hold: brake
+# PyBullet's gain on the position error when wheel_hold is position (its default).
 hold_position_gain: 0.1
-solver_iterations: 50
+# At most 150 iterations per step (the solver stops once converged): the brake and the velocity motors
+# need them (the motors reach 1.95 of 2 rad/s at 50 iterations climbing, 2.00 at 150).
+solver_iterations: 150
 
 # Start on the equator: the wall is vertical and gravity pulls straight along the surface (the hardest
 # place to hold on); heading 0 points the front wheel up the tank.

@@ -88,12 +88,17 @@ def test_limits_come_from_the_urdf_and_its_geometry_is_checked(make_plant):
         make_plant(half_span=0.2)
 
 
-def test_held_wheels_keep_it_on_the_vertical_wall(make_plant):
-    plant = make_plant()
+@pytest.mark.parametrize('heading', [0.0, 15.0, 45.0, 90.0])
+def test_held_wheels_keep_it_on_the_vertical_wall_at_any_heading(make_plant, heading):
+    # 15 degrees is where a position hold slipped and turned (24 mm, 20 degrees in 10 s)
+    plant = make_plant(start_heading=heading)
     run(plant, 1.0)
-    start = plant.base_state()[0]
+    start, start_q = plant.base_state()[:2]
     run(plant, 10.0)
-    assert np.linalg.norm(plant.base_state()[0] - start) < 0.001
+    position, q = plant.base_state()[:2]
+    turned = plant.rotation(start_q).T @ plant.rotation(q)
+    assert np.linalg.norm(position - start) < 0.001
+    assert abs(math.degrees(math.atan2(turned[1, 0], turned[0, 0]))) < 0.05
     assert np.all(np.abs(plant.wheel_gaps()) < 0.001)
 
 

@@ -9,9 +9,13 @@ Every ``step``: the magnetic pull of each wheel (``adhesion.MagneticAdhesion``, 
 applied at the wheel's centre so it makes no torque about the axle) and one physics step.
 
 Actuators, as on the robot: a servo per steering joint (position control, capped speed and torque) and a
-brushless motor per wheel (velocity control, capped torque). A wheel commanded to speed 0 is held by
-position control at the angle it had when the command arrived: velocity control at 0 lets the robot creep
-down a vertical wall (about 1 cm/s measured in issue 4), the position hold does not.
+brushless motor per wheel (velocity control, capped torque). A wheel commanded to speed 0 is held
+(``wheel_hold``): by default by a brake, velocity control at 0 with the motor's full torque, with enough
+solver iterations (150) that it does not creep (issue 4 measured 1 cm/s of creep with a velocity hold, at
+fewer iterations). The alternative, ``position``, holds the angle the wheel had when the command came by
+PyBullet position control; it creeps least with the front wheel pointing straight up or across the slope,
+but at other headings the four stiff holds and the contacts' friction build internal forces that slip:
+at 15 degrees off the slope the robot turned 20 degrees and slid 24 mm in 10 s (docs/air2_sim.md).
 """
 import math
 
@@ -22,6 +26,8 @@ from tutorial_controller import params as P
 from .adhesion import MagneticAdhesion
 from .kinematics import GEOMETRY_PARAMS, JOINT_NAMES, STEER_JOINTS, WHEEL_JOINTS
 
+
+WHEEL_HOLDS = ('brake', 'position')
 
 # The physical values the URDF does not hold (the URDF holds masses, geometry, joint limits, torques and
 # speeds). Their reasons are in config/air2.yaml; these defaults are the same values (a unit test checks).
@@ -34,8 +40,11 @@ PHYSICAL_PARAMS = [
     P.Param('adhesion_peak_force', 150.0, float, P.non_negative, 'F0: pull of one wheel in contact, N'),
     P.Param('adhesion_characteristic_gap', 0.005, float, P.positive, 'g0: air gap of half the pull, m'),
     P.Param('adhesion_max_gap', 0.03, float, P.positive, 'no pull beyond this air gap, m'),
-    P.Param('hold_position_gain', 0.1, float, P.positive, 'PyBullet position gain of a held wheel'),
-    P.Param('solver_iterations', 50, int, P.positive, 'PyBullet constraint solver iterations per step'),
+    P.Param('wheel_hold', 'brake', str, P.one_of(*WHEEL_HOLDS),
+            'how a wheel at speed 0 is held: brake (velocity 0 at full torque) or position (its angle)'),
+    P.Param('hold_position_gain', 0.1, float, P.positive, 'PyBullet position gain of a wheel held by position'),
+    P.Param('solver_iterations', 150, int, P.positive, 'PyBullet constraint solver iterations per step (at '
+            'most: it stops once converged)'),
     P.Param('start_latitude', 0.0, float, lambda v: None if -80 <= v <= 80 else 'must be within [-80, 80]',
             'start latitude, degrees (0: the equator, a vertical wall)'),
     P.Param('start_heading', 0.0, float, None, 'start heading, degrees from up-the-tank about the normal'),
@@ -191,20 +200,20 @@ class Air2Plant(object):
         return angle
 
     def command_wheel_speed(self, wheel, speed, force=False):
-        """Drive wheel ``wheel`` at ``speed`` rad/s (clipped); 0 holds it at its present angle."""
+        """Drive wheel ``wheel`` at ``speed`` rad/s (clipped); 0 holds it (``wheel_hold``)."""
         cap = self.wheel_max_speed
         speed = min(max(float(speed), -cap), cap)
         if speed == self.wheel_speeds[wheel] and not force:
-            return speed          # unchanged: keep the latched hold angle instead of re-latching
+            return speed          # unchanged (and a position hold keeps the angle it latched)
         self.wheel_speeds[wheel] = speed
         joint = self.wheel_ids[wheel]
-        if speed == 0.0:
+        if speed == 0.0 and self.p['wheel_hold'] == 'position':
             angle = pybullet.getJointState(self.robot, joint, physicsClientId=self.client)[0]
             pybullet.setJointMotorControl2(self.robot, joint, pybullet.POSITION_CONTROL, targetPosition=angle,
                                            targetVelocity=0.0, force=self.wheel_torque,
                                            positionGain=self.p['hold_position_gain'], velocityGain=1.0,
                                            physicsClientId=self.client)
-        else:
+        else:   # driving, or the brake: velocity 0 at full torque
             pybullet.setJointMotorControl2(self.robot, joint, pybullet.VELOCITY_CONTROL, targetVelocity=speed,
                                            force=self.wheel_torque, physicsClientId=self.client)
         return speed

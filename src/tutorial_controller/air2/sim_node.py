@@ -5,7 +5,7 @@ All topic names are relative: the launch file pushes the robot's namespace (``/a
 :Subscribed topics:
     ``<wheel>_wheel/command`` (std_msgs/Float64)
         wheel speed of the brushless motor, rad/s (positive rolls along the steering angle); 0 holds the
-        wheel at its present angle (position hold). Clipped to the URDF's speed limit. ``<wheel>`` is
+        wheel (a brake by default, ``~wheel_hold``). Clipped to the URDF's speed limit. ``<wheel>`` is
         front, rear, left or right.
     ``<wheel>_steer/command`` (std_msgs/Float64)
         steering angle of the servo, rad, within the URDF's limits (clipped, with a warning).
