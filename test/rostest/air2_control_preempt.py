@@ -49,10 +49,14 @@ class PreemptMidSteering(unittest.TestCase):
         first = probe.feedback_of(diagonal)[0][1]
         self.assertIn(first.phase, ('stopping', 'steering'), 'drove straight away from %r' % swing_seen)
         self.assertEqual(list(first.wheel_speeds), [0.0] * 4)
-        # Until it drove, no wheel command but 0 and no wheel rolled while a servo was off its angle.
+        # Until it drove, every step's wheel commands were 0 (the feedback carries each step's set-points;
+        # the command topics' receive times can lag a step behind on a loaded machine) ...
         target = [math.pi / 4] * 4
-        for t, index, value in probe.between('wheel_commands', diagonal_at, driving_at - 0.011):
-            self.assertEqual(value, 0.0, 'wheel %d commanded %r at %.3f before driving' % (index, value, t))
+        for t, f in probe.feedback_of(diagonal):
+            if f.phase != 'driving':
+                self.assertEqual(list(f.wheel_speeds), [0.0] * 4, 'wheels commanded %r at %.3f in %s' % (
+                    list(f.wheel_speeds), t, f.phase))
+        # ... the body stood still, and no wheel rolled while a servo was off its angle.
         for t, xi in probe.between('truth', diagonal_at, driving_at - 0.011):
             self.assertLess(math.hypot(xi[0], xi[1]), STILL, 'the body moved at %r at %.3f while steering' % (xi, t))
         for t, steering, wheels in probe.between('joints', diagonal_at, end):
