@@ -26,8 +26,9 @@ class ImuNoise(unittest.TestCase):
         gravity = rospy.get_param('air2_sim/gravity')
         probe = Air2Probe()
         self.assertTrue(probe.wait_for_topics(series=('truth', 'imu')), 'the simulator publishes nothing')
-        self.assertTrue(probe.wait_sim_time(SETTLE_S + SAMPLE_S, timeout=45), 'sim time stalled')
-        samples = probe.between('imu', SETTLE_S, SETTLE_S + SAMPLE_S)
+        start = max(SETTLE_S, probe.sim_time())   # the simulator does not wait for this probe
+        self.assertTrue(probe.wait_sim_time(start + SAMPLE_S, timeout=45), 'sim time stalled')
+        samples = probe.between('imu', start, start + SAMPLE_S)
         n = len(samples)
         self.assertGreaterEqual(n, 0.99 * 100 * SAMPLE_S, 'only %d IMU readings in %g s' % (n, SAMPLE_S))
         stamps = np.array([s[0] for s in samples])

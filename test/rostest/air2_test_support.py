@@ -15,6 +15,20 @@ from std_msgs.msg import Float64
 from tutorial_controller.air2.kinematics import WHEELS
 
 
+def rotation(q):
+    """Rotation matrix of a quaternion (x, y, z, w)."""
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def yaw_between(q0, q1):
+    """Turn (rad) about the body's z axis from orientation q0 to q1."""
+    relative = rotation(q0).T @ rotation(q1)
+    return math.atan2(relative[1, 0], relative[0, 0])
+
+
 def wait_until(predicate, timeout, poll=0.005):
     """True once predicate() holds, False after timeout wall seconds."""
     deadline = time.monotonic() + timeout
@@ -28,7 +42,7 @@ def wait_until(predicate, timeout, poll=0.005):
 class Air2Probe(object):
     def __init__(self):
         self.lock = threading.Lock()
-        self.truth = []     # (t, position xyz, twist [vx, vy, vz, wx, wy, wz])
+        self.truth = []     # (t, position xyz, twist [vx, vy, vz, wx, wy, wz], quaternion xyzw)
         self.odom = []      # (t, pose [x, y, yaw], twist [x_dot, y_dot, theta_dot])
         self.imu = []       # (t, gyro xyz, accel xyz, gyro variance, accel variance)
         self.joints = []    # (t, names, positions, velocities)
@@ -42,9 +56,10 @@ class Air2Probe(object):
     # --- recording ----------------------------------------------------------------------------------
     def _on_truth(self, msg):
         p, v, w = msg.pose.pose.position, msg.twist.twist.linear, msg.twist.twist.angular
+        q = msg.pose.pose.orientation
         with self.lock:
             self.truth.append((msg.header.stamp.to_sec(), np.array([p.x, p.y, p.z]),
-                               np.array([v.x, v.y, v.z, w.x, w.y, w.z])))
+                               np.array([v.x, v.y, v.z, w.x, w.y, w.z]), np.array([q.x, q.y, q.z, q.w])))
 
     def _on_odom(self, msg):
         p, q, v, w = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist.linear, msg.twist.twist.angular
