@@ -154,7 +154,7 @@ def fuzzy_server_loop_100hz():
     a goal switch every 5 s, RSS extrapolated linearly to 10 minutes."""
     from tutorial_controller import bench
     return bench.run_loop(100.0, bench.LOOP_SECONDS, switch_every=5.0, launch_file='fuzzycontrol.launch',
-                          server_node='/FuzzyServer')
+                          server_node='/FuzzyServer', action='fuzzy_control')
 
 
 # (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
