@@ -2,6 +2,7 @@
 # config/air2.yaml, whose wheel_radius and half_span the kinematics share with the simulator).
 # Each value's meaning: the :ROS Parameters: block of src/tutorial_controller/air2/server.py.
 rate: 100.0                 # Hz: the chapter's servers run at 100 Hz
+feedback_rate: 20.0         # Hz of action feedback (a change of mode or phase goes out at once)
 sensor_timeout: 0.5         # s: odom and joint_states come at 50 Hz, the IMU at 100 Hz
 # Switcher (MUX): a component counts as commanded above these (4 % / 2.5 % of the top speeds, well above
 # the noise of a joystick at rest, well below the inspection speeds).

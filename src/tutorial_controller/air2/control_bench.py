@@ -5,9 +5,12 @@
   wait), driving in each motion mode, at the 100 Hz rate of the server. Target: <= 1 ms per tick.
 * ``skfuzzy_eight_ms``: for comparison, eight stock scikit-fuzzy ``ControlSystemSimulation.compute()``
   calls of the same two definitions (4 wheel, 4 steering), the cost of one tick done the textbook way.
-* ``launch_rtf``: simulated seconds per wall second of the whole AIR-2 launch (simulator, odometry,
-  robot_state_publisher, server, client) headless as fast as it goes, while a free-motion goal runs
-  (everything working). Target: >= 5. Needs the built workspace (rosrun/roslaunch on the PATH).
+* ``launch_unpaced_rtf``, ``launch_paced_5x_rtf``: simulated seconds per wall second of the whole AIR-2
+  launch (simulator, odometry, robot_state_publisher, server) headless, unpaced and paced at 5x, while a
+  free-motion goal runs; with
+  ``launch_goal_still_active`` (the goal survived) and ``launch_control_rate_hz``, the control steps per
+  simulated second (100 when the server keeps up with the unpaced simulator). Target: >= 5. Needs the
+  built workspace (roslaunch on the PATH).
 
 ``python -m tutorial_controller.air2.control_bench [--no-launch]`` prints the dict as JSON.
 """
@@ -103,14 +106,17 @@ def _free_port():
         return s.getsockname()[1]
 
 
-def launch_rtf(wall_seconds=20.0, startup_timeout=60.0):
-    """Starts air2.launch headless at an unlimited real-time factor on its own master, runs a free-motion
-    goal and measures simulated s per wall s over ``wall_seconds`` (in a probe subprocess: rospy allows
-    one node per process)."""
+def launch_rtf(real_time_factor=0.0, wall_seconds=20.0, startup_timeout=60.0):
+    """Starts air2.launch headless at ``real_time_factor`` (0: unpaced) on its own master, runs a
+    free-motion goal and measures simulated s per wall s over ``wall_seconds`` (in a probe subprocess:
+    rospy allows one node per process). Keys are prefixed ``launch_<label>_``."""
+    label = 'unpaced' if real_time_factor <= 0 else 'paced_%gx' % real_time_factor
     port = _free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    # sensor_timeout 2 s of sim time: unpaced, a node descheduled for 0.1 s wall misses ~1 s of sim time
     launch = subprocess.Popen(['roslaunch', '-p', str(port), 'tutorial_controller', 'air2.launch',
-                               'real_time_factor:=0', 'output:=log', 'client:=false'],
+                               'real_time_factor:=%g' % real_time_factor, 'output:=log', 'client:=false',
+                               'sensor_timeout:=2.0'],
                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
     try:
@@ -119,8 +125,8 @@ def launch_rtf(wall_seconds=20.0, startup_timeout=60.0):
                                env=env, capture_output=True, text=True, timeout=startup_timeout + wall_seconds + 30)
         lines = [line for line in probe.stdout.splitlines() if line.startswith('{')]
         if probe.returncode != 0 or not lines:
-            return {'launch_rtf': None, 'launch_rtf_error': (probe.stderr or probe.stdout)[-400:]}
-        return json.loads(lines[-1])
+            return {'launch_%s_error' % label: (probe.stderr or probe.stdout)[-400:]}
+        return {'launch_%s_%s' % (label, key): value for key, value in json.loads(lines[-1]).items()}
     finally:
         os.killpg(launch.pid, 2)     # SIGINT: roslaunch shuts its nodes down
         try:
@@ -134,10 +140,31 @@ def _rtf_probe(wall_seconds, startup_timeout):
     import actionlib
     import rospy
     from tutorial_controller.msg import MotionControlAction, MotionControlGoal
+    import rosgraph
+    from std_msgs.msg import Float64
+    # rospy picks sim or wall time at init_node: wait for the launch to set /use_sim_time first
+    master, deadline = rosgraph.Master('/air2_rtf_probe'), time.monotonic() + startup_timeout
+    while True:
+        try:
+            if master.getParam('/use_sim_time'):
+                break
+        except Exception:
+            pass   # master not up or the parameter not set yet
+        if time.monotonic() > deadline:
+            raise SystemExit('the launch never set /use_sim_time')
+        time.sleep(0.1)
     rospy.init_node('air2_rtf_probe', anonymous=True)
+    steps = []
+    # every control step publishes each wheel's command once (Float64 has no stamp: counted on arrival)
+    rospy.Subscriber('/air2/front_wheel/command', Float64, lambda m: steps.append(rospy.get_rostime().to_sec()),
+                     queue_size=1000)
     client = actionlib.SimpleActionClient('/air2/air2_control', MotionControlAction)
     if not client.wait_for_server(rospy.Duration(startup_timeout)):
         raise SystemExit('no /air2/air2_control server')
+    from nav_msgs.msg import Odometry
+    from sensor_msgs.msg import Imu
+    for topic, kind in (('/air2/odom', Odometry), ('/air2/imu', Imu)):   # a goal before them aborts
+        rospy.wait_for_message(topic, kind, timeout=startup_timeout)
     client.send_goal(MotionControlGoal(*BENCH_GOALS[FREE]))
     rospy.sleep(2.0)                      # past the re-orientation: driving
     sim0, wall0 = rospy.get_rostime().to_sec(), time.monotonic()
@@ -145,16 +172,21 @@ def _rtf_probe(wall_seconds, startup_timeout):
     sim1, wall1 = rospy.get_rostime().to_sec(), time.monotonic()
     state = client.get_state()
     client.cancel_all_goals()
-    print(json.dumps({'launch_rtf': (sim1 - sim0) / (wall1 - wall0), 'launch_rtf_sim_s': sim1 - sim0,
-                      'launch_rtf_wall_s': wall1 - wall0, 'launch_rtf_goal_state': state,
-                      'launch_rtf_target': 5.0}))
+    # control steps per simulated second while measured: 100 when the server keeps up with the simulator
+    done = [t for t in steps if sim0 <= t <= sim1]
+    print(json.dumps({'rtf': (sim1 - sim0) / (wall1 - wall0), 'sim_s': sim1 - sim0,
+                      'wall_s': wall1 - wall0, 'rtf_target': 5.0,
+                      'goal_still_active': state == actionlib.GoalStatus.ACTIVE,
+                      'goal_status_text': client.get_goal_status_text(),
+                      'control_rate_hz': len(done) / max(sim1 - sim0, 1e-9)}))
 
 
 def run(launch=True, ticks=2000):
     figures = tick_timing(ticks)
     figures.update(skfuzzy_eight())
     if launch:
-        figures.update(launch_rtf())
+        figures.update(launch_rtf(0.0))     # as fast as it goes: does the controller keep up?
+        figures.update(launch_rtf(5.0))     # paced at the target: achieved rtf with the controller at 100 Hz
     return figures
 
 

@@ -21,6 +21,8 @@ the servos at their last commands.
 
 :ROS Parameters:
     ``~rate`` (float, 100.0): control rate, Hz (ROS time).
+    ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
+    sent at once); 0: every control step. Feedback at 100 Hz doubled the server's CPU for no reader.
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
     ``~linear_threshold`` (float, 0.002), ``~angular_threshold`` (float, 0.005): m/s, rad/s above which
     the switcher counts a component as commanded.
@@ -95,6 +97,7 @@ def _is_gains(value):
 
 SERVER_PARAMS = [
     P.Param('rate', 100.0, float, P.positive, 'control rate, Hz'),
+    P.Param('feedback_rate', 20.0, float, P.non_negative, 'action feedback per s; 0: every step'),
     P.Param('sensor_timeout', 0.5, float, P.positive, 's of sensor silence that aborts a goal'),
     P.Param('linear_threshold', 0.002, float, P.positive, 'm/s'),
     P.Param('angular_threshold', 0.005, float, P.positive, 'rad/s'),
@@ -153,6 +156,7 @@ class Air2ControlServer(object):
         self._active = False
         self._shutting_down = False
         self._last_step = None
+        self._last_feedback = None     # (ROS time s, mode, phase) of the last feedback sent
         self._settle = SettleCheck(1.0 if settings['goal_tolerance'] > 0 else 0.0, settings['settle_time'])
         self._scales = (settings['linear_threshold'], settings['linear_threshold'], settings['angular_threshold'])
 
@@ -269,6 +273,7 @@ class Air2ControlServer(object):
             self._finish('abort', problem)
             return
         self._settle.reset()
+        self._last_feedback = None
         rospy.loginfo('%s: goal (%.4f, %.4f, %.4f): %s motion', rospy.get_name(), goal.x_dot, goal.y_dot,
                       goal.theta_dot, mode)
         self._last_step = now
@@ -303,11 +308,7 @@ class Air2ControlServer(object):
             pub.publish(Float64(value))
         for pub, value in zip(self._wheel_pubs, command.wheel_speeds):
             pub.publish(Float64(value))
-        feedback = self._feedback_class()
-        feedback.x_dot, feedback.y_dot, feedback.theta_dot = command.feedback
-        feedback.mode, feedback.phase = command.mode, command.phase
-        feedback.steering_angles, feedback.wheel_speeds = command.steering, command.wheel_speeds
-        self._server.publish_feedback(feedback)
+        self._publish_feedback(now.to_sec(), command)
         tolerance = self._settings['goal_tolerance']
         if tolerance > 0:
             if command.mode == STOP:
@@ -317,6 +318,18 @@ class Air2ControlServer(object):
             if command.phase == 'driving' and self._settle.settled(error, now.to_sec()):
                 self._finish('succeed', 'within %.1f %% of the goal for %.3f s' % (
                     100 * tolerance, self._settings['settle_time']), safe=False)
+
+    def _publish_feedback(self, now, command):
+        rate, last = self._settings['feedback_rate'], self._last_feedback
+        if last is not None and rate > 0 and now - last[0] < 1.0 / rate and now >= last[0] \
+                and (command.mode, command.phase) == last[1:]:
+            return
+        self._last_feedback = (now, command.mode, command.phase)
+        feedback = self._feedback_class()
+        feedback.x_dot, feedback.y_dot, feedback.theta_dot = command.feedback
+        feedback.mode, feedback.phase = command.mode, command.phase
+        feedback.steering_angles, feedback.wheel_speeds = command.steering, command.wheel_speeds
+        self._server.publish_feedback(feedback)
 
     def _control_step(self):
         now = rospy.get_rostime()
