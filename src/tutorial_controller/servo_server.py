@@ -123,6 +123,8 @@ class ServoActionServer(object):
     def start(self):
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
+        # actionlib's feedback goes out every step: synchronous too (connections made from now on)
+        self._server.action_server.feedback_pub.impl.set_queue_size(None)
         self._restart_status_timer_on_time_jumps()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%.0f Hz, %s commands)', rospy.get_name(), self.action_name,
