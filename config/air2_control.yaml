@@ -20,12 +20,14 @@ stop_speed: 0.05
 stop_timeout: 1.0         # s: then a wheel still read turning (e.g. off the surface) counts as stopped
 steer_tolerance: 0.03
 resteer_threshold: 0.05
-# The IMU's theta_dot is noisy (0.02 rad/s, a fifth of the set-point): a 0.3 s low-pass cuts the noise
-# by about 8 (sqrt(2 tau / dt_imu)) and is still fast next to the orientation loop.
-imu_time_constant: 0.3
+# The IMU's theta_dot is noisy (0.02 rad/s, a fifth of the set-point): a 0.5 s low-pass cuts the noise
+# by 10 (sqrt(2 tau / dt_imu) at 100 Hz); the orientation loop is slower still (gain below).
+imu_time_constant: 0.5
 # Per-mode law gains (the definitions' law.gain otherwise). The orientation loop closes on the filtered
-# IMU, whose 0.3 s lag would make the linear loop's integral gain ring: it gets a third of it.
+# IMU: with the linear loop's gain its 0.5 s lag rings and the filtered noise walks the correction
+# (measured: theta_dot outside 5 % for 18 s of a 20 s hold with 0.01 and tau 0.3 s; settled in 3 s with
+# 0.004 and tau 0.5 s), so it gets 0.004.
 gains:
   linear: {wheel: 0.03, steering: 0.03}
-  orientation: {wheel: 0.01, steering: 0.03}
+  orientation: {wheel: 0.004, steering: 0.03}
   free: {wheel: 0.03, steering: 0.03}

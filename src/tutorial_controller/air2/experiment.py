@@ -8,9 +8,11 @@ only, the controllers never see it) and the server's feedback, then writes to ``
 
 * ``air2_path.png``: the path on the sphere (3D, and unrolled as longitude/latitude);
 * ``air2_velocities.png``: desired against obtained x_dot, y_dot and theta_dot against time;
-* ``air2_table.txt`` and ``air2_results.json``: per set-point and commanded component, rise time,
-  overshoot, steady-state error (``step_metrics``), the time spent re-orienting the wheels (phases
-  stopping + steering), the modes the switcher chose, and the largest air gap to the tank.
+* ``air2_table.txt`` and ``air2_results.json``: per set-point and commanded component, rise time
+  (10-90 %), overshoot, settling time (into 5 % of the set-point for good, from the set-point's start,
+  re-orientation included), steady-state error (mean of the last ``~ss_window`` s; ``step_metrics``), the
+  time spent re-orienting the wheels (phases stopping + steering), the modes the switcher chose, and the
+  largest air gap to the tank. Ground truth comes at 50 Hz: a rise time of 0.00 means within one sample.
 
 The targets of issue 5 are checked and printed: steady-state error <= 5 % of each commanded component,
 the expected mode throughout every set-point, the robot attached (gap below ``~detach_gap``) all along.
@@ -107,7 +109,9 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
             # A set-point that re-oriented the wheels starts from standstill (the sequencer stopped them);
             # one that did not, from the previous set-point.
             origin = 0.0 if reorienting > 0 else previous_goal[k]
-            figures = step_metrics(times, values, start=origin, setpoint=goal[k], ss_window=ss_window)
+            # settling: into the target's band, 5 % of the set-point, for good
+            figures = step_metrics(times, values, start=origin, setpoint=goal[k], band=TARGET_SS_ERROR,
+                                   min_band=1e-9, ss_window=ss_window)
             figures['ss_error_pct'] = 100.0 * abs(figures['steady_state_error']) / abs(goal[k])
             figures['ss_ok'] = figures['ss_error_pct'] <= 100.0 * TARGET_SS_ERROR
             ok = ok and figures['ss_ok']
@@ -121,14 +125,15 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
 def format_rows(rows):
     def cell(value, fmt):
         return '-' if value is None else fmt % value
-    lines = ['%-18s %-11s %-9s %8s %9s %10s %10s %12s %9s %7s' % (
-        'set-point', 'mode', 'axis', 'goal', 'rise (s)', 'overshoot', 'ss error', 'reorient (s)',
+    lines = ['%-18s %-11s %-9s %8s %9s %10s %10s %10s %12s %9s %4s' % (
+        'set-point', 'mode', 'axis', 'goal', 'rise (s)', 'overshoot', 'settle (s)', 'ss error', 'reorient (s)',
         'gap (mm)', 'ok')]
     for row in rows:
         for axis, f in row['axes'].items():
-            lines.append('%-18s %-11s %-9s %8.4f %9s %9s%% %9s%% %12.2f %9s %7s' % (
+            lines.append('%-18s %-11s %-9s %8.4f %9s %9s%% %10s %9s%% %12.2f %9s %4s' % (
                 row['label'], '/'.join(row['modes']) or '-', axis, f['setpoint'], cell(f['rise_time'], '%.2f'),
-                cell(f['overshoot_pct'], '%.1f'), cell(f['ss_error_pct'], '%.2f'), row['reorienting_time'],
+                cell(f['overshoot_pct'], '%.1f'), cell(f['settling_time'], '%.2f'), cell(f['ss_error_pct'], '%.2f'),
+                row['reorienting_time'],
                 cell(None if row['max_gap'] is None else 1000 * row['max_gap'], '%.2f'),
                 'yes' if (f['ss_ok'] and row['mode_ok'] and row['attached']) else 'NO'))
     for row in rows:

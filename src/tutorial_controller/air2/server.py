@@ -36,7 +36,7 @@ the servos at their last commands.
     encoder still reads a speed (a wheel spinning off the surface must not block the sequence); 0: never.
     ``~steer_tolerance`` (float, 0.03): rad within which a servo counts as steered.
     ``~resteer_threshold`` (float, 0.05): rad of steering change made while driving.
-    ``~imu_time_constant`` (float, 0.3): s, low-pass filter of the IMU's theta_dot.
+    ``~imu_time_constant`` (float, 0.5): s, low-pass filter of the IMU's theta_dot.
     ``~wheel_definition``, ``~steering_definition`` (str, config/fuzzy/air2_wheel_speed.yaml,
     config/fuzzy/air2_steering.yaml): the fuzzy definitions.
     ``~gains`` (dict, {}): per mode, ``{wheel: g, steering: g}`` replacing a definition's law gain.
@@ -108,7 +108,7 @@ SERVER_PARAMS = [
     P.Param('stop_timeout', 1.0, float, P.non_negative, 's; 0: wait for the encoders for ever'),
     P.Param('steer_tolerance', 0.03, float, P.positive, 'rad'),
     P.Param('resteer_threshold', 0.05, float, P.positive, 'rad'),
-    P.Param('imu_time_constant', 0.3, float, P.positive, 's'),
+    P.Param('imu_time_constant', 0.5, float, P.positive, 's'),
     P.Param('wheel_definition', mc.package_path('config', 'fuzzy', 'air2_wheel_speed.yaml'), str, _is_file),
     P.Param('steering_definition', mc.package_path('config', 'fuzzy', 'air2_steering.yaml'), str, _is_file),
     P.Param('gains', {}, dict, _is_gains, 'mode -> {wheel, steering} law gains'),
