@@ -29,6 +29,8 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- PyBullet, scikit-fuzzy and matplotlib come from PyPI: see requirements.txt and tools/setup.sh -->
