@@ -48,7 +48,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.servo_sim_node import _sim_publisher
+from tutorial_controller.fast_ros import sync_publisher
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
@@ -110,10 +110,10 @@ class ServoActionServer(object):
         self._position = None
         self._heard_at = None          # ROS time of the last valid encoder reading
 
-        # Synchronous publishers (see servo_sim_node._sim_publisher): a queued rospy publisher hands each
+        # Synchronous publishers (see fast_ros.sync_publisher): a queued rospy publisher hands each
         # message to a writer thread, which costs a GIL hand-over per message and delays it.
-        self._command_pub = _sim_publisher('/motor/servo', Float64)
-        self._error_pub = _sim_publisher('/control/error', Vector3)
+        self._command_pub = sync_publisher('/motor/servo', Float64)
+        self._error_pub = sync_publisher('/control/error', Vector3)
         self._sensor_sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_joint_state,
                                             queue_size=1, tcp_nodelay=True)
         self._thread = threading.Thread(target=self._control_loop, name='control_loop')

@@ -16,6 +16,7 @@ import threading
 import time
 
 from tutorial_controller import params as P
+from tutorial_controller.fast_ros import WallThrottle, stamp, sync_publisher, take_over_clock
 from tutorial_controller.servo_plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 
@@ -39,20 +40,6 @@ PARAMS = [
 ]
 
 
-class WallThrottle(object):
-    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
-
-    def __init__(self, period):
-        self.period, self._last = period, -math.inf
-
-    def __call__(self):
-        now = time.monotonic()
-        if now - self._last >= self.period:
-            self._last = now
-            return True
-        return False
-
-
 def package_urdf_path():
     """urdf/servo.urdf of the package as ROS finds it (devel or install space), else beside the source."""
     try:
@@ -64,25 +51,6 @@ def package_urdf_path():
 
 def encoder_delay_steps(delay_s, step_s):
     return int(round(delay_s / step_s))
-
-
-def stamp(ns):
-    import rospy
-    secs, nsecs = divmod(int(ns), 1000000000)
-    return rospy.Time(secs, nsecs)
-
-
-def _nodelay(publisher):
-    """Asks TCP_NODELAY on every connection of ``publisher`` (rospy sets it only when the subscriber asks,
-    and rospy's own /clock subscriber does not: Nagle would then batch the clock)."""
-    import socket
-    try:
-        for conn in list(publisher.impl.connections):
-            sock = getattr(conn, 'socket', None)
-            if sock is not None:
-                sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-    except Exception:  # internals of rospy; without them the clock still works, only less promptly
-        pass
 
 
 class ServoSim(object):
@@ -119,31 +87,17 @@ class ServoSim(object):
         self._warn_bad = WallThrottle(2.0)
         self.rejected = 0
 
-        self.encoder_pub = _sim_publisher('/sensor/encoder/servo', JointState)
+        self.encoder_pub = sync_publisher('/sensor/encoder/servo', JointState)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _sim_publisher('/clock', Clock)
+            self.clock_pub = sync_publisher('/clock', Clock)
             self._clock_msg = Clock()
-            self._own_clock_only()
+            self._set_rostime = take_over_clock()
         self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
                                             tcp_nodelay=True)
 
     # --- ROS side -----------------------------------------------------------------------------------
-    def _own_clock_only(self):
-        """This node makes the clock: it need not also receive its own /clock (at rtf 10 that is 10,000
-        messages a second to deserialize); it sets rospy's time directly when it publishes."""
-        try:
-            import rospy.impl.simtime as simtime
-            sub = getattr(simtime, '_clock_sub', None)
-            if sub is not None:
-                sub.unregister()
-                simtime._clock_sub = None
-            import rospy.rostime
-            self._set_rostime = rospy.rostime._set_rostime
-        except Exception:  # rospy internals; then it receives its own clock like any node
-            self._set_rostime = None
-
     def _on_command(self, msg):
         with self._lock:
             self._pending = msg.data
@@ -231,39 +185,6 @@ class ServoSim(object):
         self.plant.close()
 
 
-class _NoDelayListener(object):
-    """Sets TCP_NODELAY on each new connection of a publisher (see ``_nodelay``)."""
-
-    def __init__(self):
-        self.publisher = None
-
-    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
-        if self.publisher is not None:
-            _nodelay(self.publisher)
-
-    def peer_unsubscribe(self, topic_name, num_peers):
-        pass
-
-
-def _sim_publisher(topic, msg_class):
-    """A synchronous publisher with TCP_NODELAY on each connection.
-
-    Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
-    connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
-    the loop five times the CPU of writing to the sockets directly (measured as fast as possible with one
-    100 Hz controller listening: 0.093 against 0.018 CPU s per simulated s, 5x against 32x real time). The
-    messages are a few bytes and rospy subscribers drain their sockets continuously, so a write does not
-    block.
-    """
-    import warnings
-    import rospy
-    listener = _NoDelayListener()
-    with warnings.catch_warnings():
-        warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
-        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
-    return listener.publisher
-
-
 def main(argv=None):
     import sys
     import rospy
@@ -284,6 +205,10 @@ def main(argv=None):
         sim.run()
     except rospy.ROSInterruptException:
         pass
+    except rospy.ROSException:
+        if not rospy.is_shutdown():
+            raise
+        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
     except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
         rospy.logfatal('servo_sim: PyBullet stopped: %s', e)
         sys.exit(1)

@@ -33,9 +33,3 @@ def test_every_param_is_in_the_docstring():
 def test_nonsense_is_refused_with_the_name(name, value):
     with pytest.raises(P.ParamError, match='~' + name):
         P.validate(sim_node.PARAMS, {name: value})
-
-
-def test_the_servo_simulator_helpers_it_reuses_are_there():
-    # air2_sim borrows these from servo_sim_node (importing sim_node above already checks the names)
-    from tutorial_controller.servo_sim_node import ServoSim
-    assert callable(getattr(ServoSim, '_own_clock_only', None))

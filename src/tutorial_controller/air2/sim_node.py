@@ -48,7 +48,7 @@ from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twi
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 # The servo simulator's ROS helpers: stamps, a wall-clock throttle, synchronous TCP_NODELAY publishers,
 # owning the clock without receiving it.
-from tutorial_controller.servo_sim_node import ServoSim, WallThrottle, _sim_publisher, stamp
+from tutorial_controller.fast_ros import WallThrottle, stamp, sync_publisher, take_over_clock
 
 WHEEL_COMMAND = '%s_wheel/command'
 STEER_COMMAND = '%s_steer/command'
@@ -135,16 +135,16 @@ class Air2Sim(object):
         self._pending = {}
         self._warn = {kind: WallThrottle(2.0) for kind in ('bad', 'clipped', 'timeout')}
 
-        self.joint_pub = _sim_publisher('joint_states', JointState)
-        self.imu_pub = _sim_publisher('imu', Imu)
-        self.truth_pub = _sim_publisher('ground_truth/odom', Odometry)
-        self.tf_pub = _sim_publisher('/tf', TFMessage) if cfg['publish_tf'] else None
+        self.joint_pub = sync_publisher('joint_states', JointState)
+        self.imu_pub = sync_publisher('imu', Imu)
+        self.truth_pub = sync_publisher('ground_truth/odom', Odometry)
+        self.tf_pub = sync_publisher('/tf', TFMessage) if cfg['publish_tf'] else None
         self.marker_pub = rospy.Publisher('tank_marker', Marker, queue_size=1, latch=True)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = _sim_publisher('/clock', Clock)
-            ServoSim._own_clock_only(self)   # sets self._set_rostime; same reasoning as the servo simulator
+            self.clock_pub = sync_publisher('/clock', Clock)
+            self._set_rostime = take_over_clock()
         self.subscribers = []
         for i, wheel in enumerate(WHEELS):
             for kind, pattern in (('wheel', WHEEL_COMMAND), ('steer', STEER_COMMAND)):
@@ -330,6 +330,10 @@ def main(argv=None):
         sim.run()
     except rospy.ROSInterruptException:
         pass
+    except rospy.ROSException:
+        if not rospy.is_shutdown():
+            raise
+        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
     finally:
         sim.close()
 

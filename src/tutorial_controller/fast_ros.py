@@ -1,0 +1,90 @@
+"""Small rospy helpers for the nodes that publish at simulation rates (the simulators, the servo server).
+
+- ``sync_publisher(topic, msg_class)``: a synchronous publisher with TCP_NODELAY on every connection.
+- ``take_over_clock()``: for the node that makes /clock: stop receiving its own clock, set ROS time directly.
+- ``stamp(ns)``: a rospy.Time from integer nanoseconds (the simulators' exact clock).
+- ``WallThrottle(period)``: at most one True per ``period`` wall seconds, for warnings in a racing sim loop.
+"""
+import math
+import socket
+import time
+import warnings
+
+
+class WallThrottle(object):
+    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
+
+    def __init__(self, period):
+        self.period, self._last = period, -math.inf
+
+    def __call__(self):
+        now = time.monotonic()
+        if now - self._last >= self.period:
+            self._last = now
+            return True
+        return False
+
+
+def stamp(ns):
+    import rospy
+    secs, nsecs = divmod(int(ns), 1000000000)
+    return rospy.Time(secs, nsecs)
+
+
+def _set_nodelay(publisher):
+    """Asks TCP_NODELAY on every connection of ``publisher`` (rospy sets it only when the subscriber asks,
+    and rospy's own /clock subscriber does not: Nagle would then batch the clock)."""
+    try:
+        for conn in list(publisher.impl.connections):
+            sock = getattr(conn, 'socket', None)
+            if sock is not None:
+                sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    except Exception:  # rospy internals; without them messages still flow, only less promptly
+        pass
+
+
+class _NoDelayListener(object):
+    """Sets TCP_NODELAY on each new connection of a publisher."""
+
+    def __init__(self):
+        self.publisher = None
+
+    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
+        if self.publisher is not None:
+            _set_nodelay(self.publisher)
+
+    def peer_unsubscribe(self, topic_name, num_peers):
+        pass
+
+
+def sync_publisher(topic, msg_class):
+    """A synchronous publisher with TCP_NODELAY on each connection.
+
+    Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
+    connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
+    the loop five times the CPU of writing to the sockets directly (measured as fast as possible with one
+    100 Hz controller listening: 0.093 against 0.018 CPU s per simulated s, 5x against 32x real time). The
+    messages are small and rospy subscribers drain their sockets continuously, so a write does not block.
+    """
+    import rospy
+    listener = _NoDelayListener()
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
+        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
+    return listener.publisher
+
+
+def take_over_clock():
+    """For the node that publishes /clock: it need not also receive its own clock (at rtf 10 that is
+    10,000 messages a second to deserialize). Returns a function that sets this node's ROS time, or None
+    when rospy's internals are not as expected (then the node receives its own clock like any other)."""
+    try:
+        import rospy.impl.simtime as simtime
+        import rospy.rostime
+        sub = getattr(simtime, '_clock_sub', None)
+        if sub is not None:
+            sub.unregister()
+            simtime._clock_sub = None
+        return rospy.rostime._set_rostime
+    except Exception:
+        return None
