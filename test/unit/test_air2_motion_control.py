@@ -204,3 +204,31 @@ def test_switching_mode_is_bumpless_for_the_servos():
     command = control.tick(plant.measure(), DT)
     assert command.mode == FREE and command.phase == 'stopping'
     assert command.steering == pytest.approx(before, abs=0.01)
+
+
+# --- the IMU filter -------------------------------------------------------------------------------------
+def test_low_pass_starts_at_the_first_sample_and_is_exact_for_any_step():
+    from tutorial_controller.air2.filters import LowPass
+    lp = LowPass(0.5)
+    assert lp.update(0.1, 0.01) == 0.1
+    # a step input: after one time constant the output has covered 1 - 1/e, in 100 small steps or 1 big one
+    fine, coarse = LowPass(0.5), LowPass(0.5)
+    fine.update(0.0, 0.0), coarse.update(0.0, 0.0)
+    for _ in range(50):
+        fine.update(1.0, 0.01)
+    assert fine.value == pytest.approx(1 - math.exp(-1))
+    assert coarse.update(1.0, 0.5) == pytest.approx(1 - math.exp(-1))
+
+
+def test_low_pass_cuts_the_imu_noise_and_rejects_nan():
+    from tutorial_controller.air2.filters import LowPass
+    lp, rng = LowPass(0.5), random.Random(3)
+    out = [lp.update(0.1 + rng.gauss(0.0, 0.02), 0.01) for _ in range(3000)][500:]
+    mean = sum(out) / len(out)
+    std = math.sqrt(sum((v - mean) ** 2 for v in out) / len(out))
+    assert mean == pytest.approx(0.1, abs=0.002)
+    assert std < 0.02 / 6            # sqrt(2 tau / dt) = 10 in theory
+    before = lp.value
+    assert lp.update(float('nan'), 0.01) is None and lp.value == before
+    with pytest.raises(ValueError):
+        LowPass(0.0)

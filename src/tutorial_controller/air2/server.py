@@ -236,6 +236,8 @@ class Air2ControlServer(object):
             if at is None:
                 return None, 'no %s received yet' % rospy.resolve_name(topic)
             age = (now - at).to_sec()
+            if age < 0:
+                return None, 'no %s since ROS time jumped back' % rospy.resolve_name(topic)
             if age > timeout:
                 return None, '%s silent for %.3f s (~sensor_timeout %.3f s)' % (
                     rospy.resolve_name(topic), age, timeout)
