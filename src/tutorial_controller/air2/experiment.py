@@ -211,16 +211,21 @@ def plot(rows, truth, output_dir, tank_radius, odometry=()):
 
 
 class Experiment(object):
-    def __init__(self, settings):
+    """Runs the set-points; ``namespace`` is the robot's ('' = this node's own, as in the launch file)."""
+
+    def __init__(self, settings, namespace=''):
         from tutorial_controller.msg import MotionControlAction
         self.settings = settings
         self._lock = threading.Lock()
         self.truth, self.feedback, self.odometry = [], [], []
         self.imu_heard = threading.Event()
-        self.client = actionlib.SimpleActionClient(ACTION_NAME, MotionControlAction)
-        rospy.Subscriber('ground_truth/odom', Odometry, self._on_truth, queue_size=50)
-        rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=50)
-        rospy.Subscriber('imu', rospy.AnyMsg, lambda _: self.imu_heard.set(), queue_size=1)
+
+        def name(relative):
+            return rospy.names.ns_join(namespace, relative) if namespace else relative
+        self.client = actionlib.SimpleActionClient(name(ACTION_NAME), MotionControlAction)
+        rospy.Subscriber(name('ground_truth/odom'), Odometry, self._on_truth, queue_size=50)
+        rospy.Subscriber(name('odom'), Odometry, self._on_odometry, queue_size=50)
+        rospy.Subscriber(name('imu'), rospy.AnyMsg, lambda _: self.imu_heard.set(), queue_size=1)
 
     def _on_truth(self, msg):
         t = msg.header.stamp.to_sec()
@@ -285,12 +290,9 @@ class Experiment(object):
                         s['detach_gap']), truth
 
 
-def main():
-    rospy.init_node('air2_experiment')
-    settings = P.read_private(PARAMS)
-    experiment = Experiment(settings)
-    rows, truth = experiment.run()
-    output_dir = os.path.normpath(settings['output_dir'])
+def write_outputs(rows, truth, odometry, output_dir, tank_radius):
+    """Writes the table, the JSON and the PNGs; prints the table; returns True when every target is met."""
+    output_dir = os.path.normpath(output_dir)
     os.makedirs(output_dir, exist_ok=True)
     table = format_rows(rows)
     met = all(row['ok'] for row in rows)
@@ -300,8 +302,53 @@ def main():
         stream.write(table + '\n' + verdict + '\n')
     with open(os.path.join(output_dir, 'air2_results.json'), 'w') as stream:
         json.dump(rows, stream, indent=1)
-    plot(rows, truth, output_dir, settings['tank_radius'], experiment.recorded_odometry)
+    plot(rows, truth, output_dir, tank_radius, odometry)
     print(table)
     print(verdict)
     print('written: %s/{air2_path.png, air2_velocities.png, air2_table.txt, air2_results.json}' % output_dir)
+    return met
+
+
+def standalone(real_time_factor=4.0, hold=None):
+    """The whole experiment from a shell, as the demo runs its servo experiments: a private master on a
+    free port (``demo.RosSession``), air2.launch headless on sim time, the set-points, the outputs, then
+    everything shut down. Returns True when every target is met."""
+    import yaml
+    from tutorial_controller import demo
+    session = demo.RosSession('air2_experiment')
+    # the 2 s sensor timeout: see launch/air2_experiment.launch
+    launch = demo.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
+                               sensor_timeout='2.0')
+    try:
+        with open(package_path('config', 'air2.yaml')) as stream:
+            raw = {k: v for k, v in yaml.safe_load(stream).items() if k in ('tank_radius', 'wheel_radius')}
+        if hold is not None:
+            raw['hold'] = hold
+        settings = P.validate(PARAMS, raw)
+        experiment = Experiment(settings, namespace='/air2')
+        rows, truth = experiment.run()
+    finally:
+        demo.stop_process(launch)
+        session.stop()
+    return write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])
+
+
+def main():
+    """``air2_experiment``: a node in the robot's namespace (launch/air2_experiment.launch, or
+    ``rosrun tutorial_controller air2_experiment __ns:=air2`` next to a running air2.launch); with
+    ``--standalone [--rtf X] [--hold S]`` it starts its own master and air2.launch (for ``make demo``).
+    Exits 0 only when every target is met."""
+    import argparse
+    parser = argparse.ArgumentParser(description='AIR-2 five-set-point experiment (issue 5)')
+    parser.add_argument('--standalone', action='store_true', help='start a master and air2.launch first')
+    parser.add_argument('--rtf', type=float, default=4.0, help='real-time factor with --standalone')
+    parser.add_argument('--hold', type=float, default=None, help='s per set-point with --standalone')
+    args = parser.parse_args(rospy.myargv()[1:])
+    if args.standalone:
+        raise SystemExit(0 if standalone(args.rtf, args.hold) else 1)
+    rospy.init_node('air2_experiment')
+    settings = P.read_private(PARAMS)
+    experiment = Experiment(settings)
+    rows, truth = experiment.run()
+    met = write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])
     raise SystemExit(0 if met else 1)
