@@ -111,3 +111,14 @@ def test_twist_check():
     assert 'not finite' in twist_problem(twist(angular_z=float('inf')))
     assert 'tangent plane' in twist_problem(twist(linear_z=0.01))
     assert 'tangent plane' in twist_problem(twist(angular_x=0.1))
+
+
+def test_overshoot_ignores_the_previous_speed_while_the_wheels_stop():
+    goal = (0.0354, 0.0354, 0.0)
+    truth = [(t, (0.0, 0.05, 0.0) if t < 0.3 else (0.0, 0.0, 0.0) if t < 1.0 else goal, ON_TANK)
+             for t in [n * 0.02 for n in range(500)]]        # y_dot 0.05 lingers 0.3 s, stopped, then driving
+    row = experiment.evaluate([('diag', goal, 'linear', 0.0, 10.0, None)], truth,
+                              feedback_for(0, 'linear', steer_until=1.0), 3.0, WHEEL, R, 0.01)[0]
+    assert row['axes']['y_dot']['overshoot_pct'] == pytest.approx(0.0)
+    assert row['axes']['y_dot']['settling_time'] == pytest.approx(1.0)
+    assert row['reorienting_time'] == pytest.approx(1.0)

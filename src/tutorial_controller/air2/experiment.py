@@ -96,6 +96,7 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
             if phase != 'driving':
                 reorienting += t1 - t0
         row['reorienting_time'] = reorienting
+        drive_start = next((t for t, _, phase in fb if phase == 'driving'), end)
         gaps = [math.sqrt(sum(c * c for c in pos)) - tank_radius - wheel_radius for _, _, pos in samples]
         row['max_gap'] = max(gaps) if gaps else None
         row['attached'] = bool(gaps) and max(gaps) < detach_gap
@@ -109,9 +110,18 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
             # A set-point that re-oriented the wheels starts from standstill (the sequencer stopped them);
             # one that did not, from the previous set-point.
             origin = 0.0 if reorienting > 0 else previous_goal[k]
-            # settling: into the target's band, 5 % of the set-point, for good
+            # settling: into the target's band, 5 % of the set-point, for good, from the set-point's start
             figures = step_metrics(times, values, start=origin, setpoint=goal[k], band=TARGET_SS_ERROR,
                                    min_band=1e-9, ss_window=ss_window)
+            if reorienting > 0:
+                # rise and overshoot of the drive from standstill, not of the previous set-point's speed
+                # still there while the wheels stop
+                drive = [(t, v) for t, v in zip(times, values) if t >= drive_start]
+                if drive:
+                    step = step_metrics([t for t, _ in drive], [v for _, v in drive], start=0.0,
+                                        setpoint=goal[k], band=TARGET_SS_ERROR, min_band=1e-9,
+                                        ss_window=ss_window)
+                    figures['rise_time'], figures['overshoot_pct'] = step['rise_time'], step['overshoot_pct']
             figures['ss_error_pct'] = 100.0 * abs(figures['steady_state_error']) / abs(goal[k])
             figures['ss_ok'] = figures['ss_error_pct'] <= 100.0 * TARGET_SS_ERROR
             ok = ok and figures['ss_ok']
