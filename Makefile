@@ -7,8 +7,11 @@ setup:
 build: setup
 	@bash tools/build.sh
 
+# The chapter's experiments: PID (Fig. 11) and fuzzy (Fig. 20) servo steps, then AIR-2's five set-points
+# (Figs. 22-25). Plots and tables go to output/demo/ and output/air2/.
 demo: build
 	@tools/env.sh rosrun tutorial_controller demo
+	@tools/env.sh rosrun tutorial_controller air2_experiment --standalone
 
 test: build
 	@bash tools/run_tests.sh

@@ -3,6 +3,6 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['tutorial_controller'],
+    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.air2'],
     package_dir={'': 'src'},
 ))

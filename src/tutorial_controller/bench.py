@@ -236,13 +236,38 @@ def sim_real_time_factor():
     return {'real_time_factor': round((sim1 - sim0) / (wall1 - wall0), 2), 'wall_seconds': round(wall1 - wall0, 2)}
 
 
+def air2_sim_real_time_factor():
+    """AIR-2 simulator headless (air2_sim.launch, unpaced, every topic at its rate): real-time factor,
+    CPU per simulated second, bare physics."""
+    from tutorial_controller.air2.bench import bench_air2_sim
+    return bench_air2_sim()
+
+
+def air2_control_tick():
+    """AIR-2 scheduled fuzzy control, one 100 Hz tick (switcher, sequencer, the 8 active of 24 fuzzy
+    controllers) against the same eight evaluations with stock scikit-fuzzy."""
+    from tutorial_controller.air2 import control_bench
+    return control_bench.run(launch=False)
+
+
+def air2_launch_real_time_factor():
+    """The whole AIR-2 launch (simulator, odometry, server) headless on sim time with a free-motion goal,
+    unpaced and paced at 5x: achieved real-time factor and control steps per simulated second."""
+    from tutorial_controller.air2 import control_bench
+    return dict(control_bench.launch_rtf(0.0), **control_bench.launch_rtf(5.0))
+
+
 BENCHES = [
     ('goal_switch_latency', goal_switch_latency),
     ('goal_switch_latency_stock', goal_switch_latency_stock),
     ('server_loop_100hz', server_loop_100hz),
     ('server_loop_1khz', server_loop_1khz),
     ('sim_real_time_factor', sim_real_time_factor),
-] + fuzzy_bench.BENCHES   # issue 3: inference stock vs compiled, eight per tick, memory, FuzzyServer
+] + fuzzy_bench.BENCHES + [   # issue 3: inference stock vs compiled, eight per tick, memory, FuzzyServer
+    ('air2_sim_real_time_factor', air2_sim_real_time_factor),     # issue 4
+    ('air2_control_tick', air2_control_tick),                     # issue 5
+    ('air2_launch_real_time_factor', air2_launch_real_time_factor),
+]
 
 
 def main(argv=None):
