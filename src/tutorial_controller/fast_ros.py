@@ -88,3 +88,37 @@ def take_over_clock():
         return rospy.rostime._set_rostime
     except Exception:
         return None
+
+
+def run_simulator(node_name, param_specs, sim_class, argv=None):
+    """The ``main()`` of a simulator node: init, read and validate its params (nonsense: a fatal log line
+    and exit 2), build ``sim_class(cfg, use_sim_time)``, run it until shutdown, close it."""
+    import sys
+    import pybullet
+    import rospy
+    from tutorial_controller import params
+    rospy.init_node(node_name, argv=argv if argv is not None else sys.argv)
+    try:
+        cfg = params.read_private(param_specs)
+    except params.ParamError as e:
+        rospy.logfatal('%s: %s', node_name, e)
+        sys.exit(2)
+    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
+    try:
+        sim = sim_class(cfg, use_sim_time)
+    except (ValueError, RuntimeError) as e:
+        rospy.logfatal('%s: %s', node_name, e)
+        sys.exit(2)
+    try:
+        sim.run()
+    except rospy.ROSInterruptException:
+        pass
+    except rospy.ROSException:
+        if not rospy.is_shutdown():
+            raise
+        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
+    except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
+        rospy.logfatal('%s: PyBullet stopped: %s', node_name, e)
+        sys.exit(1)
+    finally:
+        sim.close()

@@ -16,7 +16,7 @@ import threading
 import time
 
 from tutorial_controller import params as P
-from tutorial_controller.fast_ros import WallThrottle, stamp, sync_publisher, take_over_clock
+from tutorial_controller.fast_ros import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
 from tutorial_controller.servo_plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 
@@ -186,34 +186,7 @@ class ServoSim(object):
 
 
 def main(argv=None):
-    import sys
-    import rospy
-    rospy.init_node('servo_sim', argv=argv if argv is not None else sys.argv)
-    try:
-        cfg = P.read_private(PARAMS)
-    except P.ParamError as e:
-        rospy.logfatal('servo_sim: %s', e)
-        sys.exit(2)
-    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
-    try:
-        sim = ServoSim(cfg, use_sim_time)
-    except (ValueError, RuntimeError) as e:
-        rospy.logfatal('servo_sim: %s', e)
-        sys.exit(2)
-    import pybullet
-    try:
-        sim.run()
-    except rospy.ROSInterruptException:
-        pass
-    except rospy.ROSException:
-        if not rospy.is_shutdown():
-            raise
-        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
-    except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
-        rospy.logfatal('servo_sim: PyBullet stopped: %s', e)
-        sys.exit(1)
-    finally:
-        sim.close()
+    run_simulator('servo_sim', PARAMS, ServoSim, argv)
 
 
 if __name__ == '__main__':

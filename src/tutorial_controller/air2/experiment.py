@@ -45,7 +45,7 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.motion_control import package_path
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
-from tutorial_controller.servo_client import STATE_NAMES
+from tutorial_controller.goal_client import STATE_NAMES
 from tutorial_controller.step_metrics import step_metrics
 
 AXES = ('x_dot', 'y_dot', 'theta_dot')

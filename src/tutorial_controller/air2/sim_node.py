@@ -48,7 +48,7 @@ from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twi
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 # The servo simulator's ROS helpers: stamps, a wall-clock throttle, synchronous TCP_NODELAY publishers,
 # owning the clock without receiving it.
-from tutorial_controller.fast_ros import WallThrottle, stamp, sync_publisher, take_over_clock
+from tutorial_controller.fast_ros import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
 
 WHEEL_COMMAND = '%s_wheel/command'
 STEER_COMMAND = '%s_steer/command'
@@ -312,30 +312,7 @@ class Air2Sim(object):
 
 
 def main(argv=None):
-    import sys
-    import rospy
-    rospy.init_node('air2_sim', argv=argv if argv is not None else sys.argv)
-    try:
-        cfg = P.read_private(PARAMS)
-    except P.ParamError as e:
-        rospy.logfatal('air2_sim: %s', e)
-        sys.exit(2)
-    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
-    try:
-        sim = Air2Sim(cfg, use_sim_time)
-    except (ValueError, RuntimeError) as e:
-        rospy.logfatal('air2_sim: %s', e)
-        sys.exit(2)
-    try:
-        sim.run()
-    except rospy.ROSInterruptException:
-        pass
-    except rospy.ROSException:
-        if not rospy.is_shutdown():
-            raise
-        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
-    finally:
-        sim.close()
+    run_simulator('air2_sim', PARAMS, Air2Sim, argv)
 
 
 if __name__ == '__main__':
