@@ -15,7 +15,8 @@ import threading
 import time
 
 from tutorial_controller import fuzzy_bench
-from tutorial_controller.demo import RosSession, checkout_root, start_launch, start_process, stop_process, wait_until
+from tutorial_controller.demo import checkout_root
+from tutorial_controller.ros_processes import Running, RosSession, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
 LOOP_SECONDS = 60.0      # 100 Hz loop run: period, CPU and RSS figures
@@ -81,20 +82,6 @@ def wait_for_node(node_name, timeout=60.0):
             return False
     if not wait_until(up, timeout, 0.2):
         raise RuntimeError('%s did not come up' % node_name)
-
-
-class Running(object):
-    """Processes started for one bench, stopped (SIGINT to their group) on exit."""
-
-    def __init__(self, *processes):
-        self.processes = processes
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        for process in reversed(self.processes):
-            stop_process(process)
 
 
 def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=None):

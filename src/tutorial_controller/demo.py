@@ -12,12 +12,10 @@ Other experiments plug in by appending to ``EXPERIMENTS`` (label, launch file, s
 import argparse
 import json
 import os
-import signal
-import socket
-import subprocess
 import sys
 import threading
-import time
+
+from tutorial_controller.ros_processes import RosSession, start_launch, stop_process, wait_until
 
 PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's Fig. 11
 PID_HOLD_S = 10.0                         # simulated s per setpoint
@@ -36,65 +34,6 @@ def converged(metrics):
 
 def checkout_root():
     return os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-
-
-def wait_until(predicate, timeout, poll=0.01):
-    """The driver's own patience is wall-clock; everything it records is ROS time."""
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(poll)
-    return True
-
-
-def free_port():
-    with socket.socket() as sock:
-        sock.bind(('localhost', 0))
-        return sock.getsockname()[1]
-
-
-class RosSession(object):
-    """A private ROS master for the driver process, with /use_sim_time set before this node starts."""
-
-    def __init__(self, node_name, use_sim_time=True):
-        port = free_port()
-        os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % port
-        self.core = start_process(['roscore', '-p', str(port)])
-        import rosgraph
-        master = rosgraph.Master('/' + node_name)
-        if not wait_until(lambda: rosgraph.is_master_online(), 30.0, 0.1):
-            self.stop()
-            raise RuntimeError('the ROS master did not start')
-        master.setParam('/use_sim_time', use_sim_time)
-        import rospy
-        rospy.init_node(node_name, disable_signals=True)
-
-    def stop(self):
-        stop_process(self.core)
-
-
-def start_launch(launch_file, **args):
-    """roslaunch tutorial_controller <launch_file> arg:=value..., by default headless on sim time, in
-    its own process group (see stop_process)."""
-    args = dict({'use_sim_time': 'true', 'gui': 'false', 'output': 'log'}, **args)
-    command = ['roslaunch', 'tutorial_controller', launch_file] + ['%s:=%s' % kv for kv in sorted(args.items())]
-    return start_process(command)
-
-
-def start_process(command):
-    return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
-
-
-def stop_process(process, timeout=20.0):
-    if process.poll() is None:
-        os.killpg(process.pid, signal.SIGINT)
-        try:
-            process.wait(timeout)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
 
 
 class ErrorRecorder(object):

@@ -18,6 +18,7 @@ import random
 import statistics
 import time
 
+from tutorial_controller import ros_processes
 from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path
 
 
@@ -144,7 +145,7 @@ def fuzzy_goal_switch_latency():
     sim time at real-time factor 1 (fuzzycontrol.launch)."""
     from tutorial_controller import bench
     from tutorial_controller.msg import FuzzyControlActionResult
-    with bench.Running(bench.start_launch('fuzzycontrol.launch', real_time_factor='1')):
+    with ros_processes.Running(ros_processes.start_launch('fuzzycontrol.launch', real_time_factor='1')):
         return dict(bench.measure_goal_switches(action='fuzzy_control', result_class=FuzzyControlActionResult),
                     server='FuzzyServer (servo_server goal callback)')
 

@@ -8,11 +8,11 @@ two ground-truth stamps. Wall-clock use is the bench's own business: it times, i
 """
 import json
 import os
-import signal
-import socket
 import subprocess
 import sys
 import time
+
+from tutorial_controller.ros_processes import launch_on_own_master, stop_process
 
 TOPICS = ('joint_states', 'imu', 'ground_truth/odom', 'odom')
 
@@ -113,12 +113,6 @@ def probe(namespace, warmup_s, sim_seconds, timeout_s, launch_pid):
     sys.stdout.flush()
 
 
-def _free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
-
-
 def bench_air2_sim(sim_seconds=30.0, warmup_s=3.0, timeout_s=120.0):
     """Measures the simulator's speed; returns a dict: ``bare_physics_rtf`` (Air2Plant.step alone),
     ``rtf`` (the launch, over ``sim_s`` simulated seconds in ``wall_s``), ``simulator_cpu_s_per_sim_s``
@@ -129,11 +123,7 @@ def bench_air2_sim(sim_seconds=30.0, warmup_s=3.0, timeout_s=120.0):
     simulated second the probe received on each topic), the machine's ``load_average_1min`` and ``cpus``
     (the figures are only as quiet as the machine), or ``error``."""
     result = {'bare_physics_rtf': bare_physics_rtf()}
-    port = _free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
-    launch = subprocess.Popen(
-        ['roslaunch', '-p', str(port), 'tutorial_controller', 'air2_sim.launch', 'real_time_factor:=0',
-         'output:=log'], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    launch, env = launch_on_own_master('air2_sim.launch', real_time_factor='0')
     try:
         out = subprocess.run(
             [sys.executable, '-c', 'import sys; from tutorial_controller.air2.bench import probe; '
@@ -145,11 +135,7 @@ def bench_air2_sim(sim_seconds=30.0, warmup_s=3.0, timeout_s=120.0):
     except subprocess.TimeoutExpired:
         result['error'] = 'the probe did not finish'
     finally:
-        launch.send_signal(signal.SIGINT)   # roslaunch then stops its nodes, then its master
-        try:
-            launch.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            os.killpg(launch.pid, signal.SIGKILL)
+        stop_process(launch, timeout=30)     # roslaunch stops its nodes, then its master
     result['load_average_1min'] = os.getloadavg()[0]
     result['cpus'] = os.cpu_count()
     return result

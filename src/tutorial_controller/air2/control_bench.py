@@ -16,14 +16,13 @@
 """
 import json
 import math
-import os
-import socket
 import statistics
 import subprocess
 import sys
 import time
 
 from tutorial_controller import params as P
+from tutorial_controller.ros_processes import launch_on_own_master, stop_process
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 
@@ -100,25 +99,14 @@ def skfuzzy_eight(calls=10):
     return {'skfuzzy_eight_ms': statistics.median(samples)}
 
 
-def _free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
-
-
 def launch_rtf(real_time_factor=0.0, wall_seconds=20.0, startup_timeout=60.0):
     """Starts air2.launch headless at ``real_time_factor`` (0: unpaced) on its own master, runs a
     free-motion goal and measures simulated s per wall s over ``wall_seconds`` (in a probe subprocess:
     rospy allows one node per process). Keys are prefixed ``launch_<label>_``."""
     label = 'unpaced' if real_time_factor <= 0 else 'paced_%gx' % real_time_factor
-    port = _free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
     # sensor_timeout 2 s of sim time: unpaced, a node descheduled for 0.1 s wall misses ~1 s of sim time
-    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'tutorial_controller', 'air2.launch',
-                               'real_time_factor:=%g' % real_time_factor, 'output:=log', 'client:=false',
-                               'sensor_timeout:=2.0'],
-                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                              start_new_session=True)
+    launch, env = launch_on_own_master('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
+                                       sensor_timeout='2.0')
     try:
         probe = subprocess.run([sys.executable, '-m', 'tutorial_controller.air2.control_bench', '--rtf-probe',
                                 str(wall_seconds), str(startup_timeout)],
@@ -128,12 +116,7 @@ def launch_rtf(real_time_factor=0.0, wall_seconds=20.0, startup_timeout=60.0):
             return {'launch_%s_error' % label: (probe.stderr or probe.stdout)[-400:]}
         return {'launch_%s_%s' % (label, key): value for key, value in json.loads(lines[-1]).items()}
     finally:
-        os.killpg(launch.pid, 2)     # SIGINT: roslaunch shuts its nodes down
-        try:
-            launch.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(launch.pid, 9)
-            launch.wait()
+        stop_process(launch)
 
 
 def _rtf_probe(wall_seconds, startup_timeout):

@@ -321,13 +321,13 @@ def write_outputs(rows, truth, odometry, output_dir, tank_radius):
 
 def standalone(real_time_factor=4.0, hold=None):
     """The whole experiment from a shell, as the demo runs its servo experiments: a private master on a
-    free port (``demo.RosSession``), air2.launch headless on sim time, the set-points, the outputs, then
+    free port (``ros_processes.RosSession``), air2.launch headless on sim time, the set-points, the outputs, then
     everything shut down. Returns True when every target is met."""
     import yaml
-    from tutorial_controller import demo
-    session = demo.RosSession('air2_experiment')
+    from tutorial_controller import ros_processes
+    session = ros_processes.RosSession('air2_experiment')
     # the 2 s sensor timeout: see launch/air2_experiment.launch
-    launch = demo.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
+    launch = ros_processes.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
                                sensor_timeout='2.0')
     try:
         with open(package_path('config', 'air2.yaml')) as stream:
@@ -338,7 +338,7 @@ def standalone(real_time_factor=4.0, hold=None):
         experiment = Experiment(settings, namespace='/air2')
         rows, truth = experiment.run()
     finally:
-        demo.stop_process(launch)
+        ros_processes.stop_process(launch)
         session.stop()
     return write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])
 

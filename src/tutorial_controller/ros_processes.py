@@ -1,0 +1,99 @@
+"""Starting and stopping ROS processes from a driver (the demo, the experiment, the benches).
+
+A driver's own patience is wall-clock (``wait_until``); everything it records is ROS time.
+
+- ``RosSession(node_name, use_sim_time)``: a private master on a free port, this process a node of it.
+- ``start_launch(launch_file, **args)``: ``roslaunch tutorial_controller <file> arg:=value...``, headless
+  on sim time by default, on the session's master.
+- ``launch_on_own_master(launch_file, **args)``: the same with roslaunch starting a master of its own on a
+  free port; returns (process, env for the processes that talk to it).
+- ``stop_process(process)``: SIGINT to its process group (roslaunch stops its nodes), SIGKILL after a
+  timeout. ``Running(*processes)``: a context manager that does that on exit.
+"""
+import os
+import signal
+import socket
+import subprocess
+import time
+
+HEADLESS_SIM_TIME = {'use_sim_time': 'true', 'gui': 'false', 'output': 'log'}
+
+
+def wait_until(predicate, timeout, poll=0.01):
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(poll)
+    return True
+
+
+def free_port():
+    with socket.socket() as sock:
+        sock.bind(('localhost', 0))
+        return sock.getsockname()[1]
+
+
+def start_process(command, env=None):
+    """In its own process group (see stop_process), its output discarded."""
+    return subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+
+
+def stop_process(process, timeout=20.0):
+    if process.poll() is None:
+        os.killpg(process.pid, signal.SIGINT)
+        try:
+            process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+
+
+def _launch_command(launch_file, args, defaults=True):
+    args = dict(HEADLESS_SIM_TIME if defaults else {}, **args)
+    return ['tutorial_controller', launch_file] + ['%s:=%s' % kv for kv in sorted(args.items())]
+
+
+def start_launch(launch_file, **args):
+    return start_process(['roslaunch'] + _launch_command(launch_file, args))
+
+
+def launch_on_own_master(launch_file, **args):
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    return start_process(['roslaunch', '-p', str(port)] + _launch_command(launch_file, args), env), env
+
+
+class Running(object):
+    """Processes started for one run, stopped (SIGINT to their group) on exit."""
+
+    def __init__(self, *processes):
+        self.processes = processes
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        for process in reversed(self.processes):
+            stop_process(process)
+
+
+class RosSession(object):
+    """A private ROS master for the driver process, with /use_sim_time set before this node starts."""
+
+    def __init__(self, node_name, use_sim_time=True):
+        port = free_port()
+        os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % port
+        self.core = start_process(['roscore', '-p', str(port)])
+        import rosgraph
+        master = rosgraph.Master('/' + node_name)
+        if not wait_until(lambda: rosgraph.is_master_online(), 30.0, 0.1):
+            self.stop()
+            raise RuntimeError('the ROS master did not start')
+        master.setParam('/use_sim_time', use_sim_time)
+        import rospy
+        rospy.init_node(node_name, disable_signals=True)
+
+    def stop(self):
+        stop_process(self.core)
