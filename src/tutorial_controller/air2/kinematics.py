@@ -40,6 +40,9 @@ WHEELS = ('front', 'rear', 'left', 'right')
 STEER_JOINTS = tuple('%s_steer_joint' % w for w in WHEELS)
 WHEEL_JOINTS = tuple('%s_wheel_joint' % w for w in WHEELS)
 JOINT_NAMES = STEER_JOINTS + WHEEL_JOINTS
+# Command topics of each wheel module (relative: under the robot's namespace): speed (rad/s), angle (rad).
+WHEEL_COMMAND = '%s_wheel/command'
+STEER_COMMAND = '%s_steer/command'
 # Unit positions of the steering axes in the cross, scaled by half_span; same order as WHEELS.
 CROSS_LAYOUT = ((1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0))
 # Below this contact speed (m/s) a wheel's direction is undefined: it keeps its current steering angle.

@@ -65,17 +65,13 @@ from std_msgs.msg import Float64
 from tutorial_controller import params as P
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.filters import LowPass
-from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, WHEEL_JOINTS, WHEELS,
-                                                 CrossKinematics)
+from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND, STEER_JOINTS, WHEEL_COMMAND,
+                                                 WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
-# The simulator's command topics (sim_node.WHEEL_COMMAND / STEER_COMMAND), not imported from it so that
-# the controller does not load the simulator (PyBullet) to learn two names.
-WHEEL_COMMAND = '%s_wheel/command'
-STEER_COMMAND = '%s_steer/command'
 
 
 def _is_file(value):

@@ -42,16 +42,11 @@ import time
 import numpy as np
 
 from tutorial_controller import params as P
-from tutorial_controller.air2.kinematics import JOINT_NAMES, WHEELS
+from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
-# The servo simulator's ROS helpers: stamps, a wall-clock throttle, synchronous TCP_NODELAY publishers,
-# owning the clock without receiving it.
 from tutorial_controller.fast_ros import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
-
-WHEEL_COMMAND = '%s_wheel/command'
-STEER_COMMAND = '%s_steer/command'
 
 NODE_PARAMS = [
     P.Param('physics_rate', 200.0, float, P.positive, 'physics steps per simulated second'),
