@@ -2,32 +2,26 @@
 through a real action client and records the server's feedback, the encoders, the wheel commands and the
 ground truth. Deadlines are wall-clock (the test's own patience); the data carries ROS time.
 """
-import threading
-
-import actionlib
 import rospy
-from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from servo_test_support import STATE_NAMES, wait_until
+from rostest_support import STATE_NAMES, ActionProbe, wait_until
 from tutorial_controller.air2.kinematics import STEER_JOINTS, WHEEL_JOINTS, WHEELS
 from tutorial_controller.msg import MotionControlAction, MotionControlGoal
 
 __all__ = ['Air2ControlProbe', 'STATE_NAMES', 'wait_until']
 
 
-class Air2ControlProbe(object):
+class Air2ControlProbe(ActionProbe):
     def __init__(self):
-        self.lock = threading.Lock()
+        super(Air2ControlProbe, self).__init__('air2_control', MotionControlAction)
         self.feedback = []    # (t, goal handle, feedback message)
         self.joints = []      # (t, steering [4], wheel speeds [4])
         self.truth = []       # (t, (x_dot, y_dot, theta_dot))
         self.heard = set()    # the server's sensor topics heard at least once
         self.wheel_commands = []   # (t, wheel index, value)
-        self.client = actionlib.ActionClient('air2_control', MotionControlAction)
-        self._handles = []
         rospy.Subscriber('joint_states', JointState, self._on_joints, queue_size=1000, tcp_nodelay=True)
         rospy.Subscriber('ground_truth/odom', Odometry, self._on_truth, queue_size=1000, tcp_nodelay=True)
         rospy.Subscriber('odom', Odometry, lambda m: self.heard.add('odom'), queue_size=1)
@@ -69,24 +63,7 @@ class Air2ControlProbe(object):
 
     # --- goals --------------------------------------------------------------------------------------
     def send(self, x_dot, y_dot, theta_dot):
-        handle = self.client.send_goal(MotionControlGoal(x_dot, y_dot, theta_dot), feedback_cb=self._on_feedback)
-        self._handles.append(handle)
-        return handle
-
-    @staticmethod
-    def status(handle):
-        try:
-            return handle.get_goal_status()
-        except Exception:
-            return None
-
-    def wait_active(self, handle, timeout=10.0):
-        return wait_until(lambda: self.status(handle) == GoalStatus.ACTIVE, timeout)
-
-    def wait_terminal(self, handle, timeout=10.0):
-        wait_until(lambda: handle.get_comm_state() == actionlib.CommState.DONE, timeout)
-        result = handle.get_result()
-        return self.status(handle), handle.get_goal_status_text(), None if result is None else result.ok
+        return self._send_goal(MotionControlGoal(x_dot, y_dot, theta_dot), feedback_cb=self._on_feedback)
 
     def wait_phase(self, handle, phase, timeout):
         def seen():
@@ -125,8 +102,3 @@ class Air2ControlProbe(object):
         if not samples:
             return None
         return tuple(sum(s[k] for s in samples) / len(samples) for k in range(3))
-
-    def cancel_all(self):
-        for handle in self._handles:
-            if handle.get_comm_state() != actionlib.CommState.DONE:
-                handle.cancel()

@@ -12,6 +12,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64
 
+from rostest_support import wait_until
 from tutorial_controller.air2.kinematics import WHEELS
 
 
@@ -27,16 +28,6 @@ def yaw_between(q0, q1):
     """Turn (rad) about the body's z axis from orientation q0 to q1."""
     relative = rotation(q0).T @ rotation(q1)
     return math.atan2(relative[1, 0], relative[0, 0])
-
-
-def wait_until(predicate, timeout, poll=0.005):
-    """True once predicate() holds, False after timeout wall seconds."""
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            return bool(predicate())
-        time.sleep(poll)
-    return True
 
 
 class Air2Probe(object):

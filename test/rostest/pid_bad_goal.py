@@ -2,44 +2,30 @@
 """Bad goals: a non-finite goal and one outside ~position_limits are ABORTED with a reason and never
 commanded; NaN on /cmd_pos makes TutorialClient log an error and send nothing; the server goes on."""
 import math
-import time
 import unittest
 
 import rospy
 import rostest
-from actionlib_msgs.msg import GoalStatus
-from std_msgs.msg import Float64
 
-from servo_test_support import STATE_NAMES, ServoProbe, wait_until
+from servo_server_scenarios import bad_goals_abort, client_drops_nan, record_goal_positions
+from servo_test_support import ServoProbe
 from tutorial_controller.msg import TutorialActionGoal
+
+BAD_GOALS = ((float('nan'), 'not a finite number'), (float('inf'), 'not a finite number'),
+             (4.0, 'outside ~position_limits'))
 
 
 class BadGoal(unittest.TestCase):
     def test_bad_goals_abort_and_the_server_goes_on(self):
         probe = ServoProbe()
-        goals_seen = []
-        rospy.Subscriber('/pid_control/goal', TutorialActionGoal, lambda m: goals_seen.append(m.goal.position))
-        self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
-        for position, reason in ((float('nan'), 'not a finite number'), (float('inf'), 'not a finite number'),
-                                 (4.0, 'outside ~position_limits')):
-            handle = probe.send(position)
-            status, text, ok = probe.wait_terminal(handle, 10)
-            self.assertEqual(status, GoalStatus.ABORTED, STATE_NAMES.get(status))
-            self.assertFalse(ok)
-            self.assertIn(reason, text)
+        goals_seen = record_goal_positions('/pid_control/goal', TutorialActionGoal)
+        bad_goals_abort(self, probe, BAD_GOALS)
         with probe.lock:
             self.assertFalse([e for e in probe.errors if not math.isfinite(e[2]) or e[2] == 4.0])
             self.assertTrue(all(c[2] == 0.0 for c in probe.commands), 'only safe commands so far')
 
         # NaN through the chapter's client: nothing reaches the server.
-        self.assertTrue(wait_until(lambda: probe.cmd_pos.get_num_connections() > 0, 30))
-        self.assertTrue(wait_until(lambda: len(goals_seen) == 3, 5), goals_seen)
-        probe.cmd_pos.publish(Float64(float('nan')))
-        time.sleep(1.0)
-        self.assertEqual(len(goals_seen), 3, 'the client forwarded a NaN setpoint')
-        probe.cmd_pos.publish(Float64(0.6))
-        self.assertTrue(wait_until(lambda: len(goals_seen) == 4, 10), 'the client stopped forwarding goals')
-        self.assertTrue(probe.wait_settled_near(0.6, 0.05, 30), 'the server did not run the good goal')
+        client_drops_nan(self, probe, goals_seen, len(BAD_GOALS), 'the client', 0.05)
 
 
 if __name__ == '__main__':

@@ -2,21 +2,17 @@
 """servo_sim's encoder model on sim time: ~encoder_rate, ~encoder_delay and ~encoder_noise have the effect
 asked (the launch file sets 50 Hz, 50 ms, 0.01 rad)."""
 import math
-import unittest
 
 import rospy
 import rostest
 
-from servo_sim_support import SimProbe, wait_until
+from servo_sim_support import SimTestCase, wait_until
 
 RATE, DELAY, NOISE = 50.0, 0.05, 0.01
 
 
-class EncoderModel(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.probe = SimProbe(clock=False)
-        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
+class EncoderModel(SimTestCase):
+    clock = False
 
     def test_1_rate_in_sim_time(self):
         start = rospy.get_time()

@@ -2,21 +2,17 @@
 """servo_sim on wall time (no /use_sim_time), position mode, started away from zero: no /clock, wall stamps,
 the target angle reached like a servo, the travel limit."""
 import time
-import unittest
 
 import rospy
 import rostest
 
-from servo_sim_support import SimProbe, wait_until
+from servo_sim_support import SimTestCase, wait_until
 
 INITIAL = 0.5
 
 
-class PositionModeWallTime(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.probe = SimProbe(clock=False)
-        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
+class PositionModeWallTime(SimTestCase):
+    clock = False
 
     def test_1_no_clock_and_wall_stamps(self):
         self.assertFalse(rospy.get_param('/use_sim_time', False))

@@ -2,23 +2,19 @@
 
 Deadlines are the test's own patience, in wall seconds; the data carries ROS (simulated) time.
 """
+import functools
 import threading
-import time
+import unittest
 
 import rospy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
+import rostest_support
 
-def wait_until(predicate, timeout, poll=0.002):
-    """True once predicate() holds, False after timeout wall seconds."""
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            return bool(predicate())
-        time.sleep(poll)
-    return True
+# these tests poll every 2 ms, not the shared 5 ms
+wait_until = functools.partial(rostest_support.wait_until, poll=0.002)
 
 
 class SimProbe(object):
@@ -60,3 +56,13 @@ class SimProbe(object):
 
     def send(self, value):
         self.command.publish(Float64(value))
+
+
+class SimTestCase(unittest.TestCase):
+    """Tests on one SimProbe for the whole class; ``clock`` says whether it records /clock."""
+    clock = True
+
+    @classmethod
+    def setUpClass(cls):
+        cls.probe = SimProbe(clock=cls.clock)
+        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'

@@ -1,24 +1,18 @@
 #!/usr/bin/env python3
 """servo_sim on sim time, velocity mode: /clock, the encoder's rate and stamps, commands, bad commands."""
 import math
-import unittest
 
 import rospy
 import rostest
 from rosgraph_msgs.msg import Clock
 
-from servo_sim_support import SimProbe, wait_until
+from servo_sim_support import SimTestCase, wait_until
 
 ENCODER_RATE = 100.0
 CLOCK_RATE = 1000.0
 
 
-class VelocityMode(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.probe = SimProbe()
-        assert cls.probe.wait_for_encoder(), 'no encoder readings from servo_sim'
-
+class VelocityMode(SimTestCase):
     def test_1_a_late_subscriber_gets_the_clock_at_once(self):
         msg = rospy.wait_for_message("/clock", Clock, timeout=5.0)
         self.assertGreater(msg.clock.to_sec(), 0.0)

@@ -1,44 +1,29 @@
 """What the servo rostests share: a probe that records the server's topics and drives it through a real
 action client. Deadlines are wall-clock (the test's own patience), the data carries ROS time.
 """
-import threading
 import time
 
-import actionlib
 import rospy
-from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Vector3
 from std_msgs.msg import Float64
 
-STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
-TERMINAL = (GoalStatus.PREEMPTED, GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.REJECTED,
-            GoalStatus.RECALLED, GoalStatus.LOST)
+from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, wait_until
+
+__all__ = ['EncoderRelay', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'wait_until']
 
 
-def wait_until(predicate, timeout, poll=0.005):
-    """True once predicate() holds, False after timeout wall seconds."""
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            return bool(predicate())
-        time.sleep(poll)
-    return True
-
-
-class ServoProbe(object):
+class ServoProbe(ActionProbe):
     def __init__(self, action_name='pid_control', action_class=None, goal_class=None):
         if action_class is None:
             from tutorial_controller.msg import TutorialAction, TutorialGoal
             action_class, goal_class = TutorialAction, TutorialGoal
+        super(ServoProbe, self).__init__(action_name, action_class)
         self.goal_class = goal_class
-        self.lock = threading.Lock()
         self.errors = []     # (ros time s, wall s, setpoint, feedback, error)
         self.commands = []   # (ros time s, wall s, command)
-        self.client = actionlib.ActionClient(action_name, action_class)
         self.cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
         rospy.Subscriber('/control/error', Vector3, self._on_error, queue_size=1000, tcp_nodelay=True)
         rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1000, tcp_nodelay=True)
-        self._handles = []
 
     def _on_error(self, msg):
         with self.lock:
@@ -62,25 +47,7 @@ class ServoProbe(object):
     def send(self, position):
         goal = self.goal_class()
         goal.position = position
-        handle = self.client.send_goal(goal)
-        self._handles.append(handle)
-        return handle
-
-    @staticmethod
-    def status(handle):
-        try:
-            return handle.get_goal_status()
-        except Exception:
-            return None
-
-    def wait_terminal(self, handle, timeout):
-        wait_until(lambda: handle.get_comm_state() == actionlib.CommState.DONE, timeout)
-        result = handle.get_result()
-        return (self.status(handle), handle.get_goal_status_text(),
-                None if result is None else result.ok)
-
-    def wait_active(self, handle, timeout=10.0):
-        return wait_until(lambda: self.status(handle) == GoalStatus.ACTIVE, timeout)
+        return self._send_goal(goal)
 
     def samples_since(self, wall):
         with self.lock:
@@ -99,11 +66,6 @@ class ServoProbe(object):
             last = self.last_error()
             return last is not None and last[2] == setpoint and abs(last[3] - setpoint) <= tolerance
         return wait_until(near, timeout)
-
-    def cancel_all(self):
-        for handle in self._handles:
-            if handle.get_comm_state() != actionlib.CommState.DONE:
-                handle.cancel()
 
 
 class EncoderRelay(object):
