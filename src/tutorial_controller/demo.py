@@ -23,6 +23,7 @@ EXPERIMENTS = [
     ('pid', 'tutorial.launch', PID_SETPOINTS, PID_HOLD_S),
     ('fuzzy', 'fuzzycontrol.launch', PID_SETPOINTS, PID_HOLD_S),   # the chapter's Fig. 20, same steps
 ]
+READY_S = 0.5             # simulated s the simulator runs before the first setpoint
 SETTLING_BAND = 0.05      # settling band: 5 % of the step ...
 SETTLING_MIN_BAND = 0.02  # ... and at least 0.02 rad
 
@@ -34,6 +35,33 @@ def converged(metrics):
 
 def checkout_root():
     return os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+
+
+class EncoderWatch(object):
+    """Watches /sensor/encoder/servo to tell when a freshly launched simulator is running."""
+
+    def __init__(self):
+        import rospy
+        from sensor_msgs.msg import JointState
+        self._lock = threading.Lock()
+        self._first = self._last = None
+        self._sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_reading, queue_size=10)
+
+    def _on_reading(self, msg):
+        with self._lock:
+            self._last = msg.header.stamp.to_sec()
+            if self._first is None:
+                self._first = self._last
+
+    def wait_running(self, seconds, timeout):
+        """True once readings have spanned ``seconds`` of simulated time (within ``timeout`` wall s)."""
+        def running():
+            with self._lock:
+                return self._first is not None and self._last - self._first >= seconds
+        return wait_until(running, timeout)
+
+    def close(self):
+        self._sub.unregister()
 
 
 class ErrorRecorder(object):
@@ -91,10 +119,16 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
     rtf = real_time_factor if real_time_factor > 0 else 50.0   # for the driver's patience only
     launch = start_launch(launch_file, real_time_factor='%g' % real_time_factor)
     recorder = ErrorRecorder()
+    encoder = EncoderWatch()
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     try:
         if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 90.0):
             raise RuntimeError('%s: no client subscribed to /cmd_pos (log: ~/.ros/log/latest)' % launch_file)
+        # A server rightly aborts a goal that comes before it has heard the encoder, and this node's clock
+        # shows the previous experiment's time until the new simulator's /clock arrives: start once the
+        # new simulator has run READY_S with everyone connected.
+        if not encoder.wait_running(READY_S, hold_s / rtf * 5 + 30):
+            raise RuntimeError('%s: no encoder readings for %g s of simulated time' % (launch_file, READY_S))
         for setpoint in setpoints:
             start = rospy.get_rostime().to_sec()
             cmd_pos.publish(Float64(setpoint))
@@ -103,6 +137,7 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
                     launch_file, rospy.get_rostime().to_sec()))
     finally:
         cmd_pos.unregister()
+        encoder.close()
         stop_process(launch)
         recorder.close()
     samples = recorder.take()
