@@ -15,7 +15,7 @@ import threading
 import time
 
 from tutorial_controller import fuzzy_bench
-from tutorial_controller.demo import checkout_root
+from tutorial_controller.demo import READY_S, EncoderWatch, checkout_root
 from tutorial_controller.ros_processes import Running, RosSession, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
@@ -95,9 +95,12 @@ def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=
     errors = Arrivals('/control/error', Vector3, lambda m: m.x)
     results = Arrivals('/%s/result' % action, result_class, lambda m: (m.status.status, m.status.text))
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+    encoder = EncoderWatch()
     try:
         if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
             raise RuntimeError('no client on /cmd_pos')
+        if not encoder.wait_running(READY_S, 60.0):   # else the first goal is aborted: "no reading yet"
+            raise RuntimeError('no encoder readings')
         latencies = []
         for n in range(switches + 1):
             setpoint = round((0.3 + 0.005 * n) * (1 if n % 2 else -1), 4)
@@ -113,6 +116,7 @@ def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=
     finally:
         errors.close()
         results.close()
+        encoder.close()
         cmd_pos.unregister()
     from actionlib_msgs.msg import GoalStatus
     preempted = sum(1 for status, _ in ended if status == GoalStatus.PREEMPTED)
