@@ -16,13 +16,14 @@ YAML definition (config/fuzzy/servo.yaml by default). The law's output is the se
 
 Topics: see ``servo_server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).
 """
+import math
 import sys
 
 import rospy
 
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
                                        package_definition_path)
-from tutorial_controller.params import Param, ParamError, one_of, read_private
+from tutorial_controller.params import Param, ParamError, one_of, positive, read_private
 from tutorial_controller.servo_logic import COMMAND_MODES
 from tutorial_controller.servo_server import SERVO_PARAMS, ServoActionServer
 
@@ -36,9 +37,11 @@ FUZZY_SERVO_PARAMS = [Param('command_mode', 'position', str, one_of(*COMMAND_MOD
 
 
 def law_params(definition):
-    """The law's params, their defaults taken from the definition's law section."""
-    return [Param('gain', definition.law_gain), Param('output_min', definition.law_limits[0]),
-            Param('output_max', definition.law_limits[1])]
+    """The law's params, their defaults taken from the definition's law section (limits it leaves open
+    default to the servo's +-pi: a position command must be finite)."""
+    low, high = (limit if math.isfinite(limit) else math.copysign(math.pi, limit) for limit in definition.law_limits)
+    return [Param('gain', definition.law_gain, float, positive, 'output increment per unit of fuzzy output'),
+            Param('output_min', low), Param('output_max', high)]
 
 
 def load_settings(read=read_private):

@@ -69,15 +69,19 @@ class _RestartableSimpleActionServer(actionlib.SimpleActionServer):
 
     SimpleActionServer drops any goal stamped before its last goal's stamp; after a simulator restart
     every new goal is "older" than the goals from before it, so it would drop them all. ``on_time_jump``
-    gets the chance to end and forget those goals first.
+    gets the chance to end and forget those goals first. Only a goal older than the last one, which is
+    also ahead of this node's clock, is taken for a jump: a client whose /clock runs a tick ahead of
+    this node's stamps goals slightly in this node's future, and that is a goal switch, not a restart.
     """
     on_time_jump = None
 
     def internal_goal_callback(self, goal):
         now = rospy.get_rostime()
         last = self.current_goal
-        if self.on_time_jump and last.get_goal() and last.get_goal_id().stamp > now:
-            self.on_time_jump(now)
+        if self.on_time_jump and last.get_goal():
+            last_stamp = last.get_goal_id().stamp
+            if goal.get_goal_id().stamp < last_stamp and last_stamp > now:
+                self.on_time_jump(now)
         actionlib.SimpleActionServer.internal_goal_callback(self, goal)
 
 
@@ -110,10 +114,11 @@ class ServoActionServer(object):
         self._position = None
         self._heard_at = None          # ROS time of the last valid encoder reading
 
-        # Synchronous publishers (see fast_ros.sync_publisher): a queued rospy publisher hands each
-        # message to a writer thread, which costs a GIL hand-over per message and delays it.
+        # The command goes out synchronously (fast_ros.sync_publisher: no writer-thread hand-over, so no
+        # delay); /control/error and the action feedback are queued: a stalled subscriber of those (a
+        # suspended `rostopic echo`) must not block the control step, which runs under the action lock.
         self._command_pub = sync_publisher('/motor/servo', Float64)
-        self._error_pub = sync_publisher('/control/error', Vector3)
+        self._error_pub = rospy.Publisher('/control/error', Vector3, queue_size=10)
         self._sensor_sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_joint_state,
                                             queue_size=1, tcp_nodelay=True)
         self._thread = threading.Thread(target=self._control_loop, name='control_loop')
@@ -123,8 +128,6 @@ class ServoActionServer(object):
     def start(self):
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
-        # actionlib's feedback goes out every step: synchronous too (connections made from now on)
-        self._server.action_server.feedback_pub.impl.set_queue_size(None)
         self._restart_status_timer_on_time_jumps()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%.0f Hz, %s commands)', rospy.get_name(), self.action_name,
@@ -232,7 +235,11 @@ class ServoActionServer(object):
     # --- control ----------------------------------------------------------------------------------
     def _step(self, now, position, dt):
         setpoint = self._setpoint
-        command = self.law.update(setpoint, position, dt)
+        try:
+            command = self.law.update(setpoint, position, dt)
+        except Exception as error:   # a broken law must end the goal, not the control thread
+            self._finish('abort', 'control law failed: %s' % error)
+            return
         if not math.isfinite(command):
             self._finish('abort', 'control law returned %r for setpoint %.4f, position %.4f' % (
                 command, setpoint, position))
@@ -268,6 +275,10 @@ class ServoActionServer(object):
         """
         with self.lock:
             rospy.logwarn('%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
+            with self._sensor_lock:
+                if self._heard_at is not None and self._heard_at > now:
+                    # the reading is the old simulation's: neither a hold command nor a new goal's start
+                    self._position = self._heard_at = None
             if self._setpoint is not None:
                 self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
                              % now.to_sec())
@@ -277,9 +288,6 @@ class ServoActionServer(object):
             inner = self._server.action_server
             if inner.last_cancel > now:   # a "cancel all before t" from before the jump would cancel them too
                 inner.last_cancel = now
-            with self._sensor_lock:
-                if self._heard_at is not None and self._heard_at > now:
-                    self._heard_at = now
             self._last_step = now
 
     def _control_loop(self):

@@ -122,6 +122,16 @@ def test_rate_damped_steering_law_accumulates_and_clamps():
     assert 0.0 <= damped < law.step(0.3, 0.0)
 
 
+def test_a_step_of_no_time_keeps_the_steering_commands():
+    # a goal's first step is taken at once (dt 0): with ce = -rate * 0 it would be an undamped step
+    controller = make_control().controllers[LINEAR]
+    for c, u in zip(controller.steering, (0.1, -0.2, 0.3, 0.0)):
+        c.reset(u)
+    measurement = mc.Measurement((0.0, 0.0, 0.0), 0.0, [0.0] * 4, [2.0] * 4, [0.0] * 4)
+    assert controller.steer([1.0] * 4, measurement, 0.0) == pytest.approx([0.1, -0.2, 0.3, 0.0])
+    assert controller.steer([1.0] * 4, measurement, 0.01) != pytest.approx([0.1, -0.2, 0.3, 0.0])
+
+
 @pytest.mark.parametrize('goal, mode', [
     ((0.05, 0.0, 0.0), LINEAR), ((0.0, 0.05, 0.0), LINEAR), ((0.035, 0.035, 0.0), LINEAR),
     ((0.05, 0.0, 0.1), FREE), ((0.0, 0.0, 0.1), ORIENTATION),

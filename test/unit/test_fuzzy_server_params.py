@@ -38,6 +38,8 @@ def test_params_override_the_definition():
     ({'definition': '/nonexistent/servo.yaml'}, 'No such file'),
     ({'output_min': 1.0, 'output_max': -1.0}, 'output_min'),
     ({'gain': float('nan')}, 'finite'),
+    ({'gain': -1 / 90.0}, 'gain'),          # positive feedback: the servo would run to a limit
+    ({'gain': 0.0}, 'gain'),                # the servo would never move
     ({'command_mode': 'torque'}, 'command_mode'),
     ({'rate': 0.0}, 'rate'),
 ])
@@ -52,3 +54,14 @@ def test_a_broken_definition_file_is_a_param_error(tmp_path):
     path.write_text(open(SERVO_YAML).read().replace('[N, N, NB]', '[N, N, XX]'))
     with pytest.raises(ParamError, match="no term 'XX'"):
         load_settings(reader({'definition': str(path)}))
+
+
+def test_open_law_limits_default_to_the_servos_range(tmp_path):
+    # a definition may leave the law's limits open (+-inf); a position command must still be bounded
+    text = open(SERVO_YAML).read()
+    assert 'limits:' in text
+    path = tmp_path / 'open.yaml'
+    path.write_text('\n'.join(line for line in text.splitlines() if 'limits:' not in line) + '\n')
+    definition, settings = load_settings(reader({'definition': str(path)}))
+    assert not math.isfinite(definition.law_limits[1])
+    assert (settings['output_min'], settings['output_max']) == pytest.approx((-math.pi, math.pi))

@@ -127,7 +127,10 @@ class MotionController(object):
             controller.reset(0.0)
 
     def steer(self, targets, measurement, dt):
-        """Steering commands toward ``targets`` (rad) with the steering-rate damping."""
+        """Steering commands toward ``targets`` (rad) with the steering-rate damping. A step of no time
+        (a goal's first, taken at once) keeps the commands: with ce = -rate * 0 it would be undamped."""
+        if not dt > 0:
+            return [c.u for c in self.steering]
         return [c.step(target - angle, -rate * dt) for c, target, angle, rate in
                 zip(self.steering, targets, measurement.steering, measurement.steering_rates)]
 

@@ -69,6 +69,7 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
+from tutorial_controller.fast_ros import sync_publisher
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
@@ -162,8 +163,10 @@ class Air2ControlServer(object):
         self._imu = self._imu_at = self._imu_stamp = None
         self._joints = self._joints_at = None
 
-        self._wheel_pubs = [rospy.Publisher(WHEEL_COMMAND % w, Float64, queue_size=1) for w in WHEELS]
-        self._steer_pubs = [rospy.Publisher(STEER_COMMAND % w, Float64, queue_size=1) for w in WHEELS]
+        # Synchronous (fast_ros.sync_publisher): a queued publisher's last message, the wheels' 0 at
+        # shutdown, can be dropped when rospy closes its connections right after the shutdown hooks.
+        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64) for w in WHEELS]
+        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64) for w in WHEELS]
         rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1, tcp_nodelay=True)
@@ -298,7 +301,11 @@ class Air2ControlServer(object):
 
     # --- control ----------------------------------------------------------------------------------
     def _step(self, now, measurement, dt):
-        command = self.control.tick(measurement, dt)
+        try:
+            command = self.control.tick(measurement, dt)
+        except Exception as error:   # a broken controller must end the goal, not the control thread
+            self._finish('abort', 'controller failed: %s' % error)
+            return
         if not all(math.isfinite(v) for v in command.steering + command.wheel_speeds):
             self._finish('abort', 'controller produced a non-finite command %r' % (command,))
             return
@@ -315,7 +322,7 @@ class Air2ControlServer(object):
                 error = relative_error(self.control.goal, command.feedback, self._scales) / tolerance
             if command.phase == 'driving' and self._settle.settled(error, now.to_sec()):
                 self._finish('succeed', 'within %.1f %% of the goal for %.3f s' % (
-                    100 * tolerance, self._settings['settle_time']), safe=False)
+                    100 * tolerance, self._settings['settle_time']))
 
     def _publish_feedback(self, now, command):
         rate, last = self._settings['feedback_rate'], self._last_feedback
