@@ -1,12 +1,15 @@
 """Small rospy helpers for the nodes that publish at simulation rates (the simulators, the servo server).
 
-- ``sync_publisher(topic, msg_class)``: a synchronous publisher with TCP_NODELAY on every connection.
+- ``sync_publisher(topic, msg_class, send_timeout=None)``: a synchronous publisher with TCP_NODELAY (and
+  optionally a send timeout) on every connection; ``make_synchronous(publisher, send_timeout)`` turns an
+  existing one (actionlib's) into such a one.
 - ``take_over_clock()``: for the node that makes /clock: stop receiving its own clock, set ROS time directly.
 - ``stamp(ns)``: a rospy.Time from integer nanoseconds (the simulators' exact clock).
 - ``WallThrottle(period)``: at most one True per ``period`` wall seconds, for warnings in a racing sim loop.
 """
 import math
 import socket
+import struct
 import time
 import warnings
 
@@ -31,33 +34,45 @@ def stamp(ns):
     return rospy.Time(secs, nsecs)
 
 
-def _set_nodelay(publisher):
-    """Asks TCP_NODELAY on every connection of ``publisher`` (rospy sets it only when the subscriber asks,
-    and rospy's own /clock subscriber does not: Nagle would then batch the clock)."""
+# A synchronous publish writes in the caller's thread: a subscriber that stops reading (a suspended
+# `rostopic echo`) fills its socket and then blocks the caller. A controller, which publishes under its
+# action lock, sets this send timeout: the write then fails and rospy drops that one connection. It only
+# bites on a socket already full: a subscriber that has not read for minutes, not one descheduled for a
+# moment. The simulators set none: for /clock, blocking is the right back-pressure (rospy does not
+# reconnect a dropped subscriber, whose clock would stop for good).
+CONTROLLER_SEND_TIMEOUT_S = 0.05
+
+
+def _tune_connections(publisher_impl, send_timeout):
+    """TCP_NODELAY (rospy sets it only when the subscriber asks, and rospy's own /clock subscriber does
+    not: Nagle would then batch the clock), and the send timeout, on every connection of the publisher."""
     try:
-        for conn in list(publisher.impl.connections):
+        for conn in list(publisher_impl.connections):
             sock = getattr(conn, 'socket', None)
             if sock is not None:
                 sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+                if send_timeout is not None:   # in the kernel (SO_SNDTIMEO): no poll() before every send
+                    seconds, micros = int(send_timeout), int(round((send_timeout % 1) * 1e6))
+                    sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, struct.pack('ll', seconds, micros))
     except Exception:  # rospy internals; without them messages still flow, only less promptly
         pass
 
 
-class _NoDelayListener(object):
-    """Sets TCP_NODELAY on each new connection of a publisher."""
+class _ConnectionTuner(object):
+    """Tunes each new connection of a publisher (see ``_tune_connections``)."""
 
-    def __init__(self):
-        self.publisher = None
+    def __init__(self, send_timeout, publisher_impl=None):
+        self.send_timeout, self.impl = send_timeout, publisher_impl
 
     def peer_subscribe(self, topic_name, topic_publish, peer_publish):
-        if self.publisher is not None:
-            _set_nodelay(self.publisher)
+        if self.impl is not None:
+            _tune_connections(self.impl, self.send_timeout)
 
     def peer_unsubscribe(self, topic_name, num_peers):
         pass
 
 
-def sync_publisher(topic, msg_class):
+def sync_publisher(topic, msg_class, send_timeout=None):
     """A synchronous publisher with TCP_NODELAY on each connection.
 
     Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
@@ -67,11 +82,19 @@ def sync_publisher(topic, msg_class):
     messages are small and rospy subscribers drain their sockets continuously, so a write does not block.
     """
     import rospy
-    listener = _NoDelayListener()
+    listener = _ConnectionTuner(send_timeout)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
-        listener.publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
-    return listener.publisher
+        publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
+    listener.impl = publisher.impl
+    return publisher
+
+
+def make_synchronous(publisher, send_timeout=None):
+    """Makes an existing (queued) publisher synchronous, as ``sync_publisher`` would have made it: for
+    connections made from now on."""
+    publisher.impl.set_queue_size(None)
+    publisher.impl.add_subscriber_listener(_ConnectionTuner(send_timeout, publisher.impl))
 
 
 def take_over_clock():

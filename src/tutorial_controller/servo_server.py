@@ -48,7 +48,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.fast_ros import sync_publisher
+from tutorial_controller.fast_ros import CONTROLLER_SEND_TIMEOUT_S, make_synchronous, sync_publisher
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
@@ -114,11 +114,11 @@ class ServoActionServer(object):
         self._position = None
         self._heard_at = None          # ROS time of the last valid encoder reading
 
-        # The command goes out synchronously (fast_ros.sync_publisher: no writer-thread hand-over, so no
-        # delay); /control/error and the action feedback are queued: a stalled subscriber of those (a
-        # suspended `rostopic echo`) must not block the control step, which runs under the action lock.
-        self._command_pub = sync_publisher('/motor/servo', Float64)
-        self._error_pub = rospy.Publisher('/control/error', Vector3, queue_size=10)
+        # Synchronous publishers (see fast_ros.sync_publisher): a queued rospy publisher hands each
+        # message to a writer thread, which costs a GIL hand-over per message, CPU and delay. A stalled
+        # subscriber cannot block the control step (run under the action lock): its writes time out.
+        self._command_pub = sync_publisher('/motor/servo', Float64, CONTROLLER_SEND_TIMEOUT_S)
+        self._error_pub = sync_publisher('/control/error', Vector3, CONTROLLER_SEND_TIMEOUT_S)
         self._sensor_sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_joint_state,
                                             queue_size=1, tcp_nodelay=True)
         self._thread = threading.Thread(target=self._control_loop, name='control_loop')
@@ -128,6 +128,8 @@ class ServoActionServer(object):
     def start(self):
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
+        # the feedback goes out every step too
+        make_synchronous(self._server.action_server.feedback_pub, CONTROLLER_SEND_TIMEOUT_S)
         self._restart_status_timer_on_time_jumps()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%.0f Hz, %s commands)', rospy.get_name(), self.action_name,

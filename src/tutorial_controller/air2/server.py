@@ -69,7 +69,7 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
-from tutorial_controller.fast_ros import sync_publisher
+from tutorial_controller.fast_ros import CONTROLLER_SEND_TIMEOUT_S, sync_publisher
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
@@ -165,8 +165,8 @@ class Air2ControlServer(object):
 
         # Synchronous (fast_ros.sync_publisher): a queued publisher's last message, the wheels' 0 at
         # shutdown, can be dropped when rospy closes its connections right after the shutdown hooks.
-        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64) for w in WHEELS]
-        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64) for w in WHEELS]
+        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64, CONTROLLER_SEND_TIMEOUT_S) for w in WHEELS]
+        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64, CONTROLLER_SEND_TIMEOUT_S) for w in WHEELS]
         rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1, tcp_nodelay=True)
