@@ -15,6 +15,7 @@
   <arg name="sensor_timeout" default="0.5" doc="s of sensor silence that aborts a goal (sim time)"/>
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+  <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
     <arg name="ns" value="$(arg ns)"/>
@@ -24,6 +25,7 @@
     <arg name="imu_gyro_noise" value="$(arg imu_gyro_noise)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="respawn" value="$(arg sim_respawn)"/>
   </include>
 
   <group ns="$(arg ns)">

@@ -21,13 +21,15 @@
   <arg name="state_publisher" default="true" doc="start robot_state_publisher (TF of the wheels)"/>
   <arg name="tf_rate" default="10.0" doc="robot_state_publisher's TF of the wheels per simulated second"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+  <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(find tutorial_controller)/urdf/air2.urdf"/>
 
-    <node pkg="tutorial_controller" type="air2_sim" name="air2_sim" output="$(arg output)">
+    <node pkg="tutorial_controller" type="air2_sim" name="air2_sim" output="$(arg output)"
+          respawn="$(arg respawn)" respawn_delay="1">
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
       <param name="gui" value="$(arg gui)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -1,7 +1,7 @@
 """Small rospy helpers for the nodes that publish at simulation rates (the simulators, the servo server).
 
-- ``sync_publisher(topic, msg_class, send_timeout=None)``: a synchronous publisher with TCP_NODELAY (and
-  optionally a send timeout) on every connection; ``make_synchronous(publisher, send_timeout)`` turns an
+- ``sync_publisher(topic, msg_class, stall_guard=None)``: a synchronous publisher with TCP_NODELAY (and
+  optionally a ``StallGuard``) on every connection; ``make_synchronous(publisher, stall_guard)`` turns an
   existing one (actionlib's) into such a one.
 - ``take_over_clock()``: for the node that makes /clock: stop receiving its own clock, set ROS time directly.
 - ``stamp(ns)``: a rospy.Time from integer nanoseconds (the simulators' exact clock).
@@ -34,26 +34,43 @@ def stamp(ns):
     return rospy.Time(secs, nsecs)
 
 
-# A synchronous publish writes in the caller's thread: a subscriber that stops reading (a suspended
-# `rostopic echo`) fills its socket and then blocks the caller. A controller, which publishes under its
-# action lock, sets this send timeout: the write then fails and rospy drops that one connection. It only
-# bites on a socket already full: a subscriber that has not read for minutes, not one descheduled for a
-# moment. The simulators set none: for /clock, blocking is the right back-pressure (rospy does not
-# reconnect a dropped subscriber, whose clock would stop for good).
-CONTROLLER_SEND_TIMEOUT_S = 0.05
+class StallGuard(object):
+    """What keeps a synchronous publisher's caller from blocking on a subscriber that stopped reading.
+
+    A synchronous publish writes in the caller's thread: a subscriber that stops reading (a suspended
+    ``rostopic echo``) fills its socket and then blocks the caller. With a guard, each connection gets a
+    kernel send timeout (SO_SNDTIMEO: no poll() before every send), so the write fails and rospy drops
+    that one connection; and a bounded send buffer (SO_SNDBUF: Linux would otherwise grow it to 4 MB,
+    minutes of a controller's messages), so a stalled subscriber is found in seconds. It only bites on a
+    full socket: the subscriber's own receive buffer (128 kB and up) plus ``send_buffer`` of backlog.
+    """
+
+    def __init__(self, send_timeout, send_buffer):
+        self.send_timeout, self.send_buffer = float(send_timeout), int(send_buffer)
+
+    def apply(self, sock):
+        seconds, micros = int(self.send_timeout), int(round((self.send_timeout % 1) * 1e6))
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, struct.pack('ll', seconds, micros))
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, self.send_buffer)
 
 
-def _tune_connections(publisher_impl, send_timeout):
+# The controllers publish under their action lock, so they use this guard: 50 ms once per stalled
+# connection, and a 64 kB buffer (seconds of /control/error plus feedback at 100 Hz). The simulators use
+# none: for /clock, blocking is the right back-pressure (rospy does not reconnect a dropped subscriber,
+# whose clock would stop for good).
+CONTROLLER_STALL_GUARD = StallGuard(send_timeout=0.05, send_buffer=65536)
+
+
+def _tune_connections(publisher_impl, stall_guard):
     """TCP_NODELAY (rospy sets it only when the subscriber asks, and rospy's own /clock subscriber does
-    not: Nagle would then batch the clock), and the send timeout, on every connection of the publisher."""
+    not: Nagle would then batch the clock), and the stall guard, on every connection of the publisher."""
     try:
         for conn in list(publisher_impl.connections):
             sock = getattr(conn, 'socket', None)
             if sock is not None:
                 sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                if send_timeout is not None:   # in the kernel (SO_SNDTIMEO): no poll() before every send
-                    seconds, micros = int(send_timeout), int(round((send_timeout % 1) * 1e6))
-                    sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDTIMEO, struct.pack('ll', seconds, micros))
+                if stall_guard is not None:
+                    stall_guard.apply(sock)
     except Exception:  # rospy internals; without them messages still flow, only less promptly
         pass
 
@@ -61,18 +78,18 @@ def _tune_connections(publisher_impl, send_timeout):
 class _ConnectionTuner(object):
     """Tunes each new connection of a publisher (see ``_tune_connections``)."""
 
-    def __init__(self, send_timeout, publisher_impl=None):
-        self.send_timeout, self.impl = send_timeout, publisher_impl
+    def __init__(self, stall_guard, publisher_impl=None):
+        self.stall_guard, self.impl = stall_guard, publisher_impl
 
     def peer_subscribe(self, topic_name, topic_publish, peer_publish):
         if self.impl is not None:
-            _tune_connections(self.impl, self.send_timeout)
+            _tune_connections(self.impl, self.stall_guard)
 
     def peer_unsubscribe(self, topic_name, num_peers):
         pass
 
 
-def sync_publisher(topic, msg_class, send_timeout=None):
+def sync_publisher(topic, msg_class, stall_guard=None):
     """A synchronous publisher with TCP_NODELAY on each connection.
 
     Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
@@ -82,7 +99,7 @@ def sync_publisher(topic, msg_class, send_timeout=None):
     messages are small and rospy subscribers drain their sockets continuously, so a write does not block.
     """
     import rospy
-    listener = _ConnectionTuner(send_timeout)
+    listener = _ConnectionTuner(stall_guard)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
         publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
@@ -90,11 +107,11 @@ def sync_publisher(topic, msg_class, send_timeout=None):
     return publisher
 
 
-def make_synchronous(publisher, send_timeout=None):
+def make_synchronous(publisher, stall_guard=None):
     """Makes an existing (queued) publisher synchronous, as ``sync_publisher`` would have made it: for
     connections made from now on."""
     publisher.impl.set_queue_size(None)
-    publisher.impl.add_subscriber_listener(_ConnectionTuner(send_timeout, publisher.impl))
+    publisher.impl.add_subscriber_listener(_ConnectionTuner(stall_guard, publisher.impl))
 
 
 def take_over_clock():

@@ -40,15 +40,14 @@ restart) ends the active goal (ABORTED) and the server takes new goals on the ne
 import math
 import threading
 
-import actionlib
 import rospy
-from actionlib.server_goal_handle import ServerGoalHandle
 from geometry_msgs.msg import Vector3
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.fast_ros import CONTROLLER_SEND_TIMEOUT_S, make_synchronous, sync_publisher
+from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, make_synchronous, sync_publisher
+from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
@@ -64,27 +63,6 @@ SERVO_PARAMS = [
 WARN_PERIOD = 5.0   # s between repeated warnings about bad encoder messages
 
 
-class _RestartableSimpleActionServer(actionlib.SimpleActionServer):
-    """SimpleActionServer that notices a ROS time jump back when a goal arrives.
-
-    SimpleActionServer drops any goal stamped before its last goal's stamp; after a simulator restart
-    every new goal is "older" than the goals from before it, so it would drop them all. ``on_time_jump``
-    gets the chance to end and forget those goals first. Only a goal older than the last one, which is
-    also ahead of this node's clock, is taken for a jump: a client whose /clock runs a tick ahead of
-    this node's stamps goals slightly in this node's future, and that is a goal switch, not a restart.
-    """
-    on_time_jump = None
-
-    def internal_goal_callback(self, goal):
-        now = rospy.get_rostime()
-        last = self.current_goal
-        if self.on_time_jump and last.get_goal():
-            last_stamp = last.get_goal_id().stamp
-            if goal.get_goal_id().stamp < last_stamp and last_stamp > now:
-                self.on_time_jump(now)
-        actionlib.SimpleActionServer.internal_goal_callback(self, goal)
-
-
 class ServoActionServer(object):
     """Runs ``law`` on the servo for each goal of ``action_name`` (see the module docstring)."""
 
@@ -97,7 +75,7 @@ class ServoActionServer(object):
         self._result_class = type(spec.action_result.result)
         self._feedback_class = type(spec.action_feedback.feedback)
 
-        self._server = _RestartableSimpleActionServer(action_name, action_class, auto_start=False)
+        self._server = RestartableSimpleActionServer(action_name, action_class, auto_start=False)
         self._server.on_time_jump = self._time_jumped
         self._server.register_goal_callback(self._on_goal)
         self._server.register_preempt_callback(self._on_preempt)
@@ -117,8 +95,8 @@ class ServoActionServer(object):
         # Synchronous publishers (see fast_ros.sync_publisher): a queued rospy publisher hands each
         # message to a writer thread, which costs a GIL hand-over per message, CPU and delay. A stalled
         # subscriber cannot block the control step (run under the action lock): its writes time out.
-        self._command_pub = sync_publisher('/motor/servo', Float64, CONTROLLER_SEND_TIMEOUT_S)
-        self._error_pub = sync_publisher('/control/error', Vector3, CONTROLLER_SEND_TIMEOUT_S)
+        self._command_pub = sync_publisher('/motor/servo', Float64, CONTROLLER_STALL_GUARD)
+        self._error_pub = sync_publisher('/control/error', Vector3, CONTROLLER_STALL_GUARD)
         self._sensor_sub = rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_joint_state,
                                             queue_size=1, tcp_nodelay=True)
         self._thread = threading.Thread(target=self._control_loop, name='control_loop')
@@ -129,20 +107,10 @@ class ServoActionServer(object):
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
         # the feedback goes out every step too
-        make_synchronous(self._server.action_server.feedback_pub, CONTROLLER_SEND_TIMEOUT_S)
-        self._restart_status_timer_on_time_jumps()
+        make_synchronous(self._server.action_server.feedback_pub, CONTROLLER_STALL_GUARD)
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%.0f Hz, %s commands)', rospy.get_name(), self.action_name,
                       self._settings['rate'], self._settings['command_mode'])
-
-    def _restart_status_timer_on_time_jumps(self):
-        # actionlib's status timer dies on ROSTimeMovedBackwardsException (a sim restart); without
-        # status messages new clients never see the server. Replace it with one that resets instead.
-        inner = self._server.action_server
-        if getattr(inner, 'status_timer', None) is not None:
-            inner.status_timer.shutdown()
-            inner.status_timer = rospy.Timer(rospy.Duration(1.0 / inner.status_frequency),
-                                             inner.publish_status_async, reset=True)
 
     def _on_shutdown(self):
         with self.lock:
@@ -284,12 +252,7 @@ class ServoActionServer(object):
             if self._setpoint is not None:
                 self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
                              % now.to_sec())
-            if not self._server.is_new_goal_available():
-                self._server.current_goal = ServerGoalHandle()
-                self._server.next_goal = ServerGoalHandle()
-            inner = self._server.action_server
-            if inner.last_cancel > now:   # a "cancel all before t" from before the jump would cancel them too
-                inner.last_cancel = now
+            self._server.forget_pre_jump_goals(now)
             self._last_step = now
 
     def _control_loop(self):

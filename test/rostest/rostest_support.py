@@ -56,3 +56,54 @@ class ActionProbe(object):
         for handle in self._handles:
             if handle.get_comm_state() != actionlib.CommState.DONE:
                 handle.cancel()
+
+
+class StalledSubscriber(object):
+    """A subscriber that connects to ``topic``'s publisher ``node`` over TCPROS and then never reads (a
+    suspended ``rostopic echo``), with a small receive buffer so that the publisher's socket fills in
+    seconds, not minutes. ``connected()`` asks the publisher (getBusInfo, as ``rosnode info`` does)
+    whether it still holds the connection."""
+
+    def __init__(self, node, topic, msg_class, receive_buffer=4096):
+        import socket
+        import struct
+        import xmlrpc.client
+        import rosgraph
+        self.topic = topic
+        self.caller_id = '%s_stalled_%s' % (rospy.get_name(), topic.strip('/').replace('/', '_'))
+        uri = rosgraph.Master(self.caller_id).lookupNode(node)
+        self.node = xmlrpc.client.ServerProxy(uri)
+        code, message, protocol = self.node.requestTopic(self.caller_id, topic, [['TCPROS']])
+        if code != 1:
+            raise RuntimeError('requestTopic %s from %s: %s' % (topic, node, message))
+        _, host, port = protocol
+        self.socket = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, receive_buffer)   # before connect
+        self.socket.connect((host, port))
+        fields = [('callerid', self.caller_id), ('topic', topic), ('md5sum', msg_class._md5sum),
+                  ('type', msg_class._type), ('tcp_nodelay', '1')]
+        encoded = [('%s=%s' % field).encode() for field in fields]
+        body = b''.join(struct.pack('<I', len(field)) + field for field in encoded)
+        self.socket.sendall(struct.pack('<I', len(body)) + body)
+        self.socket.settimeout(10.0)
+        length = struct.unpack('<I', self._read(4))[0]
+        self.header = self._read(length)   # the publisher's reply; from here on nothing is read
+
+    def _read(self, size):
+        data = b''
+        while len(data) < size:
+            chunk = self.socket.recv(size - len(data))
+            if not chunk:
+                raise RuntimeError('connection closed during the handshake')
+            data += chunk
+        return data
+
+    def connected(self):
+        """Whether the publisher still lists this connection among its own."""
+        code, _, connections = self.node.getBusInfo(self.caller_id)
+        if code != 1:
+            raise RuntimeError('getBusInfo failed')
+        return any(c[1] == self.caller_id and c[4] == self.topic for c in connections)
+
+    def close(self):
+        self.socket.close()

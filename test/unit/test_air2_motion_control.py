@@ -242,3 +242,22 @@ def test_low_pass_cuts_the_imu_noise_and_rejects_nan():
     assert lp.update(float('nan'), 0.01) is None and lp.value == before
     with pytest.raises(ValueError):
         LowPass(0.0)
+
+
+def test_reset_starts_a_new_world_from_its_measured_steering():
+    control = make_control()
+    control.set_goal(0.0, 0.05, 0.0)
+    run(control, IdealPlant(), 4.0)
+    assert control.sequencer.phase == DRIVING
+    control.reset()   # a simulator restart: the new world's servos are at 0, the wheels still
+    assert (control.goal, control.mode, control.active) == (None, STOP, None)
+    plant, log = IdealPlant(), []
+    control.set_goal(0.0, 0.05, 0.0)                 # the same goal: without the reset it would just drive
+    run(control, plant, 4.0, log)
+    first, _ = log[0]
+    assert first.phase != DRIVING and first.wheel_speeds == [0.0] * 4
+    assert first.steering == pytest.approx([0.0] * 4, abs=0.05)   # from the new servos, not the old commands
+    for command, measurement in log:
+        if any(abs(b - math.pi / 2) > 0.05 for b in measurement.steering):
+            assert command.wheel_speeds == [0.0] * 4
+    assert plant.true_velocity()[1] == pytest.approx(0.05, rel=0.05)

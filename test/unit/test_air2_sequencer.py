@@ -130,3 +130,13 @@ def test_no_timeout_by_default(seq):
     drive_to(seq, FORWARD)
     seq.request(SIDEWAYS)
     assert seq.update(FORWARD, [0.0, 0.0, 0.15, 0.0], 1000.0) == STOPPING
+
+
+def test_reset_forgets_the_old_world(seq):
+    drive_to(seq, SIDEWAYS)
+    assert seq.phase == DRIVING
+    seq.reset()   # e.g. a simulator restart: the servos are back at 0
+    assert (seq.phase, seq.target, seq.held) == (STOPPING, None, None)
+    assert seq.request(SIDEWAYS) == STOPPING          # not "already driving there"
+    assert seq.update(FORWARD, [0.0] * 4) == STEERING
+    assert seq.setpoints([2.0] * 4) == (SIDEWAYS, [0.0] * 4)

@@ -181,6 +181,12 @@ class ScheduledFuzzyControl(object):
         self.sequencer = sequencer
         self.controllers = controllers
         self.max_wheel_speed = float(max_wheel_speed)
+        self.reset()
+
+    def reset(self):
+        """Back to the state before any goal (a new world, e.g. after a simulator restart): no goal, no
+        controller in charge (the next one takes over from the measured steering), sequencer reset."""
+        self.sequencer.reset()
         self.goal = None
         self.mode = STOP
         self.active = None             # the MotionController in charge (the last moving mode in stop)

@@ -32,11 +32,15 @@ class StopSteerDrive(object):
         if not stop_timeout >= 0:
             raise ValueError('stop_timeout must be >= 0, got %r' % (stop_timeout,))
         self.stop_timeout = float(stop_timeout)
-        self.stopping_for = 0.0      # s spent in the present stopping phase
-        self.stop_timed_out = False  # the last stop ended by the timeout, not by the encoders
         self.stop_speed = float(stop_speed)
         self.steer_tolerance = float(steer_tolerance)
         self.resteer_threshold = float(resteer_threshold)
+        self.reset()
+
+    def reset(self):
+        """Back to the state before any goal (a new world, e.g. after a simulator restart)."""
+        self.stopping_for = 0.0      # s spent in the present stopping phase
+        self.stop_timed_out = False  # the last stop ended by the timeout, not by the encoders
         self.phase = STOPPING
         self.target = None   # steering angles the current goal needs
         self.held = None     # steering angles commanded while the wheels stop

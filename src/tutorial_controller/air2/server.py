@@ -19,6 +19,11 @@ is at the new goal's angle. Every goal ends in a terminal state with a reason:
 Every end but a preemption by a new goal stops the wheels (speed 0, which the simulator holds) and holds
 the servos at their last commands.
 
+A ROS time jump back (a simulator restart) aborts the active goal ("ROS time jumped back ..."), stops the
+wheels and resets the sequencer and motion controllers (the new world starts from its measured steering);
+readings received before the jump are dropped, so a new goal waits for fresh ones, and new goals on the
+new clock are taken (``restartable_action_server``).
+
 :ROS Parameters:
     ``~rate`` (float, 100.0): control rate, Hz (ROS time).
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
@@ -56,7 +61,6 @@ the servos at their last commands.
 import math
 import threading
 
-import actionlib
 import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
@@ -64,12 +68,13 @@ from std_msgs.msg import Float64
 
 from tutorial_controller import params as P
 from tutorial_controller.air2 import motion_control as mc
-from tutorial_controller.air2.filters import LowPass
+from tutorial_controller.air2.filters import LowPass, SampleClock
 from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND, STEER_JOINTS, WHEEL_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
-from tutorial_controller.fast_ros import CONTROLLER_SEND_TIMEOUT_S, sync_publisher
+from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, sync_publisher
+from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
@@ -145,7 +150,8 @@ class Air2ControlServer(object):
             self.control = build_control(settings)
         except (ValueError, OSError) as error:
             raise P.ParamError(str(error))
-        self._server = actionlib.SimpleActionServer(ACTION_NAME, MotionControlAction, auto_start=False)
+        self._server = RestartableSimpleActionServer(ACTION_NAME, MotionControlAction, auto_start=False)
+        self._server.on_time_jump = self._time_jumped
         self._server.register_goal_callback(self._on_goal)
         self._server.register_preempt_callback(self._on_preempt)
         self.lock = self._server.action_server.lock    # held by actionlib around the callbacks
@@ -160,13 +166,14 @@ class Air2ControlServer(object):
         self._sensor_lock = threading.Lock()   # leaf lock
         self._odometry = self._odometry_at = None
         self._imu_filter = LowPass(settings['imu_time_constant'])
-        self._imu = self._imu_at = self._imu_stamp = None
+        self._imu_clock = SampleClock()        # the filter's dt: header stamps, else reception times
+        self._imu = self._imu_at = None
         self._joints = self._joints_at = None
 
         # Synchronous (fast_ros.sync_publisher): a queued publisher's last message, the wheels' 0 at
         # shutdown, can be dropped when rospy closes its connections right after the shutdown hooks.
-        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64, CONTROLLER_SEND_TIMEOUT_S) for w in WHEELS]
-        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64, CONTROLLER_SEND_TIMEOUT_S) for w in WHEELS]
+        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
+        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
         rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1, tcp_nodelay=True)
@@ -198,16 +205,17 @@ class Air2ControlServer(object):
             self._odometry, self._odometry_at = xi, rospy.get_rostime()
 
     def _on_imu(self, msg):
-        stamp = msg.header.stamp.to_sec()
+        received = rospy.get_rostime()
         with self._sensor_lock:
-            dt = 0.0 if self._imu_stamp is None or stamp < self._imu_stamp else stamp - self._imu_stamp
-            if stamp < (self._imu_stamp or 0.0):
-                self._imu_filter.reset()   # time jumped back: restart the filter
+            dt = self._imu_clock.step(msg.header.stamp.to_sec(), received.to_sec())
+            if dt is None:   # time jumped back: restart the filter
+                self._imu_filter.reset()
+                dt = 0.0
             value = self._imu_filter.update(msg.angular_velocity.z, dt)
             if value is None:
                 rospy.logwarn_throttle(5.0, '%s: non-finite IMU theta_dot ignored' % rospy.get_name())
                 return
-            self._imu, self._imu_at, self._imu_stamp = value, rospy.get_rostime(), stamp
+            self._imu, self._imu_at = value, received
 
     def _on_joint_states(self, msg):
         try:
@@ -338,13 +346,45 @@ class Air2ControlServer(object):
 
     def _control_step(self):
         now = rospy.get_rostime()
+        if now < self._last_step:
+            self._time_jumped(now)
+            return
         measurement, problem = self._measurement(now)
         if problem:
             self._finish('abort', problem)
             return
-        dt = max(0.0, (now - self._last_step).to_sec())
+        dt = (now - self._last_step).to_sec()
         self._last_step = now
         self._step(now, measurement, dt)
+
+    def _time_jumped(self, now):
+        """ROS time moved backwards (a simulator restart): the world the goal was started in is gone.
+
+        The active goal ends ABORTED, the wheels get 0 and the control state starts afresh (wheels driving
+        while the new world's servos re-steer would slip); readings from before the jump are dropped; the
+        goals stamped before it are forgotten so that new ones are taken.
+        """
+        with self.lock:
+            rospy.logwarn('%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
+            with self._sensor_lock:
+                if self._odometry_at is not None and self._odometry_at > now:
+                    self._odometry = self._odometry_at = None
+                if self._joints_at is not None and self._joints_at > now:
+                    self._joints = self._joints_at = None
+                if self._imu_at is not None and self._imu_at > now:
+                    self._imu = self._imu_at = None
+                    self._imu_filter.reset()
+                    self._imu_clock.reset()
+            if self._active:
+                self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
+                             % now.to_sec())
+            else:
+                for pub in self._wheel_pubs:
+                    pub.publish(Float64(0.0))
+            self.control.reset()
+            self._server.forget_pre_jump_goals(now)
+            self._last_step = now
+            self._last_feedback = None
 
     def _control_loop(self):
         rate = None
@@ -360,8 +400,7 @@ class Air2ControlServer(object):
             try:
                 rate.sleep()
             except rospy.ROSTimeMovedBackwardsException:
-                with self.lock:
-                    self._last_step = rospy.get_rostime()
+                self._time_jumped(rospy.get_rostime())
                 rate = None
                 continue
             except rospy.ROSInterruptException:
