@@ -21,7 +21,9 @@ class VelocityMode(SimTestCase):
         start = rospy.get_time()
         self.assertTrue(wait_until(lambda: rospy.get_time() >= start + 2.0, 10.0), 'simulated time stalled')
         with self.probe.lock:
-            ticks = [t for t in self.probe.clock if start + 0.5 <= t < start + 1.5]
+            # on the 1 ms grid in whole ms: float bounds would count a tick at either end by rounding
+            first_ms = int(round(start * 1000)) + 500
+            ticks = [t for t in self.probe.clock if first_ms <= int(round(t * 1000)) < first_ms + 1000]
         # rospy shares one /clock connection per node, with its own time subscriber's queue of 1, so a busy
         # test node drops some ticks: count a lower bound only, and check the grid
         self.assertGreaterEqual(len(ticks), 0.5 * CLOCK_RATE)
