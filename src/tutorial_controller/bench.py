@@ -22,6 +22,8 @@ SWITCHES = 60            # goal switches per latency bench
 LOOP_SECONDS = 60.0      # 100 Hz loop run: period, CPU and RSS figures
 FAST_LOOP_SECONDS = 10.0  # 1 kHz loop run
 RTF_SECONDS = 10.0       # simulator real-time-factor window
+SOAK_SIM_SECONDS = 600.0  # memory soak: ten minutes of control, on sim time
+SOAK_RTF = 10.0           # ... at 10x real time (a minute of wall time)
 
 
 def percentile(values, q):
@@ -199,6 +201,62 @@ def run_loop(rate, seconds, switch_every=None, launch_file='tutorial.launch', se
             'goal_switches': len(switches)}
 
 
+def run_soak(launch_file, server_node, sim_seconds=SOAK_SIM_SECONDS, rtf=SOAK_RTF, switch_every=5.0):
+    """``server_node`` of ``launch_file`` on sim time at ``rtf`` for ``sim_seconds`` of control, a goal
+    switch every ``switch_every`` simulated s: RSS at the start and end, control steps, CPU. The server
+    does the same work per simulated second at any real-time factor, so this is ten minutes of control."""
+    import rospy
+    from geometry_msgs.msg import Vector3
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import Float64
+
+    def sim_now():   # the simulator answers a new /clock subscriber at once; no 1 kHz stream here
+        return rospy.wait_for_message('/clock', Clock, 30.0).clock.to_sec()
+    with Running(start_launch(launch_file, real_time_factor='%g' % rtf)):
+        cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
+        errors = Arrivals('/control/error', Vector3)
+        try:
+            if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 60.0):
+                raise RuntimeError('no client on /cmd_pos')
+            server = node_process(server_node)
+            cmd_pos.publish(Float64(1.0))
+            warm_up_end = sim_now() + 5.0
+            while sim_now() < warm_up_end:
+                time.sleep(0.1)
+            start_sim, start, cpu0, rss0 = sim_now(), time.perf_counter(), server.cpu_times(), server.memory_info().rss
+            switches, next_switch, now = 0, start_sim + switch_every, start_sim
+            rss_samples, next_sample = [], start_sim + sim_seconds / 10.0
+            while now - start_sim < sim_seconds:
+                if now >= next_sample:   # the trend: does it level off or keep growing?
+                    rss_samples.append(round(server.memory_info().rss / 2 ** 20, 3))
+                    next_sample += sim_seconds / 10.0
+                if now >= next_switch:
+                    switches += 1
+                    next_switch += switch_every
+                    cmd_pos.publish(Float64(-1.0 if switches % 2 else 1.0))
+                time.sleep(0.05)
+                now = sim_now()
+            end, cpu1, rss1 = time.perf_counter(), server.cpu_times(), server.memory_info().rss
+            steps = len([t for t, _ in errors.since(start) if t <= end])
+        finally:
+            errors.close()
+            cmd_pos.unregister()
+    simulated, wall = now - start_sim, end - start
+    return {'sim_seconds': round(simulated, 1), 'wall_seconds': round(wall, 1),
+            'achieved_real_time_factor': round(simulated / wall, 2),
+            'control_steps': steps, 'control_steps_per_sim_second': round(steps / simulated, 1),
+            'goal_switches': switches,
+            'cpu_s_per_sim_s': round((cpu1.user + cpu1.system - cpu0.user - cpu0.system) / simulated, 4),
+            'rss_start_mb': round(rss0 / 2 ** 20, 3), 'rss_end_mb': round(rss1 / 2 ** 20, 3),
+            'rss_growth_mb': round((rss1 - rss0) / 2 ** 20, 3), 'rss_mb_each_tenth': rss_samples}
+
+
+def server_soak_10min():
+    """TutorialServer's RSS growth over ten minutes of control (600 simulated s at 10x real time, 100 Hz,
+    a goal switch every 5 simulated s), measured, not extrapolated."""
+    return run_soak('tutorial.launch', '/TutorialServer')
+
+
 def server_loop_100hz():
     """Command period at 100 Hz (wall time, measured at a subscriber), server CPU and RSS growth over
     LOOP_SECONDS with a goal switch every 5 s, RSS extrapolated linearly to 10 minutes."""
@@ -253,6 +311,7 @@ BENCHES = [
     ('goal_switch_latency_stock', goal_switch_latency_stock),
     ('server_loop_100hz', server_loop_100hz),
     ('server_loop_1khz', server_loop_1khz),
+    ('server_soak_10min', server_soak_10min),
     ('sim_real_time_factor', sim_real_time_factor),
 ] + fuzzy_bench.BENCHES + [   # issue 3: inference stock vs compiled, eight per tick, memory, FuzzyServer
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),     # issue 4

@@ -10,6 +10,7 @@
 * ``fuzzy_goal_switch_latency`` and ``fuzzy_server_loop_100hz``: FuzzyServer (fuzzycontrol.launch) through
   the PID bench's own measurements (``bench.measure_goal_switches``, ``bench.run_loop``): goal-switch
   latency, command period, CPU and RSS growth.
+* ``fuzzy_server_soak_10min``: FuzzyServer's RSS over ten minutes of control on sim time (``bench.run_soak``).
 
 Times are wall-clock medians on a shared machine: noisy, compare the ratio rather than the absolutes.
 """
@@ -158,9 +159,17 @@ def fuzzy_server_loop_100hz():
                           server_node='/FuzzyServer', action='fuzzy_control')
 
 
+def fuzzy_server_soak_10min():
+    """FuzzyServer's RSS growth over ten minutes of control (600 simulated s at 10x real time, 100 Hz, a goal
+    switch every 5 simulated s), measured, not extrapolated."""
+    from tutorial_controller import bench
+    return bench.run_soak('fuzzycontrol.launch', '/FuzzyServer')
+
+
 # (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
 BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_eight_per_tick, fuzzy_memory,
-                                     fuzzy_goal_switch_latency, fuzzy_server_loop_100hz)]
+                                     fuzzy_goal_switch_latency, fuzzy_server_loop_100hz,
+                                     fuzzy_server_soak_10min)]
 IN_PROCESS = BENCHES[:3]   # need no ROS master: `python -m tutorial_controller.fuzzy_bench` runs these
 
 
