@@ -1,8 +1,12 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup build demo test unit rostest bench clean
+.PHONY: setup viz-setup build demo test unit rostest bench clean
 
 setup:
 	@bash tools/setup.sh
+
+# Optional: RViz, for `roslaunch tutorial_controller air2.launch rviz:=true` (or tutorial.launch rviz:=true).
+viz-setup:
+	@bash tools/setup.sh --viz
 
 build: setup
 	@bash tools/build.sh

@@ -16,6 +16,7 @@
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
+  <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
     <arg name="ns" value="$(arg ns)"/>
@@ -26,6 +27,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="respawn" value="$(arg sim_respawn)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
   <group ns="$(arg ns)">

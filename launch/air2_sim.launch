@@ -21,6 +21,7 @@
   <arg name="state_publisher" default="true" doc="start robot_state_publisher (TF of the wheels)"/>
   <arg name="tf_rate" default="10.0" doc="robot_state_publisher's TF of the wheels per simulated second"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+  <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -57,5 +58,8 @@
           name="robot_state_publisher" output="$(arg output)">
       <param name="publish_frequency" value="$(arg tf_rate)"/>
     </node>
+
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+          args="-d $(find tutorial_controller)/config/rviz/air2.rviz"/>
   </group>
 </launch>

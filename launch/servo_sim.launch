@@ -13,6 +13,7 @@
   <arg name="physics_rate" default="1000.0" doc="physics steps per simulated second"/>
   <arg name="initial_position" default="0.0" doc="joint angle at start, rad"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -28,4 +29,13 @@
     <param name="physics_rate" value="$(arg physics_rate)"/>
     <param name="initial_position" value="$(arg initial_position)"/>
   </node>
+
+  <group if="$(arg rviz)">
+    <param name="robot_description" textfile="$(find tutorial_controller)/urdf/servo.urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="servo_state_publisher">
+      <remap from="joint_states" to="/sensor/encoder/servo"/>
+      <param name="publish_frequency" value="30.0"/>
+    </node>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find tutorial_controller)/config/rviz/servo.rviz"/>
+  </group>
 </launch>

@@ -11,6 +11,7 @@
   <arg name="rate" default="100.0" doc="control rate of TutorialServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+  <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
     <arg name="command_mode" value="velocity"/>
@@ -18,6 +19,7 @@
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
   <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)">

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, idempotently: Debian's ROS 1 packages (tools/apt-packages.txt) and a virtual
-# environment .venv made from Debian's /usr/bin/python3 with --system-site-packages (requirements.txt).
+# Installs what is missing, idempotently: Debian's ROS 1 packages (tools/apt-packages.txt; with --viz also
+# tools/apt-packages-viz.txt) and a virtual environment .venv made from Debian's /usr/bin/python3 with
+# --system-site-packages (requirements.txt).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 venv=${VENV:-$root/.venv}
 
-mapfile -t apt_pkgs < <(grep -Ev '^\s*(#|$)' "$root/tools/apt-packages.txt")
+# --viz: also the optional viewers (tools/apt-packages-viz.txt: RViz)
+lists=("$root/tools/apt-packages.txt")
+[ "${1:-}" = "--viz" ] && lists+=("$root/tools/apt-packages-viz.txt")
+mapfile -t apt_pkgs < <(cat "${lists[@]}" | grep -Ev '^\s*(#|$)')
 missing=()
 for p in "${apt_pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

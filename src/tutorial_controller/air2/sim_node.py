@@ -48,6 +48,9 @@ from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twi
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 from tutorial_controller.fast_ros import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
 
+GROUND_TRUTH_TOPIC = 'ground_truth/odom'
+TANK_MARKER_TOPIC = 'tank_marker'
+
 NODE_PARAMS = [
     P.Param('physics_rate', 200.0, float, P.positive, 'physics steps per simulated second'),
     P.Param('real_time_factor', 1.0, float, None,
@@ -132,9 +135,9 @@ class Air2Sim(object):
 
         self.joint_pub = sync_publisher('joint_states', JointState)
         self.imu_pub = sync_publisher('imu', Imu)
-        self.truth_pub = sync_publisher('ground_truth/odom', Odometry)
+        self.truth_pub = sync_publisher(GROUND_TRUTH_TOPIC, Odometry)
         self.tf_pub = sync_publisher('/tf', TFMessage) if cfg['publish_tf'] else None
-        self.marker_pub = rospy.Publisher('tank_marker', Marker, queue_size=1, latch=True)
+        self.marker_pub = rospy.Publisher(TANK_MARKER_TOPIC, Marker, queue_size=1, latch=True)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
