@@ -46,6 +46,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
+from tutorial_controller.control_loop import run_control_loop
 from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, make_synchronous, sync_publisher
 from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
@@ -256,25 +257,6 @@ class ServoActionServer(object):
             self._last_step = now
 
     def _control_loop(self):
-        period = 1.0 / self._settings['rate']
-        rate = None
-        while not rospy.is_shutdown():
-            with self.lock:
-                while self._setpoint is None and not self._shutting_down:
-                    self._wake.wait()
-                    rate = None
-                if self._shutting_down:
-                    return
-                if rate is None:
-                    rate = rospy.Rate(1.0 / period)   # the goal callback has sent this period's command
-            try:
-                rate.sleep()
-            except rospy.ROSTimeMovedBackwardsException:
-                self._time_jumped(rospy.get_rostime())
-                rate = None
-                continue
-            except rospy.ROSInterruptException:
-                return
-            with self.lock:
-                if self._setpoint is not None and not self._shutting_down:
-                    self._control_step()
+        run_control_loop(self.lock, self._wake, self._settings['rate'],
+                         active=lambda: self._setpoint is not None, shutting_down=lambda: self._shutting_down,
+                         step=self._control_step, time_jumped=self._time_jumped)

@@ -73,6 +73,7 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
+from tutorial_controller.control_loop import run_control_loop
 from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
 from tutorial_controller.servo_logic import SettleCheck
@@ -387,27 +388,9 @@ class Air2ControlServer(object):
             self._last_feedback = None
 
     def _control_loop(self):
-        rate = None
-        while not rospy.is_shutdown():
-            with self.lock:
-                while not self._active and not self._shutting_down:
-                    self._wake.wait()
-                    rate = None
-                if self._shutting_down:
-                    return
-                if rate is None:
-                    rate = rospy.Rate(self._settings['rate'])
-            try:
-                rate.sleep()
-            except rospy.ROSTimeMovedBackwardsException:
-                self._time_jumped(rospy.get_rostime())
-                rate = None
-                continue
-            except rospy.ROSInterruptException:
-                return
-            with self.lock:
-                if self._active and not self._shutting_down:
-                    self._control_step()
+        run_control_loop(self.lock, self._wake, self._settings['rate'],
+                         active=lambda: self._active, shutting_down=lambda: self._shutting_down,
+                         step=self._control_step, time_jumped=self._time_jumped)
 
 
 def main():
