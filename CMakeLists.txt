@@ -34,7 +34,7 @@ catkin_package(
 roslaunch_add_file_check(launch)
 
 # Every file in scripts/ is a node or a command. The nodes need the PyPI packages of the project's venv,
-# so their relays and installed shebangs name NODE_PYTHON_EXECUTABLE (tools/build.sh passes the venv's);
+# so their devel relays and installed shebangs name NODE_PYTHON_EXECUTABLE (tools/build.sh passes the venv's);
 # catkin itself keeps running under Debian's interpreter.
 set(NODE_PYTHON_EXECUTABLE "${PYTHON_EXECUTABLE}" CACHE FILEPATH "Interpreter that runs the package's nodes")
 set(CATKIN_PYTHON_EXECUTABLE "${PYTHON_EXECUTABLE}")
@@ -44,10 +44,17 @@ catkin_install_python(PROGRAMS ${NODE_SCRIPTS}
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 set(PYTHON_EXECUTABLE "${CATKIN_PYTHON_EXECUTABLE}")
+# catkin_install_python leaves "#!/usr/bin/env python3" in the installed copies (it rewrites only a bare
+# "env python", and then to a name, not a path): they would run whatever python3 comes first on PATH.
+file(GLOB NODE_SCRIPT_NAMES RELATIVE ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR}/scripts/*)
+configure_file(cmake/rewrite_shebangs.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rewrite_shebangs.cmake @ONLY)
+install(SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/rewrite_shebangs.cmake)
 
-install(DIRECTORY action cfg config launch urdf
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
-)
+# from their real paths: in the quick start's workspace the folders are links, which install() refuses
+foreach(dir action cfg config launch urdf)
+  get_filename_component(real_dir ${PROJECT_SOURCE_DIR}/${dir} REALPATH)
+  install(DIRECTORY ${real_dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
+endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -15,7 +15,8 @@ import threading
 import time
 
 from tutorial_controller import fuzzy_bench
-from tutorial_controller.demo import READY_S, EncoderWatch, checkout_root
+from tutorial_controller.demo import READY_S, EncoderWatch
+from tutorial_controller.resources import output_dir
 from tutorial_controller.ros_processes import Running, RosSession, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
@@ -345,7 +346,7 @@ def main(argv=None):
         session.stop()
     text = json.dumps(figures, indent=2)
     print(text)
-    out_dir = os.path.join(checkout_root(), 'output', 'bench')
+    out_dir = output_dir('bench')
     os.makedirs(out_dir, exist_ok=True)
     with open(os.path.join(out_dir, 'bench.json'), 'w') as out:
         out.write(text + '\n')

@@ -15,6 +15,7 @@ import os
 import sys
 import threading
 
+from tutorial_controller.resources import output_dir
 from tutorial_controller.ros_processes import RosSession, start_launch, stop_process, wait_until
 
 PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's Fig. 11
@@ -31,10 +32,6 @@ SETTLING_MIN_BAND = 0.02  # ... and at least 0.02 rad
 def converged(metrics):
     """The demo's (loose) bound: steady-state error within 5 % of the step, at least 0.03 rad."""
     return abs(metrics['steady_state_error']) <= max(0.05 * abs(metrics['step']), 0.03)
-
-
-def checkout_root():
-    return os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 
 
 class EncoderWatch(object):
@@ -165,7 +162,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('labels', nargs='*', help='experiments to run (default: all)')
     parser.add_argument('--rtf', type=float, default=1.0, help='simulator real-time factor (0: flat out)')
-    parser.add_argument('--out', default=os.path.join(checkout_root(), 'output', 'demo'))
+    parser.add_argument('--out', default=output_dir('demo'))
     args = parser.parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     chosen = [e for e in EXPERIMENTS if not args.labels or e[0] in args.labels]
     if not chosen:

@@ -35,9 +35,9 @@ DEFAULT_JOINT = 'servo_joint'
 
 
 def default_urdf_path():
-    """The package's urdf/servo.urdf (this module lives in src/tutorial_controller/)."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    return os.path.normpath(os.path.join(here, '..', '..', 'urdf', 'servo.urdf'))
+    """The package's urdf/servo.urdf."""
+    from tutorial_controller.resources import package_file
+    return package_file('urdf', 'servo.urdf')
 
 
 class ServoPlant(object):

@@ -10,7 +10,6 @@ The subscriber callback only hands the command over; the stepping loop in the ma
 """
 import collections
 import math
-import os
 import random
 import threading
 import time
@@ -40,15 +39,6 @@ PARAMS = [
 ]
 
 
-def package_urdf_path():
-    """urdf/servo.urdf of the package as ROS finds it (devel or install space), else beside the source."""
-    try:
-        import rospkg
-        return os.path.join(rospkg.RosPack().get_path('tutorial_controller'), 'urdf', 'servo.urdf')
-    except Exception:
-        return default_urdf_path()
-
-
 def encoder_delay_steps(delay_s, step_s):
     return int(round(delay_s / step_s))
 
@@ -63,7 +53,7 @@ class ServoSim(object):
         self.cfg = cfg
         self.use_sim_time = use_sim_time
         self.step_s = 1.0 / cfg['physics_rate']
-        self.plant = ServoPlant(cfg['urdf'] or package_urdf_path(), command_mode=cfg['command_mode'],
+        self.plant = ServoPlant(cfg['urdf'] or default_urdf_path(), command_mode=cfg['command_mode'],
                                 time_step=self.step_s, joint_name=cfg['joint_name'],
                                 initial_position=cfg['initial_position'],
                                 position_bandwidth=cfg['position_bandwidth'], gui=cfg['gui'])

@@ -10,10 +10,11 @@ from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.kinematics import CrossKinematics
 from tutorial_controller.air2.sequencer import DRIVING, StopSteerDrive
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP, GoalError, Switcher
+from tutorial_controller.resources import package_file
 
 DT = 0.01
-WHEEL_DEF = mc.package_path('config', 'fuzzy', 'air2_wheel_speed.yaml')
-STEER_DEF = mc.package_path('config', 'fuzzy', 'air2_steering.yaml')
+WHEEL_DEF = package_file('config', 'fuzzy', 'air2_wheel_speed.yaml')
+STEER_DEF = package_file('config', 'fuzzy', 'air2_steering.yaml')
 
 
 def make_kinematics():

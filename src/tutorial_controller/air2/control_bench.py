@@ -22,6 +22,7 @@ import sys
 import time
 
 from tutorial_controller import params as P
+from tutorial_controller.resources import package_file
 from tutorial_controller.ros_processes import launch_on_own_master, stop_process
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
@@ -32,7 +33,7 @@ BENCH_GOALS = {LINEAR: (0.035, 0.035, 0.0), FREE: (0.05, 0.0, 0.1), ORIENTATION:
 def _control():
     import yaml
     from tutorial_controller.air2.server import SERVER_PARAMS, build_control
-    with open(mc.package_path('config', 'air2_control.yaml')) as stream:
+    with open(package_file('config', 'air2_control.yaml')) as stream:
         raw = yaml.safe_load(stream)
     return build_control(P.validate(SERVER_PARAMS, raw))
 
@@ -86,7 +87,7 @@ def skfuzzy_eight(calls=10):
     from tutorial_controller.fuzzy.definition import build_skfuzzy, load_definition
     simulations = []
     for name in ['air2_wheel_speed'] * 4 + ['air2_steering'] * 4:
-        system, antecedents, _ = build_skfuzzy(load_definition(mc.package_path('config', 'fuzzy', name + '.yaml')))
+        system, antecedents, _ = build_skfuzzy(load_definition(package_file('config', 'fuzzy', name + '.yaml')))
         simulations.append((ctrl.ControlSystemSimulation(system), antecedents))
     samples = []
     for n in range(calls):

@@ -42,7 +42,7 @@ from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
 from tutorial_controller import params as P
-from tutorial_controller.air2.motion_control import package_path
+from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 from tutorial_controller.goal_client import STATE_NAMES
@@ -56,7 +56,7 @@ PARAMS = [
     P.Param('ss_window', 5.0, float, P.positive, 's averaged for the steady-state error'),
     P.Param('speed', 0.05, float, P.positive, 'm/s'),
     P.Param('turn_rate', 0.1, float, P.positive, 'rad/s'),
-    P.Param('output_dir', package_path('output', 'air2'), str, None),
+    P.Param('output_dir', output_dir('air2'), str, None),
     P.Param('tank_radius', 7.5, float, P.positive, 'm'),
     P.Param('wheel_radius', 0.05, float, P.positive, 'm'),
     P.Param('detach_gap', 0.01, float, P.positive, 'm'),
@@ -330,7 +330,7 @@ def standalone(real_time_factor=4.0, hold=None):
     launch = ros_processes.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
                                sensor_timeout='2.0')
     try:
-        with open(package_path('config', 'air2.yaml')) as stream:
+        with open(package_file('config', 'air2.yaml')) as stream:
             raw = {k: v for k, v in yaml.safe_load(stream).items() if k in ('tank_radius', 'wheel_radius')}
         if hold is not None:
             raw['hold'] = hold

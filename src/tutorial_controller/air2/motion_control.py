@@ -27,7 +27,6 @@ stop-steer-drive sequencer decides what the actuators may do (``switcher``, ``se
 """
 import collections
 import math
-import os
 
 from tutorial_controller.air2 import sequencer as seq
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP
@@ -57,13 +56,6 @@ Command = collections.namedtuple('Command', [
     'mode', 'phase',
     'feedback',          # the xi_R the active controller closed its loop on (unused axes: the odometry's)
 ])
-
-
-def package_path(*parts):
-    """A path inside the package checkout (this file sits in src/tutorial_controller/air2/; the real path,
-    so that output/ lands in the checkout, not in a workspace's folder of links)."""
-    here = os.path.dirname(os.path.realpath(__file__))
-    return os.path.join(here, '..', '..', '..', *parts)
 
 
 def load_compiled(path):

@@ -54,9 +54,9 @@ GEOMETRY_TOLERANCE = 1e-6
 
 
 def default_urdf_path():
-    """urdf/air2.urdf beside the sources (the nodes ask rospkg first)."""
-    import os
-    return os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'urdf', 'air2.urdf')
+    """The package's urdf/air2.urdf."""
+    from tutorial_controller.resources import package_file
+    return package_file('urdf', 'air2.urdf')
 
 
 def tangent_frame(latitude, heading):

@@ -75,6 +75,7 @@ from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
 from tutorial_controller.control_loop import run_control_loop
 from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, sync_publisher
+from tutorial_controller.resources import package_file
 from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
 from tutorial_controller.servo_logic import SettleCheck
 
@@ -112,8 +113,8 @@ SERVER_PARAMS = [
     P.Param('steer_tolerance', 0.03, float, P.positive, 'rad'),
     P.Param('resteer_threshold', 0.05, float, P.positive, 'rad'),
     P.Param('imu_time_constant', 0.5, float, P.positive, 's'),
-    P.Param('wheel_definition', mc.package_path('config', 'fuzzy', 'air2_wheel_speed.yaml'), str, _is_file),
-    P.Param('steering_definition', mc.package_path('config', 'fuzzy', 'air2_steering.yaml'), str, _is_file),
+    P.Param('wheel_definition', package_file('config', 'fuzzy', 'air2_wheel_speed.yaml'), str, _is_file),
+    P.Param('steering_definition', package_file('config', 'fuzzy', 'air2_steering.yaml'), str, _is_file),
     P.Param('gains', {}, dict, _is_gains, 'mode -> {wheel, steering} law gains'),
     P.Param('goal_tolerance', 0.0, float, P.non_negative, 'fraction of the set-point; 0: until preempted'),
     P.Param('settle_time', 1.0, float, P.non_negative, 's'),

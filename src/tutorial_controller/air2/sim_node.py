@@ -35,7 +35,6 @@ All topic names are relative: the launch file pushes the robot's namespace (``/a
     so that it cannot drift from them: each ``~name``, its default and its meaning with the unit.
 """
 import math
-import os
 import threading
 import time
 
@@ -79,15 +78,6 @@ if __doc__:   # absent under python -OO
     __doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
 
 
-def package_urdf_path():
-    """urdf/air2.urdf of the package as ROS finds it (devel or install space), else beside the source."""
-    try:
-        import rospkg
-        return os.path.join(rospkg.RosPack().get_path('tutorial_controller'), 'urdf', 'air2.urdf')
-    except Exception:
-        return default_urdf_path()
-
-
 def covariance(std):
     """A 3x3 diagonal covariance, row-major, as sensor_msgs/Imu wants it."""
     v = std * std
@@ -110,7 +100,7 @@ class Air2Sim(object):
         self.cfg = cfg
         self.use_sim_time = use_sim_time
         self.step_s = 1.0 / cfg['physics_rate']
-        self.plant = Air2Plant(cfg['urdf'] or package_urdf_path(), cfg, self.step_s, gui=cfg['gui'])
+        self.plant = Air2Plant(cfg['urdf'] or default_urdf_path(), cfg, self.step_s, gui=cfg['gui'])
         rtf = cfg['real_time_factor'] if use_sim_time else 1.0
         if not use_sim_time and cfg['real_time_factor'] != 1.0:
             rospy.logwarn('air2_sim: /use_sim_time is false, so it runs in real time (~real_time_factor %g '

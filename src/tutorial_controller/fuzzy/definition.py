@@ -95,14 +95,9 @@ class FuzzyDefinition(object):
 
 
 def package_definition_path(name='servo'):
-    """Path of config/fuzzy/<name>.yaml in this package (found by rospkg, else next to the sources)."""
-    import os
-    try:
-        import rospkg
-        root = rospkg.RosPack().get_path('tutorial_controller')
-    except Exception:   # rospkg missing or the package not on ROS_PACKAGE_PATH (plain pytest)
-        root = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')
-    return os.path.normpath(os.path.join(root, 'config', 'fuzzy', name + '.yaml'))
+    """Path of config/fuzzy/<name>.yaml in this package."""
+    from tutorial_controller.resources import package_file
+    return package_file('config', 'fuzzy', name + '.yaml')
 
 
 def load_definition(path):
