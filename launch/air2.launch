@@ -7,7 +7,7 @@
   <arg name="ns" default="air2" doc="the robot's namespace"/>
   <arg name="use_sim_time" default="true" doc="run on the simulator's /clock"/>
   <arg name="gui" default="false" doc="open the PyBullet GUI"/>
-  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible (the simulator alone: with the controllers in the loop use a paced factor, e.g. 5, or goals starve and abort)"/>
   <arg name="imu_gyro_noise" default="0.02" doc="std dev of the gyro noise, rad/s"/>
   <arg name="seed" default="0" doc="seed of the IMU noise"/>
   <arg name="client" default="true" doc="start the cmd_vel client"/>
