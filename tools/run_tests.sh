@@ -18,7 +18,7 @@ passed=0; failed=0; failures=()
 
 if [ $run_unit -eq 1 ] && [ ${#only[@]} -eq 0 ]; then
   echo "=== unit and install-space tests (pytest, no master)"
-  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install" --junitxml="$out/unit.xml" 2>&1 \
+  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install_space" --junitxml="$out/unit.xml" 2>&1 \
     | tee "$out/unit.log"
   read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
   passed=$((passed + p)); failed=$((failed + f))
