@@ -4,8 +4,9 @@
 The server publishes /control/error and the action feedback synchronously, under its action lock, every
 control step. Two raw TCPROS subscribers connect to them and never read; their sockets fill after a few
 seconds. The controller must go on: goals keep settling until the server has dropped both stalled
-connections (its send timeout), and /control/error shows no long gap. Without the timeout the control
-thread blocks on the first full socket for good: no goal settles after that."""
+connections (its stall guard: a bounded send buffer and a send timeout), and /control/error shows no long
+gap. Without the guard the control thread blocks on the first full socket for good: no goal settles after
+that (seen: goal 96, once Linux had grown the send buffer to its 4 MB)."""
 import time
 import unittest
 

@@ -42,10 +42,10 @@ from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
 from tutorial_controller import params as P
-from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 from tutorial_controller.goal_client import STATE_NAMES
+from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.step_metrics import step_metrics
 
 AXES = ('x_dot', 'y_dot', 'theta_dot')
