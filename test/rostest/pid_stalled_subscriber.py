@@ -16,7 +16,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Vector3
 
 from rostest_support import StalledSubscriber
-from servo_test_support import ServoProbe
+from servo_test_support import ServoProbe, wait_until
 from tutorial_controller.msg import TutorialActionFeedback
 
 SETPOINTS = (1.0, -0.5)
@@ -31,7 +31,9 @@ class StalledSubscribers(unittest.TestCase):
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
         stalled = [StalledSubscriber('/TutorialServer', '/control/error', Vector3),
                    StalledSubscriber('/TutorialServer', '/pid_control/feedback', TutorialActionFeedback)]
-        self.assertTrue(all(s.connected() for s in stalled), 'the server does not list the connections')
+        # the publisher answers the handshake before it adds the connection to its list
+        self.assertTrue(wait_until(lambda: all(s.connected() for s in stalled), 10.0),
+                        'the server does not list the connections')
         start, deadline, goals = rospy.get_rostime().to_sec(), time.monotonic() + PATIENCE, 0
         while any(s.connected() for s in stalled) and time.monotonic() < deadline:
             setpoint = SETPOINTS[goals % len(SETPOINTS)]
