@@ -4,7 +4,8 @@
 setup:
 	@bash tools/setup.sh
 
-# Optional: RViz, for `roslaunch tutorial_controller air2.launch rviz:=true` (or tutorial.launch rviz:=true).
+# Optional: RViz (`roslaunch tutorial_controller air2.launch rviz:=true`, or tutorial.launch rviz:=true) and Tk
+# for live_plot's window.
 viz-setup:
 	@bash tools/setup.sh --viz
 
