@@ -10,10 +10,11 @@ import os
 PACKAGE = 'tutorial_controller'
 # the real path: the quick start's workspace reaches the checkout through links
 _CHECKOUT = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..'))
+_IN_CHECKOUT = os.path.isfile(os.path.join(_CHECKOUT, 'package.xml'))
 
 
 def in_checkout():
-    return os.path.isfile(os.path.join(_CHECKOUT, 'package.xml'))
+    return _IN_CHECKOUT
 
 
 def package_file(*parts):

@@ -12,6 +12,11 @@ import rospy
 from actionlib.server_goal_handle import ServerGoalHandle
 
 
+def time_jump_reason(now):
+    """The terminal-state text of a goal ended by a jump back to ``now`` (a rospy.Time)."""
+    return 'ROS time jumped back to %.3f s (simulator restart?): goal ended' % now.to_sec()
+
+
 class RestartableSimpleActionServer(actionlib.SimpleActionServer):
     """SimpleActionServer that notices a ROS time jump back when a goal arrives.
 

@@ -48,7 +48,7 @@ from std_msgs.msg import Float64
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
 from tutorial_controller.control_loop import run_control_loop
 from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, make_synchronous, sync_publisher
-from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
+from tutorial_controller.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
 from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
@@ -251,8 +251,7 @@ class ServoActionServer(object):
                     # the reading is the old simulation's: neither a hold command nor a new goal's start
                     self._position = self._heard_at = None
             if self._setpoint is not None:
-                self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
-                             % now.to_sec())
+                self._finish('abort', time_jump_reason(now))
             self._server.forget_pre_jump_goals(now)
             self._last_step = now
 

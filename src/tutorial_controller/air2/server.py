@@ -76,7 +76,7 @@ from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
 from tutorial_controller.control_loop import run_control_loop
 from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.resources import package_file
-from tutorial_controller.restartable_action_server import RestartableSimpleActionServer
+from tutorial_controller.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
 from tutorial_controller.servo_logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
@@ -378,8 +378,7 @@ class Air2ControlServer(object):
                     self._imu_filter.reset()
                     self._imu_clock.reset()
             if self._active:
-                self._finish('abort', 'ROS time jumped back to %.3f s (simulator restart?): goal ended'
-                             % now.to_sec())
+                self._finish('abort', time_jump_reason(now))
             else:
                 for pub in self._wheel_pubs:
                     pub.publish(Float64(0.0))
