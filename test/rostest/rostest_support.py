@@ -22,6 +22,20 @@ def wait_until(predicate, timeout, poll=0.005):
     return True
 
 
+def listening(topic, publisher_topic):
+    """True once the node that publishes ``publisher_topic`` has a live subscription to ``topic`` (asked as
+    ``rosnode info`` does, through the master and the node's getBusInfo)."""
+    import xmlrpc.client
+    import rosgraph
+    master = rosgraph.Master(rospy.get_name())
+    publishers = dict(master.getSystemState()[0]).get(publisher_topic, [])
+    for node in publishers:
+        code, _, connections = xmlrpc.client.ServerProxy(master.lookupNode(node)).getBusInfo(rospy.get_name())
+        if code == 1 and any(c[2] == 'i' and c[4] == topic and c[5] for c in connections):
+            return True
+    return False
+
+
 class ActionProbe(object):
     """Sends goals through ``actionlib.ActionClient(action_name, action_class)``, keeps their handles and
     waits on their states; ``lock`` guards what a subclass records from its callbacks."""

@@ -7,7 +7,8 @@ import rospy
 from geometry_msgs.msg import Vector3
 from std_msgs.msg import Float64
 
-from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, wait_until
+from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, listening, wait_until
+from tutorial_controller.demo import READY_S
 
 __all__ = ['EncoderRelay', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'wait_until']
 
@@ -18,6 +19,7 @@ class ServoProbe(ActionProbe):
             from tutorial_controller.msg import TutorialAction, TutorialGoal
             action_class, goal_class = TutorialAction, TutorialGoal
         super(ServoProbe, self).__init__(action_name, action_class)
+        self.action_name = action_name
         self.goal_class = goal_class
         self.errors = []     # (ros time s, wall s, setpoint, feedback, error)
         self.commands = []   # (ros time s, wall s, command)
@@ -37,12 +39,19 @@ class ServoProbe(ActionProbe):
         return wait_until(lambda: self.client.wait_for_server(rospy.Duration(0.05)), timeout)
 
     def wait_for_encoder(self, timeout=30.0):
+        """True once the encoder talks and the server listens to it (hearing it here does not mean the
+        server has: on a loaded machine a first goal was ABORTED "no reading yet", rightly), plus READY_S
+        of simulated time for the server's first readings."""
         from sensor_msgs.msg import JointState
         try:
             rospy.wait_for_message('/sensor/encoder/servo', JointState, timeout)
-            return True
         except rospy.ROSException:
             return False
+        status = '/%s/status' % self.action_name
+        if not wait_until(lambda: listening('/sensor/encoder/servo', status), timeout, poll=0.1):
+            return False
+        ready = rospy.get_rostime().to_sec() + READY_S
+        return wait_until(lambda: rospy.get_rostime().to_sec() >= ready, timeout)
 
     def send(self, position):
         goal = self.goal_class()
