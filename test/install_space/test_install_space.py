@@ -17,7 +17,7 @@ import os
 from tutorial_controller import resources
 from tutorial_controller.air2 import server, sim_node
 from tutorial_controller.fuzzy import package_definition_path
-from tutorial_controller.servo_plant import default_urdf_path
+from tutorial_controller.servo.plant import default_urdf_path
 from tutorial_controller.air2.plant import default_urdf_path as air2_urdf
 files = [default_urdf_path(), air2_urdf(), package_definition_path('servo'),
          resources.package_file('config', 'air2.yaml'), resources.package_file('config', 'air2_control.yaml')]

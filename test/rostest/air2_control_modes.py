@@ -7,7 +7,7 @@ import rospy
 import rostest
 
 from tutorial_controller import params as P
-from tutorial_controller.air2 import experiment
+from tutorial_controller.lab import air2_experiment as experiment
 
 
 class Modes(unittest.TestCase):

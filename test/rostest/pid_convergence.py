@@ -12,7 +12,7 @@ from actionlib_msgs.msg import GoalStatus
 
 from servo_server_scenarios import demo_setpoint_steps
 from servo_test_support import ServoProbe
-from tutorial_controller.demo import converged
+from tutorial_controller.lab.servo_experiment import converged
 
 
 class Convergence(unittest.TestCase):

@@ -10,7 +10,7 @@ from actionlib_msgs.msg import GoalStatus
 from std_msgs.msg import Float64
 
 from rostest_support import STATE_NAMES, wait_until
-from tutorial_controller.demo import PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND, SETTLING_MIN_BAND
+from tutorial_controller.lab.servo_experiment import PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND, SETTLING_MIN_BAND
 from tutorial_controller.step_metrics import step_metrics
 
 

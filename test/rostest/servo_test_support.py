@@ -8,7 +8,7 @@ from geometry_msgs.msg import Vector3
 from std_msgs.msg import Float64
 
 from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, listening, wait_until
-from tutorial_controller.demo import READY_S
+from tutorial_controller.lab.servo_experiment import READY_S
 
 __all__ = ['EncoderRelay', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'wait_until']
 

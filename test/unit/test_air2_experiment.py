@@ -5,7 +5,7 @@ import math
 import pytest
 from geometry_msgs.msg import Twist
 
-from tutorial_controller.air2 import experiment
+from tutorial_controller.lab import air2_experiment as experiment
 from tutorial_controller.air2.client import twist_problem
 from tutorial_controller.air2.server import _is_gains, relative_error
 

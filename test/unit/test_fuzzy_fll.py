@@ -44,7 +44,7 @@ def test_fll_text_names_every_term_and_rule():
 
 
 def test_export_command_writes_and_verifies(tmp_path, capsys):
-    from tutorial_controller.export_fll import run
+    from tutorial_controller.lab.export_fll import run
     target = tmp_path / 'servo.fll'
     assert run([SERVO_YAML, '-o', str(target), '--out-of-range', 'clamp', '--verify']) == 0
     assert target.read_text() == to_fll(SERVO.with_out_of_range('clamp'))
@@ -52,7 +52,7 @@ def test_export_command_writes_and_verifies(tmp_path, capsys):
 
 
 def test_export_command_reports_a_bad_definition(tmp_path):
-    from tutorial_controller.export_fll import run
+    from tutorial_controller.lab.export_fll import run
     with pytest.raises(SystemExit) as exit_info:
         run([str(tmp_path / 'missing.yaml')])
     assert exit_info.value.code == 2

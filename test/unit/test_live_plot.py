@@ -3,7 +3,7 @@ import pytest
 from geometry_msgs.msg import Vector3
 from sensor_msgs.msg import JointState
 
-from tutorial_controller.live_plot import Series, field_value, split_field
+from tutorial_controller.lab.live_plot import Series, field_value, split_field
 
 TOPICS = ['/control/error', '/air2/odom', '/air2/odom_raw', '/sensor/encoder/servo']
 

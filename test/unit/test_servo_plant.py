@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from tutorial_controller.servo_plant import ServoPlant, default_urdf_path
+from tutorial_controller.servo.plant import ServoPlant, default_urdf_path
 
 STEP = 1e-3
 

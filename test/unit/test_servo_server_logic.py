@@ -4,8 +4,8 @@ import math
 import pytest
 
 from tutorial_controller.params import ParamError, validate
-from tutorial_controller.pid_server import NODE_PARAMS, check_output_limits, make_law
-from tutorial_controller.servo_logic import SettleCheck, goal_problem, read_joint, safe_command
+from tutorial_controller.servo.pid_node import NODE_PARAMS, check_output_limits, make_law
+from tutorial_controller.servo.logic import SettleCheck, goal_problem, read_joint, safe_command
 
 LIMITS = (-math.pi, math.pi)
 

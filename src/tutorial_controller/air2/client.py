@@ -16,7 +16,7 @@ import math
 import rospy
 from geometry_msgs.msg import Twist
 
-from tutorial_controller.goal_client import TopicGoalClient
+from tutorial_controller.ros.goal_client import TopicGoalClient
 from tutorial_controller.air2.server import ACTION_NAME
 
 

@@ -73,11 +73,11 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
-from tutorial_controller.control_loop import run_control_loop
-from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, sync_publisher
+from tutorial_controller.ros.control_loop import run_control_loop
+from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.resources import package_file
-from tutorial_controller.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
-from tutorial_controller.servo_logic import SettleCheck
+from tutorial_controller.ros.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
+from tutorial_controller.servo.logic import SettleCheck
 
 ACTION_NAME = 'air2_control'
 

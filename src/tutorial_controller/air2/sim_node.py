@@ -45,7 +45,7 @@ from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEE
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
-from tutorial_controller.fast_ros import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
+from tutorial_controller.ros.publishers import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
 
 GROUND_TRUTH_TOPIC = 'ground_truth/odom'
 TANK_MARKER_TOPIC = 'tank_marker'

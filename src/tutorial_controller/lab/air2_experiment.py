@@ -44,7 +44,7 @@ from nav_msgs.msg import Odometry
 from tutorial_controller import params as P
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
-from tutorial_controller.goal_client import STATE_NAMES
+from tutorial_controller.ros.goal_client import STATE_NAMES
 from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.step_metrics import step_metrics
 
@@ -321,13 +321,13 @@ def write_outputs(rows, truth, odometry, output_dir, tank_radius):
 
 def standalone(real_time_factor=4.0, hold=None):
     """The whole experiment from a shell, as the demo runs its servo experiments: a private master on a
-    free port (``ros_processes.RosSession``), air2.launch headless on sim time, the set-points, the outputs, then
+    free port (``processes.RosSession``), air2.launch headless on sim time, the set-points, the outputs, then
     everything shut down. Returns True when every target is met."""
     import yaml
-    from tutorial_controller import ros_processes
-    session = ros_processes.RosSession('air2_experiment')
+    from tutorial_controller.lab import processes
+    session = processes.RosSession('air2_experiment')
     # the 2 s sensor timeout: see launch/air2_experiment.launch
-    launch = ros_processes.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
+    launch = processes.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
                                sensor_timeout='2.0')
     try:
         with open(package_file('config', 'air2.yaml')) as stream:
@@ -338,7 +338,7 @@ def standalone(real_time_factor=4.0, hold=None):
         experiment = Experiment(settings, namespace='/air2')
         rows, truth = experiment.run()
     finally:
-        ros_processes.stop_process(launch)
+        processes.stop_process(launch)
         session.stop()
     return write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])
 

@@ -22,7 +22,7 @@ import rospy
 
 from tutorial_controller.params import Param, ParamError, non_negative, one_of, read_private
 from tutorial_controller.pid import ANTI_WINDUP_MODES, DERIVATIVE_SOURCES, PidLaw
-from tutorial_controller.servo_server import SERVO_PARAMS, ServoActionServer
+from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 GAIN_MAX = 100.0   # cfg/Pid.cfg's upper bound
 

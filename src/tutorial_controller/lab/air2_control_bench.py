@@ -12,7 +12,7 @@
   simulated second (100 when the server keeps up with the unpaced simulator). Target: >= 5. Needs the
   built workspace (roslaunch on the PATH).
 
-``python -m tutorial_controller.air2.control_bench [--no-launch]`` prints the dict as JSON.
+``python -m tutorial_controller.lab.air2_control_bench [--no-launch]`` prints the dict as JSON.
 """
 import json
 import math
@@ -23,7 +23,7 @@ import time
 
 from tutorial_controller import params as P
 from tutorial_controller.resources import package_file
-from tutorial_controller.ros_processes import launch_on_own_master, stop_process
+from tutorial_controller.lab.processes import launch_on_own_master, stop_process
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 
@@ -109,7 +109,7 @@ def launch_rtf(real_time_factor=0.0, wall_seconds=20.0, startup_timeout=60.0):
     launch, env = launch_on_own_master('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
                                        sensor_timeout='2.0')
     try:
-        probe = subprocess.run([sys.executable, '-m', 'tutorial_controller.air2.control_bench', '--rtf-probe',
+        probe = subprocess.run([sys.executable, '-m', 'tutorial_controller.lab.air2_control_bench', '--rtf-probe',
                                 str(wall_seconds), str(startup_timeout)],
                                env=env, capture_output=True, text=True, timeout=startup_timeout + wall_seconds + 30)
         lines = [line for line in probe.stdout.splitlines() if line.startswith('{')]

@@ -46,10 +46,10 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.control_loop import run_control_loop
-from tutorial_controller.fast_ros import CONTROLLER_STALL_GUARD, make_synchronous, sync_publisher
-from tutorial_controller.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
-from tutorial_controller.servo_logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
+from tutorial_controller.ros.control_loop import run_control_loop
+from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, make_synchronous, sync_publisher
+from tutorial_controller.ros.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
+from tutorial_controller.servo.logic import COMMAND_MODES, SettleCheck, goal_problem, read_joint, safe_command
 
 SERVO_PARAMS = [
     Param('rate', 100.0, float, positive, 'control rate (Hz)'),

@@ -1,23 +1,16 @@
-"""Benchmarks that print what they measured, as JSON (not timed tests).
+"""The servo benches and the measuring machinery they share with the fuzzy benches (goal switches, loop
+periods, CPU, RSS soaks). ``bench`` lists and runs them.
 
-``rosrun tutorial_controller bench [name ...]`` runs the benches of ``BENCHES`` (all, or those named)
-against a private ROS master, each launching what it needs and stopping it after. Every bench is a
-function returning a dict of measured figures; other engineers append theirs to ``BENCHES``.
-The figures are wall-clock, measured from this process (a subscriber's arrival times include its own
+Every bench is a function returning a dict of measured figures. The figures are wall-clock, measured from this process (a subscriber's arrival times include its own
 scheduling), on whatever else the machine is running: they are noisy on a shared machine.
-The JSON is also written to ``output/bench/bench.json`` of the checkout.
 """
-import json
-import os
 import struct
 import sys
 import threading
 import time
 
-from tutorial_controller import fuzzy_bench
-from tutorial_controller.demo import READY_S, EncoderWatch
-from tutorial_controller.resources import output_dir
-from tutorial_controller.ros_processes import Running, RosSession, start_launch, start_process, wait_until
+from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
+from tutorial_controller.lab.processes import Running, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
 LOOP_SECONDS = 60.0      # 100 Hz loop run: period, CPU and RSS figures
@@ -137,7 +130,7 @@ def goal_switch_latency_stock():
     """The same with the stock execute-callback port (stock_pid_server) in place of TutorialServer."""
     with Running(start_launch('servo_sim.launch', command_mode='velocity', real_time_factor='1')):
         wait_for_node('/servo_sim')   # it sets /use_sim_time, which the nodes below read at start
-        with Running(start_process([sys.executable, '-m', 'tutorial_controller.stock_pid_server']),
+        with Running(start_process([sys.executable, '-m', 'tutorial_controller.lab.stock_pid_server']),
                      start_process(['rosrun', 'tutorial_controller', 'TutorialClient'])):
             return dict(measure_goal_switches(), server='stock SimpleActionServer execute_cb port')
 
@@ -286,68 +279,5 @@ def sim_real_time_factor():
     return {'real_time_factor': round((sim1 - sim0) / (wall1 - wall0), 2), 'wall_seconds': round(wall1 - wall0, 2)}
 
 
-def air2_sim_real_time_factor():
-    """AIR-2 simulator headless (air2_sim.launch, unpaced, every topic at its rate): real-time factor,
-    CPU per simulated second, bare physics."""
-    from tutorial_controller.air2.bench import bench_air2_sim
-    return bench_air2_sim()
-
-
-def air2_control_tick():
-    """AIR-2 scheduled fuzzy control, one 100 Hz tick (switcher, sequencer, the 8 active of 24 fuzzy
-    controllers) against the same eight evaluations with stock scikit-fuzzy."""
-    from tutorial_controller.air2 import control_bench
-    return control_bench.run(launch=False)
-
-
-def air2_launch_real_time_factor():
-    """The whole AIR-2 launch (simulator, odometry, server) headless on sim time with a free-motion goal,
-    unpaced and paced at 5x: achieved real-time factor and control steps per simulated second."""
-    from tutorial_controller.air2 import control_bench
-    return dict(control_bench.launch_rtf(0.0), **control_bench.launch_rtf(5.0))
-
-
-BENCHES = [
-    ('goal_switch_latency', goal_switch_latency),
-    ('goal_switch_latency_stock', goal_switch_latency_stock),
-    ('server_loop_100hz', server_loop_100hz),
-    ('server_loop_1khz', server_loop_1khz),
-    ('server_soak_10min', server_soak_10min),
-    ('sim_real_time_factor', sim_real_time_factor),
-] + fuzzy_bench.BENCHES + [   # issue 3: inference stock vs compiled, eight per tick, memory, FuzzyServer
-    ('air2_sim_real_time_factor', air2_sim_real_time_factor),     # issue 4
-    ('air2_control_tick', air2_control_tick),                     # issue 5
-    ('air2_launch_real_time_factor', air2_launch_real_time_factor),
-]
-
-
-def main(argv=None):
-    import rospy
-    names = rospy.myargv(argv if argv is not None else sys.argv)[1:]
-    known = [name for name, _ in BENCHES]
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        sys.exit('bench: unknown %s; known: %s' % (unknown, known))
-    session = RosSession('bench', use_sim_time=False)
-    figures, failed = {}, False
-    try:
-        for name, bench in BENCHES:
-            if names and name not in names:
-                continue
-            print('bench: running %s ...' % name, file=sys.stderr)
-            try:
-                figures[name] = dict(bench(), what=' '.join(bench.__doc__.split()),
-                                     load_average_1min=round(os.getloadavg()[0], 2))
-            except Exception as error:   # one broken bench must not hide the others' figures
-                figures[name] = {'error': str(error)}
-                failed = True
-    finally:
-        rospy.signal_shutdown('bench done')
-        session.stop()
-    text = json.dumps(figures, indent=2)
-    print(text)
-    out_dir = output_dir('bench')
-    os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, 'bench.json'), 'w') as out:
-        out.write(text + '\n')
-    sys.exit(1 if failed else 0)
+BENCHES = [(f.__name__, f) for f in (goal_switch_latency, goal_switch_latency_stock, server_loop_100hz,
+                                     server_loop_1khz, server_soak_10min, sim_real_time_factor)]

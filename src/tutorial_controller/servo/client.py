@@ -14,7 +14,7 @@ import math
 import rospy
 from std_msgs.msg import Float64
 
-from tutorial_controller.goal_client import TopicGoalClient
+from tutorial_controller.ros.goal_client import TopicGoalClient
 
 
 class ServoClient(TopicGoalClient):

@@ -12,7 +12,7 @@ import subprocess
 import sys
 import time
 
-from tutorial_controller.ros_processes import launch_on_own_master, stop_process
+from tutorial_controller.lab.processes import launch_on_own_master, stop_process
 
 TOPICS = ('joint_states', 'imu', 'ground_truth/odom', 'odom')
 
@@ -126,7 +126,7 @@ def bench_air2_sim(sim_seconds=30.0, warmup_s=3.0, timeout_s=120.0):
     launch, env = launch_on_own_master('air2_sim.launch', real_time_factor='0')
     try:
         out = subprocess.run(
-            [sys.executable, '-c', 'import sys; from tutorial_controller.air2.bench import probe; '
+            [sys.executable, '-c', 'import sys; from tutorial_controller.lab.air2_sim_bench import probe; '
              'probe(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]))',
              'air2', str(warmup_s), str(sim_seconds), str(timeout_s), str(launch.pid)],
             env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, timeout=timeout_s + 30, text=True).stdout

@@ -8,9 +8,9 @@
 * ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
   system every step (what porting the original's engine-per-step literally would do).
 * ``fuzzy_goal_switch_latency`` and ``fuzzy_server_loop_100hz``: FuzzyServer (fuzzycontrol.launch) through
-  the PID bench's own measurements (``bench.measure_goal_switches``, ``bench.run_loop``): goal-switch
-  latency, command period, CPU and RSS growth.
-* ``fuzzy_server_soak_10min``: FuzzyServer's RSS over ten minutes of control on sim time (``bench.run_soak``).
+  the servo bench's own measurements (``servo_bench.measure_goal_switches``, ``servo_bench.run_loop``):
+  goal-switch latency, command period, CPU and RSS growth.
+* ``fuzzy_server_soak_10min``: FuzzyServer's RSS over ten minutes of control on sim time (``servo_bench.run_soak``).
 
 Times are wall-clock medians on a shared machine: noisy, compare the ratio rather than the absolutes.
 """
@@ -19,7 +19,7 @@ import random
 import statistics
 import time
 
-from tutorial_controller import ros_processes
+from tutorial_controller.lab import processes, servo_bench
 from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path
 
 
@@ -144,33 +144,33 @@ def fuzzy_memory(evaluations=200000, rebuilds=100, definition=None):
 def fuzzy_goal_switch_latency():
     """/cmd_pos publish -> first /control/error with the new setpoint, through FuzzyClient, at 100 Hz,
     sim time at real-time factor 1 (fuzzycontrol.launch)."""
-    from tutorial_controller import bench
+
     from tutorial_controller.msg import FuzzyControlActionResult
-    with ros_processes.Running(ros_processes.start_launch('fuzzycontrol.launch', real_time_factor='1')):
-        return dict(bench.measure_goal_switches(action='fuzzy_control', result_class=FuzzyControlActionResult),
+    with processes.Running(processes.start_launch('fuzzycontrol.launch', real_time_factor='1')):
+        return dict(servo_bench.measure_goal_switches(action='fuzzy_control', result_class=FuzzyControlActionResult),
                     server='FuzzyServer (servo_server goal callback)')
 
 
 def fuzzy_server_loop_100hz():
-    """FuzzyServer's command period at 100 Hz (wall time), CPU and RSS growth over bench.LOOP_SECONDS with
+    """FuzzyServer's command period at 100 Hz (wall time), CPU and RSS growth over servo_bench.LOOP_SECONDS with
     a goal switch every 5 s, RSS extrapolated linearly to 10 minutes."""
-    from tutorial_controller import bench
-    return bench.run_loop(100.0, bench.LOOP_SECONDS, switch_every=5.0, launch_file='fuzzycontrol.launch',
+
+    return servo_bench.run_loop(100.0, servo_bench.LOOP_SECONDS, switch_every=5.0, launch_file='fuzzycontrol.launch',
                           server_node='/FuzzyServer', action='fuzzy_control')
 
 
 def fuzzy_server_soak_10min():
     """FuzzyServer's RSS growth over ten minutes of control (600 simulated s at 10x real time, 100 Hz, a goal
     switch every 5 simulated s), measured, not extrapolated."""
-    from tutorial_controller import bench
-    return bench.run_soak('fuzzycontrol.launch', '/FuzzyServer')
+
+    return servo_bench.run_soak('fuzzycontrol.launch', '/FuzzyServer')
 
 
 # (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
 BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_eight_per_tick, fuzzy_memory,
                                      fuzzy_goal_switch_latency, fuzzy_server_loop_100hz,
                                      fuzzy_server_soak_10min)]
-IN_PROCESS = BENCHES[:3]   # need no ROS master: `python -m tutorial_controller.fuzzy_bench` runs these
+IN_PROCESS = BENCHES[:3]   # need no ROS master: `python -m tutorial_controller.lab.fuzzy_bench` runs these
 
 
 if __name__ == '__main__':

@@ -24,8 +24,8 @@ import rospy
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
                                        package_definition_path)
 from tutorial_controller.params import Param, ParamError, one_of, positive, read_private
-from tutorial_controller.servo_logic import COMMAND_MODES
-from tutorial_controller.servo_server import SERVO_PARAMS, ServoActionServer
+from tutorial_controller.servo.logic import COMMAND_MODES
+from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 DEFINITION_PARAMS = [
     Param('definition', '', str, None, 'fuzzy definition YAML; empty = config/fuzzy/servo.yaml'),

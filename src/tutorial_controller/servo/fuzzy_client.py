@@ -3,7 +3,7 @@
 Each ``/cmd_pos`` (std_msgs/Float64) value becomes a FuzzyControl goal; see ``servo_client`` for the
 topics, the ``~feedback_log_period`` param and the logging.
 """
-from tutorial_controller.servo_client import run
+from tutorial_controller.servo.client import run
 
 
 def main():

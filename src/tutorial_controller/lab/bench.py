@@ -1,0 +1,75 @@
+"""Benchmarks that print what they measured, as JSON (not timed tests).
+
+``rosrun tutorial_controller bench [name ...]`` runs the benches of ``BENCHES`` (all, or those named)
+against a private ROS master, each launching what it needs and stopping it after. Every bench is a
+function returning a dict of measured figures; a new bench is appended to ``BENCHES``. The figures are
+wall-clock, on whatever else the machine is running: noisy on a shared machine, so compare ratios taken
+in the same run. The JSON is also written to ``output/bench/bench.json`` of the checkout.
+"""
+import json
+import os
+import sys
+
+from tutorial_controller.lab import fuzzy_bench, servo_bench
+from tutorial_controller.lab.processes import RosSession
+from tutorial_controller.resources import output_dir
+
+
+def air2_sim_real_time_factor():
+    """AIR-2 simulator headless (air2_sim.launch, unpaced, every topic at its rate): real-time factor,
+    CPU per simulated second, bare physics."""
+    from tutorial_controller.lab.air2_sim_bench import bench_air2_sim
+    return bench_air2_sim()
+
+
+def air2_control_tick():
+    """AIR-2 scheduled fuzzy control, one 100 Hz tick (switcher, sequencer, the 8 active of 24 fuzzy
+    controllers) against the same eight evaluations with stock scikit-fuzzy."""
+    from tutorial_controller.lab import air2_control_bench
+    return air2_control_bench.run(launch=False)
+
+
+def air2_launch_real_time_factor():
+    """The whole AIR-2 launch (simulator, odometry, server) headless on sim time with a free-motion goal,
+    unpaced and paced at 5x: achieved real-time factor and control steps per simulated second."""
+    from tutorial_controller.lab import air2_control_bench
+    return dict(air2_control_bench.launch_rtf(0.0), **air2_control_bench.launch_rtf(5.0))
+
+
+BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
+    ('air2_sim_real_time_factor', air2_sim_real_time_factor),
+    ('air2_control_tick', air2_control_tick),
+    ('air2_launch_real_time_factor', air2_launch_real_time_factor),
+]
+
+
+def main(argv=None):
+    import rospy
+    names = rospy.myargv(argv if argv is not None else sys.argv)[1:]
+    known = [name for name, _ in BENCHES]
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        sys.exit('bench: unknown %s; known: %s' % (unknown, known))
+    session = RosSession('bench', use_sim_time=False)
+    figures, failed = {}, False
+    try:
+        for name, bench in BENCHES:
+            if names and name not in names:
+                continue
+            print('bench: running %s ...' % name, file=sys.stderr)
+            try:
+                figures[name] = dict(bench(), what=' '.join(bench.__doc__.split()),
+                                     load_average_1min=round(os.getloadavg()[0], 2))
+            except Exception as error:   # one broken bench must not hide the others' figures
+                figures[name] = {'error': str(error)}
+                failed = True
+    finally:
+        rospy.signal_shutdown('bench done')
+        session.stop()
+    text = json.dumps(figures, indent=2)
+    print(text)
+    out_dir = output_dir('bench')
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, 'bench.json'), 'w') as out:
+        out.write(text + '\n')
+    sys.exit(1 if failed else 0)
