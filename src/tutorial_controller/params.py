@@ -1,7 +1,7 @@
 """Private-parameter specs: read once at start, validated, with a clear error for nonsense.
 
-The validation is pure (no rospy) so it is unit-tested without a master; ``read_private`` is the one
-place that touches the parameter server.
+The validation is pure (no rospy) so it is unit-tested without a master; ``ros.node.read_private`` is
+the one place that touches the parameter server.
 """
 import math
 
@@ -48,13 +48,6 @@ def validate(specs, raw):
     return {spec.name: spec.convert(raw.get(spec.name, spec.default)) for spec in specs}
 
 
-def read_private(specs):
-    """Reads every spec from the node's private namespace (``~name``) once and validates it."""
-    import rospy
-    raw = {spec.name: rospy.get_param('~' + spec.name, spec.default) for spec in specs}
-    return validate(specs, raw)
-
-
 # Reusable checks
 def positive(value):
     return None if value > 0 else 'must be > 0'
@@ -68,6 +61,12 @@ def one_of(*choices):
     def check(value):
         return None if value in choices else 'must be one of %s' % ', '.join(map(str, choices))
     return check
+
+
+def ordered_limits(low, high, low_name='output_min', high_name='output_max'):
+    """The one check of a lower and an upper limit given as two parameters: ParamError unless low < high."""
+    if not low < high:
+        raise ParamError('~%s (%r) must be < ~%s (%r)' % (low_name, low, high_name, high))
 
 
 def ordered_pair(value):

@@ -28,6 +28,8 @@ Options beyond the chapter:
 """
 import math
 
+from tutorial_controller.params import ordered_limits
+
 ANTI_WINDUP_MODES = ('clamp', 'back_calculation', 'conditional')
 DERIVATIVE_SOURCES = ('error', 'measurement')
 
@@ -36,13 +38,18 @@ def clamp(value, low, high):
     return min(max(value, low), high)
 
 
+# The chapter's gains (section 4): the defaults of PidLaw, of TutorialServer's ~kp/~ki/~kd and (checked by
+# test/unit/test_param_sources.py) of cfg/Pid.cfg.
+CHAPTER_GAINS = {'kp': 1.5, 'ki': 0.1, 'kd': 0.0}
+
+
 class PidLaw(object):
     """The chapter's PID with opt-in anti-windup, derivative source and derivative filter."""
 
-    def __init__(self, kp=1.5, ki=0.1, kd=0.0, output_min=-math.pi, output_max=math.pi,
+    def __init__(self, kp=CHAPTER_GAINS['kp'], ki=CHAPTER_GAINS['ki'], kd=CHAPTER_GAINS['kd'],
+                 output_min=-math.pi, output_max=math.pi,
                  anti_windup='clamp', derivative_on='error', derivative_filter=0.0, tracking_gain=1.0):
-        if not output_min < output_max:
-            raise ValueError('output_min (%r) must be < output_max (%r)' % (output_min, output_max))
+        ordered_limits(output_min, output_max)
         if anti_windup not in ANTI_WINDUP_MODES:
             raise ValueError('anti_windup must be one of %s' % ', '.join(ANTI_WINDUP_MODES))
         if derivative_on not in DERIVATIVE_SOURCES:

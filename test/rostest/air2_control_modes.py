@@ -6,13 +6,13 @@ import unittest
 import rospy
 import rostest
 
-from tutorial_controller import params as P
 from tutorial_controller.lab import air2_experiment as experiment
+from tutorial_controller.ros.node import read_private
 
 
 class Modes(unittest.TestCase):
     def test_five_setpoints_settle_in_the_right_mode_attached(self):
-        settings = P.read_private(experiment.PARAMS)
+        settings = read_private(experiment.PARAMS)
         rows, truth = experiment.Experiment(settings).run()
         report = experiment.format_rows(rows)
         rospy.loginfo('\n%s', report)

@@ -5,7 +5,9 @@ import pytest
 
 from tutorial_controller.params import ParamError, validate
 from tutorial_controller.servo.pid_node import NODE_PARAMS, check_output_limits, make_law
-from tutorial_controller.servo.logic import SettleCheck, goal_problem, read_joint, safe_command
+from tutorial_controller.joint_state import read_joint
+from tutorial_controller.servo.logic import goal_problem, safe_command
+from tutorial_controller.settle import SettleCheck
 
 LIMITS = (-math.pi, math.pi)
 

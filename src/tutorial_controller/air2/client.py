@@ -17,6 +17,7 @@ import rospy
 from geometry_msgs.msg import Twist
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
+from tutorial_controller.ros.node import bad_parameter
 from tutorial_controller.air2.server import ACTION_NAME
 
 
@@ -50,5 +51,8 @@ class Air2Client(TopicGoalClient):
 
 def main():
     rospy.init_node('air2_client')
-    Air2Client()
+    try:
+        Air2Client()
+    except ValueError as error:   # ParamError included
+        bad_parameter(error)
     rospy.spin()

@@ -27,6 +27,8 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.dead_reckoning import DeadReckoning
 from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, WHEEL_JOINTS,
                                                  CrossKinematics)
+from tutorial_controller.joint_state import JointStateReader
+from tutorial_controller.ros.node import bad_parameter, read_private
 
 
 PARAMS = GEOMETRY_PARAMS + [
@@ -38,30 +40,17 @@ PARAMS = GEOMETRY_PARAMS + [
 
 
 class EncoderReader(object):
-    """Picks the steering angles and wheel speeds, in wheel order, out of a JointState's arrays."""
+    """The steering angles and wheel speeds, in wheel order, out of a JointState's arrays (the package's
+    one ``joint_state.JointStateReader``)."""
 
     def __init__(self):
-        self._names, self._index = None, None
+        self._reader = JointStateReader(STEER_JOINTS + WHEEL_JOINTS)
 
     def read(self, names, positions, velocities):
-        """(steering, speeds) lists, or raises ValueError saying what is missing."""
-        names = tuple(names)
-        if names != self._names:
-            lookup = {n: i for i, n in enumerate(names)}
-            missing = [n for n in STEER_JOINTS + WHEEL_JOINTS if n not in lookup]
-            if missing:
-                raise ValueError('joint_states lacks %s' % ', '.join(missing))
-            self._names = names
-            self._index = ([lookup[n] for n in STEER_JOINTS], [lookup[n] for n in WHEEL_JOINTS])
-        steer_index, wheel_index = self._index
-        if len(positions) < len(names) or len(velocities) < len(names):
-            raise ValueError('joint_states has %d names but %d positions and %d velocities'
-                             % (len(names), len(positions), len(velocities)))
-        steering = [positions[i] for i in steer_index]
-        speeds = [velocities[i] for i in wheel_index]
-        if not all(math.isfinite(v) for v in steering + speeds):
-            raise ValueError('joint_states holds non-finite values')
-        return steering, speeds
+        """(steering, speeds) lists, or raises ValueError (JointStateError) saying what is wrong."""
+        joints = self._reader.read(names, position=positions, velocity=velocities)
+        steers = len(STEER_JOINTS)
+        return joints['position'][:steers], joints['velocity'][steers:]
 
 
 class Air2Odometry(object):
@@ -130,11 +119,9 @@ def main(argv=None):
     import rospy
     rospy.init_node('air2_odometry', argv=argv if argv is not None else sys.argv)
     try:
-        cfg = P.read_private(PARAMS)
-        node = Air2Odometry(cfg)
-    except (P.ParamError, ValueError) as e:
-        rospy.logfatal('air2_odometry: %s', e)
-        sys.exit(2)
+        node = Air2Odometry(read_private(PARAMS))
+    except ValueError as e:   # ParamError included
+        bad_parameter(e)
     rospy.spin()
     return node
 

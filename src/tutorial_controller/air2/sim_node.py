@@ -32,7 +32,7 @@ All topic names are relative: the launch file pushes the robot's namespace (``/a
 :ROS Parameters:
     The node's own (``NODE_PARAMS`` below) and the physical ones (``plant.PHYSICAL_PARAMS``, with their
     reasons in config/air2.yaml). The list that follows here (see ``pydoc``) is appended from those specs,
-    so that it cannot drift from them: each ``~name``, its default and its meaning with the unit.
+    so that it cannot drift from them: each name, its default and its meaning with the unit.
 """
 import math
 import threading
@@ -45,7 +45,8 @@ from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEE
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
-from tutorial_controller.ros.publishers import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
+from tutorial_controller.ros.publishers import sync_publisher
+from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 
 GROUND_TRUTH_TOPIC = 'ground_truth/odom'
 TANK_MARKER_TOPIC = 'tank_marker'

@@ -12,6 +12,8 @@ a kick from the setpoint step. A step with ``dt <= 0`` (ROS time did not advance
 """
 import math
 
+from tutorial_controller.params import ordered_limits
+
 
 class IncrementalFuzzyLaw(object):
     """``u += gain * fuzzy(e, e - e_prev)``, clamped; ``controller`` is a compiled two-input controller."""
@@ -24,8 +26,9 @@ class IncrementalFuzzyLaw(object):
         self.controller = controller
         self.gain = float(definition.law_gain if gain is None else gain)
         low, high = definition.law_limits if limits is None else limits
-        if not (math.isfinite(self.gain) and low < high):
-            raise ValueError('gain must be finite and limits low < high, got %r, %r' % (gain, limits))
+        if not math.isfinite(self.gain):
+            raise ValueError('gain must be finite, got %r' % (gain,))
+        ordered_limits(low, high)
         self.output_min, self.output_max = float(low), float(high)
         self.u = 0.0 if low <= 0.0 <= high else low
         self.previous_error = None

@@ -45,6 +45,7 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 from tutorial_controller.ros.goal_client import STATE_NAMES
+from tutorial_controller.ros.node import read_private
 from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.step_metrics import step_metrics
 
@@ -357,7 +358,7 @@ def main():
     if args.standalone:
         raise SystemExit(0 if standalone(args.rtf, args.hold) else 1)
     rospy.init_node('air2_experiment')
-    settings = P.read_private(PARAMS)
+    settings = read_private(PARAMS)
     experiment = Experiment(settings)
     rows, truth = experiment.run()
     met = write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])

@@ -12,7 +12,8 @@ import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 
-from tutorial_controller.params import Param, non_negative, read_private
+from tutorial_controller.params import Param, non_negative
+from tutorial_controller.ros.node import read_private
 
 STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
 CLIENT_PARAMS = [Param('feedback_log_period', 1.0, float, non_negative)]

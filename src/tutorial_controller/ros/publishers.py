@@ -1,37 +1,19 @@
-"""Small rospy helpers for the nodes that publish at simulation rates (the simulators, the servo server).
+"""Synchronous publishers for the nodes that publish at control and simulation rates.
 
 - ``sync_publisher(topic, msg_class, stall_guard=None)``: a synchronous publisher with TCP_NODELAY (and
   optionally a ``StallGuard``) on every connection; ``make_synchronous(publisher, stall_guard)`` turns an
-  existing one (actionlib's) into such a one.
-- ``take_over_clock()``: for the node that makes /clock: stop receiving its own clock, set ROS time directly.
-- ``stamp(ns)``: a rospy.Time from integer nanoseconds (the simulators' exact clock).
-- ``WallThrottle(period)``: at most one True per ``period`` wall seconds, for warnings in a racing sim loop.
+  existing one (actionlib's feedback) into such a one.
+
+The connection tuning reaches into rospy (``rospy_internals``); where that is not possible the node logs
+one error naming the feature that is off, and messages still flow, only less promptly and unguarded.
 """
-import math
 import socket
 import struct
-import time
 import warnings
 
+from tutorial_controller.ros import rospy_internals
 
-class WallThrottle(object):
-    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
-
-    def __init__(self, period):
-        self.period, self._last = period, -math.inf
-
-    def __call__(self):
-        now = time.monotonic()
-        if now - self._last >= self.period:
-            self._last = now
-            return True
-        return False
-
-
-def stamp(ns):
-    import rospy
-    secs, nsecs = divmod(int(ns), 1000000000)
-    return rospy.Time(secs, nsecs)
+TUNING = 'synchronous publishers (TCP_NODELAY, stall guard)'
 
 
 class StallGuard(object):
@@ -65,13 +47,13 @@ def _tune_connections(publisher_impl, stall_guard):
     """TCP_NODELAY (rospy sets it only when the subscriber asks, and rospy's own /clock subscriber does
     not: Nagle would then batch the clock), and the stall guard, on every connection of the publisher."""
     try:
-        for conn in list(publisher_impl.connections):
-            sock = getattr(conn, 'socket', None)
-            if sock is not None:
-                sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                if stall_guard is not None:
-                    stall_guard.apply(sock)
-    except Exception:  # rospy internals; without them messages still flow, only less promptly
+        for sock in rospy_internals.connection_sockets(publisher_impl, TUNING):
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            if stall_guard is not None:
+                stall_guard.apply(sock)
+    except rospy_internals.InternalsMissing as error:
+        rospy_internals.report_missing(error)
+    except OSError:   # the connection closed meanwhile: rospy drops it
         pass
 
 
@@ -103,62 +85,19 @@ def sync_publisher(topic, msg_class, stall_guard=None):
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
         publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
-    listener.impl = publisher.impl
+    try:
+        listener.impl = rospy_internals.publisher_impl(publisher, TUNING)
+    except rospy_internals.InternalsMissing as error:
+        rospy_internals.report_missing(error)
     return publisher
 
 
 def make_synchronous(publisher, stall_guard=None):
     """Makes an existing (queued) publisher synchronous, as ``sync_publisher`` would have made it: for
     connections made from now on."""
-    publisher.impl.set_queue_size(None)
-    publisher.impl.add_subscriber_listener(_ConnectionTuner(stall_guard, publisher.impl))
-
-
-def take_over_clock():
-    """For the node that publishes /clock: it need not also receive its own clock (at rtf 10 that is
-    10,000 messages a second to deserialize). Returns a function that sets this node's ROS time, or None
-    when rospy's internals are not as expected (then the node receives its own clock like any other)."""
     try:
-        import rospy.impl.simtime as simtime
-        import rospy.rostime
-        sub = getattr(simtime, '_clock_sub', None)
-        if sub is not None:
-            sub.unregister()
-            simtime._clock_sub = None
-        return rospy.rostime._set_rostime
-    except Exception:
-        return None
-
-
-def run_simulator(node_name, param_specs, sim_class, argv=None):
-    """The ``main()`` of a simulator node: init, read and validate its params (nonsense: a fatal log line
-    and exit 2), build ``sim_class(cfg, use_sim_time)``, run it until shutdown, close it."""
-    import sys
-    import pybullet
-    import rospy
-    from tutorial_controller import params
-    rospy.init_node(node_name, argv=argv if argv is not None else sys.argv)
-    try:
-        cfg = params.read_private(param_specs)
-    except params.ParamError as e:
-        rospy.logfatal('%s: %s', node_name, e)
-        sys.exit(2)
-    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
-    try:
-        sim = sim_class(cfg, use_sim_time)
-    except (ValueError, RuntimeError) as e:
-        rospy.logfatal('%s: %s', node_name, e)
-        sys.exit(2)
-    try:
-        sim.run()
-    except rospy.ROSInterruptException:
-        pass
-    except rospy.ROSException:
-        if not rospy.is_shutdown():
-            raise
-        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
-    except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
-        rospy.logfatal('%s: PyBullet stopped: %s', node_name, e)
-        sys.exit(1)
-    finally:
-        sim.close()
+        impl = rospy_internals.publisher_impl(publisher, 'synchronous actionlib feedback')
+        rospy_internals.make_queue_synchronous(publisher, _ConnectionTuner(stall_guard, impl),
+                                               'synchronous actionlib feedback')
+    except rospy_internals.InternalsMissing as error:
+        rospy_internals.report_missing(error)

@@ -9,7 +9,8 @@ old goals once it has ended the active one.
 """
 import actionlib
 import rospy
-from actionlib.server_goal_handle import ServerGoalHandle
+
+from tutorial_controller.ros import rospy_internals
 
 
 def time_jump_reason(now):
@@ -28,35 +29,34 @@ class RestartableSimpleActionServer(actionlib.SimpleActionServer):
     """
     on_time_jump = None
 
-    def internal_goal_callback(self, goal):
+    def internal_goal_callback(self, goal):   # overrides actionlib's (rospy_internals.REQUIRED)
         now = rospy.get_rostime()
-        last = self.current_goal
-        if self.on_time_jump and last.get_goal():
-            last_stamp = last.get_goal_id().stamp
-            if goal.get_goal_id().stamp < last_stamp and last_stamp > now:
+        if self.on_time_jump:
+            try:
+                last_stamp = rospy_internals.current_goal_stamp(self)
+            except rospy_internals.InternalsMissing as error:
+                rospy_internals.report_missing(error)
+                last_stamp = None
+            if last_stamp is not None and goal.get_goal_id().stamp < last_stamp and last_stamp > now:
                 self.on_time_jump(now)
         actionlib.SimpleActionServer.internal_goal_callback(self, goal)
 
     def start(self):
         actionlib.SimpleActionServer.start(self)
-        self._restart_status_timer_on_time_jumps()
-
-    def _restart_status_timer_on_time_jumps(self):
         # actionlib's status timer dies on ROSTimeMovedBackwardsException; without status messages new
         # clients never see the server. Replace it with one that resets instead.
-        inner = self.action_server
-        if getattr(inner, 'status_timer', None) is not None:
-            inner.status_timer.shutdown()
-            inner.status_timer = rospy.Timer(rospy.Duration(1.0 / inner.status_frequency),
-                                             inner.publish_status_async, reset=True)
+        try:
+            rospy_internals.replace_status_timer(self)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
 
     def forget_pre_jump_goals(self, now):
         """After a jump back to ``now`` (the active goal already ended): the goals stamped before it no
         longer block new ones, and a cancel-all stamped before it no longer cancels them. Call with the
         action server's lock held. A goal that is waiting already (it arrived on the new clock) is kept."""
-        if not self.is_new_goal_available():
-            self.current_goal = ServerGoalHandle()
-            self.next_goal = ServerGoalHandle()
-        inner = self.action_server
-        if inner.last_cancel > now:
-            inner.last_cancel = now
+        try:
+            if not self.is_new_goal_available():
+                rospy_internals.clear_goal_handles(self)
+            rospy_internals.clamp_last_cancel(self, now)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)

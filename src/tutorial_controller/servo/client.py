@@ -1,7 +1,7 @@
 """Generic servo action client: each ``/cmd_pos`` value becomes a goal (the chapter's ControllerClient).
 
 ``TutorialClient`` (action ``pid_control``) and ``FuzzyClient`` (``fuzzy_control``) are this class with
-another action; logging and throttling are ``goal_client.TopicGoalClient``'s.
+another action; logging and throttling are ``ros.goal_client.TopicGoalClient``'s.
 
 :Subscribed topics:
     ``/cmd_pos`` (std_msgs/Float64): setpoint in rad; a non-finite value is logged as an error and
@@ -15,6 +15,7 @@ import rospy
 from std_msgs.msg import Float64
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
+from tutorial_controller.ros.node import bad_parameter
 
 
 class ServoClient(TopicGoalClient):
@@ -36,7 +37,10 @@ class ServoClient(TopicGoalClient):
 def run(node_name, action_name, action_class, goal_class):
     """A client node's whole main()."""
     rospy.init_node(node_name)
-    ServoClient(action_name, action_class, goal_class)
+    try:
+        ServoClient(action_name, action_class, goal_class)
+    except ValueError as error:   # ParamError included
+        bad_parameter(error)
     rospy.spin()
 
 

@@ -11,19 +11,19 @@ YAML definition (config/fuzzy/servo.yaml by default). The law's output is the se
     original) or 'clamp' (the input is clamped to the range: scikit-fuzzy).
     ``~gain`` (float, the definition's law.gain: 1/90): ``u += out * gain``.
     ``~output_min`` / ``~output_max`` (float, the definition's law.limits: -pi / pi): clamp of ``u``.
-    Plus every ``servo_server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``
     (default 'position' here), ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
-Topics: see ``servo_server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).
+Topics: see ``servo.server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).
 """
 import math
-import sys
 
 import rospy
 
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
                                        package_definition_path)
-from tutorial_controller.params import Param, ParamError, one_of, positive, read_private
+from tutorial_controller.params import Param, ParamError, one_of, ordered_limits, positive
+from tutorial_controller.ros.node import bad_parameter, read_private
 from tutorial_controller.servo.logic import COMMAND_MODES
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
@@ -54,9 +54,7 @@ def load_settings(read=read_private):
         raise ParamError('~definition %r: %s' % (path, error))
     settings = dict(first, definition=path)
     settings.update(read(law_params(definition) + FUZZY_SERVO_PARAMS))
-    if not settings['output_min'] < settings['output_max']:
-        raise ParamError('~output_min (%r) must be < ~output_max (%r)' % (
-            settings['output_min'], settings['output_max']))
+    ordered_limits(settings['output_min'], settings['output_max'])
     return definition, settings
 
 
@@ -70,9 +68,8 @@ def main():
     try:
         definition, settings = load_settings()
         law = make_law(definition, settings)
-    except (ParamError, ValueError) as error:
-        rospy.logfatal('%s: bad parameter: %s', rospy.get_name(), error)
-        sys.exit(2)
+    except ValueError as error:   # ParamError included
+        bad_parameter(error)
     if settings['command_mode'] != 'position':
         rospy.logwarn('%s: the fuzzy law outputs a target angle; ~command_mode %s will not hold it',
                       rospy.get_name(), settings['command_mode'])

@@ -10,18 +10,18 @@ and lets dynamic_reconfigure (cfg/Pid.cfg) change kp, ki and kd at run time with
     ``~tracking_gain`` (1.0): 1/s, back_calculation only.
     ``~derivative_on`` ('error'): 'error' (chapter) | 'measurement' (no derivative kick).
     ``~derivative_filter`` (0.0): s, derivative low-pass time constant; 0 = off.
-    Plus every ``servo_server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``,
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``,
     ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
-Topics: see ``servo_server``. Dynamic reconfigure: ``/TutorialServer/set_parameters`` (kp, ki, kd).
+Topics: see ``servo.server``. Dynamic reconfigure: ``/TutorialServer/set_parameters`` (kp, ki, kd).
 """
 import math
-import sys
 
 import rospy
 
-from tutorial_controller.params import Param, ParamError, non_negative, one_of, read_private
-from tutorial_controller.pid import ANTI_WINDUP_MODES, DERIVATIVE_SOURCES, PidLaw
+from tutorial_controller.params import Param, non_negative, one_of, ordered_limits
+from tutorial_controller.pid import ANTI_WINDUP_MODES, CHAPTER_GAINS, DERIVATIVE_SOURCES, PidLaw
+from tutorial_controller.ros.node import bad_parameter, read_private
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 GAIN_MAX = 100.0   # cfg/Pid.cfg's upper bound
@@ -32,7 +32,8 @@ def gain(value):
 
 
 PID_PARAMS = [
-    Param('kp', 1.5, float, gain), Param('ki', 0.1, float, gain), Param('kd', 0.0, float, gain),
+    Param('kp', CHAPTER_GAINS['kp'], float, gain), Param('ki', CHAPTER_GAINS['ki'], float, gain),
+    Param('kd', CHAPTER_GAINS['kd'], float, gain),
     Param('output_min', -math.pi), Param('output_max', math.pi),
     Param('anti_windup', 'clamp', str, one_of(*ANTI_WINDUP_MODES)),
     Param('tracking_gain', 1.0, float, non_negative),
@@ -46,9 +47,7 @@ NODE_PARAMS = PID_PARAMS + SERVO_PARAMS
 
 def check_output_limits(settings):
     """The one check across params; returns the settings when they are fine."""
-    if not settings['output_min'] < settings['output_max']:
-        raise ParamError('~output_min (%r) must be < ~output_max (%r)' % (
-            settings['output_min'], settings['output_max']))
+    ordered_limits(settings['output_min'], settings['output_max'])
     return settings
 
 
@@ -81,8 +80,7 @@ def main():
     rospy.init_node('TutorialServer')
     try:
         settings = check_output_limits(read_private(NODE_PARAMS))
-    except ParamError as error:
-        rospy.logfatal('%s: bad parameter: %s', rospy.get_name(), error)
-        sys.exit(2)
+    except ValueError as error:   # ParamError included
+        bad_parameter(error)
     PidServer(settings)
     rospy.spin()

@@ -15,7 +15,8 @@ import threading
 import time
 
 from tutorial_controller import params as P
-from tutorial_controller.ros.publishers import WallThrottle, run_simulator, stamp, sync_publisher, take_over_clock
+from tutorial_controller.ros.publishers import sync_publisher
+from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 

@@ -1,0 +1,73 @@
+"""What the two simulator nodes share on the ROS side: their ``main()`` (``run_simulator``), exact stamps
+from integer nanoseconds (``stamp``), the clock take-over of the node that makes /clock
+(``take_over_clock``) and a wall-clock throttle for warnings in a racing loop (``WallThrottle``).
+"""
+import math
+import time
+
+from tutorial_controller.ros import rospy_internals
+
+
+class WallThrottle(object):
+    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
+
+    def __init__(self, period):
+        self.period, self._last = period, -math.inf
+
+    def __call__(self):
+        now = time.monotonic()
+        if now - self._last >= self.period:
+            self._last = now
+            return True
+        return False
+
+
+def stamp(ns):
+    import rospy
+    secs, nsecs = divmod(int(ns), 1000000000)
+    return rospy.Time(secs, nsecs)
+
+
+def take_over_clock():
+    """For the node that publishes /clock: it need not also receive its own clock (at rtf 10 that is
+    10,000 messages a second to deserialize). Returns a function that sets this node's ROS time, or None
+    (with one logged error) when rospy's internals are not as expected: then the node receives its own
+    clock like any other."""
+    try:
+        return rospy_internals.take_over_clock()
+    except rospy_internals.InternalsMissing as error:
+        rospy_internals.report_missing(error)
+        return None
+
+
+def run_simulator(node_name, param_specs, sim_class, argv=None):
+    """The ``main()`` of a simulator node: init, read and validate its params (nonsense: one fatal line and
+    exit ``node.BAD_PARAMETER_EXIT``), build ``sim_class(cfg, use_sim_time)``, run it until shutdown, close it."""
+    import sys
+    import pybullet
+    import rospy
+    from tutorial_controller import params
+    from tutorial_controller.ros.node import bad_parameter, read_private
+    rospy.init_node(node_name, argv=argv if argv is not None else sys.argv)
+    try:
+        cfg = read_private(param_specs)
+    except params.ParamError as e:
+        bad_parameter(e)
+    use_sim_time = bool(rospy.get_param('/use_sim_time', False))
+    try:
+        sim = sim_class(cfg, use_sim_time)
+    except (ValueError, RuntimeError) as e:
+        bad_parameter(e)
+    try:
+        sim.run()
+    except rospy.ROSInterruptException:
+        pass
+    except rospy.ROSException:
+        if not rospy.is_shutdown():
+            raise
+        # shut down mid-publish: the topic closed under the loop ("publish() to a closed topic")
+    except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
+        rospy.logfatal('%s: PyBullet stopped: %s', node_name, e)
+        sys.exit(1)
+    finally:
+        sim.close()

@@ -1,0 +1,131 @@
+"""One source of truth per parameter: the ``Param`` specs. The nodes' ``:ROS Parameters:`` docstring blocks,
+the docs' parameter tables and cfg/Pid.cfg are checked against them: every spec is documented, nothing
+documented is missing from the specs, and every default written down is the spec's.
+"""
+import ast
+import importlib
+import math
+import os
+import re
+
+import pytest
+
+from tutorial_controller.fuzzy import load_definition, package_definition_path
+
+ROOT = os.path.join(os.path.dirname(__file__), '..', '..')
+
+
+def fuzzy_node_specs(module):
+    definition = load_definition(package_definition_path('servo'))
+    return module.DEFINITION_PARAMS + module.law_params(definition) + module.FUZZY_SERVO_PARAMS
+
+
+NODES = {   # module -> its specs
+    'tutorial_controller.servo.server': lambda m: m.SERVO_PARAMS,
+    'tutorial_controller.servo.pid_node': lambda m: m.NODE_PARAMS,
+    'tutorial_controller.servo.fuzzy_node': fuzzy_node_specs,
+    'tutorial_controller.servo.client': lambda m: importlib.import_module(
+        'tutorial_controller.ros.goal_client').CLIENT_PARAMS,
+    'tutorial_controller.ros.goal_client': lambda m: m.CLIENT_PARAMS,
+    'tutorial_controller.air2.server': lambda m: m.SERVER_PARAMS,
+    'tutorial_controller.air2.odometry_node': lambda m: m.PARAMS,
+    'tutorial_controller.air2.sim_node': lambda m: m.NODE_PARAMS + m.PHYSICAL_PARAMS,
+    'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
+}
+TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
+MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
+
+
+def parameters_block(doc):
+    start = doc.index(':ROS Parameters:')
+    rest = doc[start + len(':ROS Parameters:'):]
+    end = re.search(r'\n:[A-Z][A-Za-z ]+:|\n\S', rest)
+    return rest[:end.start()] if end else rest
+
+
+def written_value(text):
+    """The default as written in a doc (``1.5``, ``'clamp'``, ``[-pi, pi]``, ``0.05 m``, ``false``), or
+    None when the text describes it in words."""
+    text = TYPE_PREFIX.sub('', text.strip()).strip().strip('`')
+    if not text:
+        return None
+    for candidate in (text, text.split()[0], text.split(':')[0]):
+        candidate = candidate.rstrip(',;')
+        lowered = {'true': 'True', 'false': 'False'}.get(candidate, candidate)
+        try:
+            return ast.literal_eval(re.sub(r'\bpi\b', repr(math.pi), lowered))
+        except (ValueError, SyntaxError):
+            continue
+    return None
+
+
+def same(written, default):
+    if isinstance(default, bool) or isinstance(written, (str, bool)):
+        return written == default
+    if isinstance(default, (int, float)) and isinstance(written, (int, float)):
+        return math.isclose(written, default, rel_tol=1e-9, abs_tol=1e-12)
+    if isinstance(default, (list, tuple)) and isinstance(written, (list, tuple)):
+        return len(written) == len(default) and all(same(w, d) for w, d in zip(written, default))
+    return written == default
+
+
+def check_mentions(text, specs, where):
+    by_name = {spec.name: spec for spec in specs}
+    mentioned, problems = set(), []
+    for name, value_text in MENTION.findall(text):
+        mentioned.add(name)
+        if name not in by_name:
+            problems.append('%s documents ~%s, which is no parameter of it' % (where, name))
+            continue
+        written = written_value(value_text) if value_text else None
+        if written is not None and not same(written, by_name[name].default):
+            problems.append('%s: ~%s documented as %r, the spec says %r' % (where, name, written,
+                                                                          by_name[name].default))
+    problems += ['%s: ~%s is not documented' % (where, name) for name in sorted(set(by_name) - mentioned)]
+    return problems
+
+
+@pytest.mark.parametrize('module_name', sorted(NODES))
+def test_docstring_matches_the_specs(module_name):
+    module = importlib.import_module(module_name)
+    assert check_mentions(parameters_block(module.__doc__), NODES[module_name](module), module_name) == []
+
+
+def test_the_check_fires():
+    from tutorial_controller.params import Param
+    specs = [Param('rate', 100.0), Param('mode', 'velocity', str)]
+    text = "``~rate`` (float, 50.0): Hz.\n    ``~gone`` (1): removed."
+    assert check_mentions(text, specs, 'x') == [
+        'x: ~rate documented as 50.0, the spec says 100.0', 'x documents ~gone, which is no parameter of it',
+        'x: ~mode is not documented']
+
+
+def test_servo_sim_docs_table_matches_the_specs():
+    from tutorial_controller.servo.sim_node import PARAMS
+    text = open(os.path.join(ROOT, 'docs', 'servo_sim.md')).read()
+    rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
+    table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
+    assert check_mentions(table, PARAMS, 'docs/servo_sim.md') == []
+
+
+def test_pid_cfg_defaults_and_bounds_are_the_specs():
+    from tutorial_controller.servo.pid_node import GAIN_MAX, NODE_PARAMS
+    specs = {spec.name: spec for spec in NODE_PARAMS}
+    text = open(os.path.join(ROOT, 'cfg', 'Pid.cfg')).read()
+    entries = re.findall(r'gen\.add\("(\w+)",\s*double_t,\s*0,\s*"[^"]*",\s*([-\d.e]+),\s*([-\d.e]+),\s*([-\d.e]+)\)',
+                         text)
+    assert sorted(name for name, *_ in entries) == ['kd', 'ki', 'kp']
+    for name, default, low, high in entries:
+        assert float(default) == specs[name].default, name
+        assert (float(low), float(high)) == (0.0, GAIN_MAX), name
+        assert specs[name].check(float(high)) is None and specs[name].check(float(high) * 1.01) is not None
+
+
+def test_air2_server_runs_the_tuned_gains_by_default():
+    import yaml
+    from tutorial_controller.air2.server import SERVER_PARAMS
+    from tutorial_controller.resources import package_file
+    with open(package_file('config', 'air2_control.yaml')) as config:
+        tuned = yaml.safe_load(config)['gains']
+    default = {spec.name: spec.default for spec in SERVER_PARAMS}['gains']
+    assert default == tuned and default['orientation']['wheel'] == 0.004
