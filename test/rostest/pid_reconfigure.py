@@ -49,6 +49,17 @@ class Reconfigure(unittest.TestCase):
             old_command, new_command, old_error[4], new_error[4]))
         probe.cancel_all()
 
+    def test_nan_gain_is_refused_and_the_gains_in_force_reported(self):
+        probe = ServoProbe()
+        self.assertTrue(probe.wait_for_server())
+        reconfigure = Client('/TutorialServer', timeout=30)
+        before = reconfigure.get_configuration(timeout=10)
+        config = reconfigure.update_configuration({'kp': float('nan')})
+        self.assertEqual(config['kp'], before['kp'])     # what the server reports back: the kp in force
+        self.assertEqual(reconfigure.get_configuration(timeout=10)['kp'], before['kp'])
+        config = reconfigure.update_configuration({'kp': 2.5})   # and it still takes a good one
+        self.assertEqual(config['kp'], 2.5)
+
 
 if __name__ == '__main__':
     rospy.init_node('pid_reconfigure_test')

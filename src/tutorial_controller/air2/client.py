@@ -13,11 +13,10 @@ frame), which preempts the one before.
 """
 import math
 
-import rospy
 from geometry_msgs.msg import Twist
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
-from tutorial_controller.ros.node import bad_parameter
+from tutorial_controller.ros.node import run_node
 from tutorial_controller.air2.server import ACTION_NAME
 
 
@@ -50,9 +49,4 @@ class Air2Client(TopicGoalClient):
 
 
 def main():
-    rospy.init_node('air2_client')
-    try:
-        Air2Client()
-    except ValueError as error:   # ParamError included
-        bad_parameter(error)
-    rospy.spin()
+    run_node('air2_client', Air2Client)

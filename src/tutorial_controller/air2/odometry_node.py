@@ -28,7 +28,7 @@ from tutorial_controller.air2.dead_reckoning import DeadReckoning
 from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, WHEEL_JOINTS,
                                                  CrossKinematics)
 from tutorial_controller.joint_state import JointStateReader
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import read_private, run_node
 
 
 PARAMS = GEOMETRY_PARAMS + [
@@ -115,15 +115,7 @@ class Air2Odometry(object):
 
 
 def main(argv=None):
-    import sys
-    import rospy
-    rospy.init_node('air2_odometry', argv=argv if argv is not None else sys.argv)
-    try:
-        node = Air2Odometry(read_private(PARAMS))
-    except ValueError as e:   # ParamError included
-        bad_parameter(e)
-    rospy.spin()
-    return node
+    return run_node('air2_odometry', lambda: Air2Odometry(read_private(PARAMS)), argv)
 
 
 if __name__ == '__main__':

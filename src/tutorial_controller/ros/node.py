@@ -21,3 +21,16 @@ def bad_parameter(error):
     import rospy
     rospy.logfatal('%s: bad parameter: %s', rospy.get_name(), error)
     sys.exit(BAD_PARAMETER_EXIT)
+
+
+def run_node(node_name, make, argv=None):
+    """A node's whole ``main()``: init, ``make()`` (reads the params and builds the node; a ValueError,
+    ParamError included, is a parameter it cannot run with: ``bad_parameter``), then spin until shutdown."""
+    import rospy
+    rospy.init_node(node_name, argv=argv if argv is not None else sys.argv)
+    try:
+        node = make()
+    except ValueError as error:
+        bad_parameter(error)
+    rospy.spin()
+    return node

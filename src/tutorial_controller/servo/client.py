@@ -11,11 +11,10 @@ another action; logging and throttling are ``ros.goal_client.TopicGoalClient``'s
 """
 import math
 
-import rospy
 from std_msgs.msg import Float64
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
-from tutorial_controller.ros.node import bad_parameter
+from tutorial_controller.ros.node import run_node
 
 
 class ServoClient(TopicGoalClient):
@@ -36,12 +35,7 @@ class ServoClient(TopicGoalClient):
 
 def run(node_name, action_name, action_class, goal_class):
     """A client node's whole main()."""
-    rospy.init_node(node_name)
-    try:
-        ServoClient(action_name, action_class, goal_class)
-    except ValueError as error:   # ParamError included
-        bad_parameter(error)
-    rospy.spin()
+    run_node(node_name, lambda: ServoClient(action_name, action_class, goal_class))
 
 
 def main():

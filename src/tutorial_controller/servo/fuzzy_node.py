@@ -23,7 +23,7 @@ import rospy
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
                                        package_definition_path)
 from tutorial_controller.params import Param, ParamError, one_of, ordered_limits, positive
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import read_private, run_node
 from tutorial_controller.servo.logic import COMMAND_MODES
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
@@ -63,19 +63,19 @@ def make_law(definition, settings):
                                limits=(settings['output_min'], settings['output_max']))
 
 
-def main():
-    rospy.init_node('FuzzyServer')
-    try:
-        definition, settings = load_settings()
-        law = make_law(definition, settings)
-    except ValueError as error:   # ParamError included
-        bad_parameter(error)
+def make_server():
+    from tutorial_controller.msg import FuzzyControlAction
+    definition, settings = load_settings()
+    law = make_law(definition, settings)
     if settings['command_mode'] != 'position':
         rospy.logwarn('%s: the fuzzy law outputs a target angle; ~command_mode %s will not hold it',
                       rospy.get_name(), settings['command_mode'])
-    from tutorial_controller.msg import FuzzyControlAction
     server = ServoActionServer('fuzzy_control', FuzzyControlAction, law, settings)
     server.start()
     rospy.loginfo('%s: fuzzy controller %r from %s (out_of_range %s, gain %.6g)', rospy.get_name(),
                   definition.name, settings['definition'], definition.out_of_range, settings['gain'])
-    rospy.spin()
+    return server
+
+
+def main():
+    run_node('FuzzyServer', make_server)

@@ -19,9 +19,9 @@ import math
 
 import rospy
 
-from tutorial_controller.params import Param, non_negative, one_of, ordered_limits
+from tutorial_controller.params import Param, ParamError, non_negative, one_of, ordered_limits
 from tutorial_controller.pid import ANTI_WINDUP_MODES, CHAPTER_GAINS, DERIVATIVE_SOURCES, PidLaw
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import read_private, run_node
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 GAIN_MAX = 100.0   # cfg/Pid.cfg's upper bound
@@ -68,19 +68,23 @@ class PidServer(object):
         self._reconfigure = Server(PidConfig, self._on_reconfigure)
 
     def _on_reconfigure(self, config, level):
+        """Takes new gains without a bump; a value the ~kp/~ki/~kd specs refuse (dynamic_reconfigure clamps
+        to the bounds but lets NaN through) is refused with one error line, and the gains in force are
+        reported back."""
+        requested = {'kp': config.kp, 'ki': config.ki, 'kd': config.kd}
+        specs = {spec.name: spec for spec in PID_PARAMS}
         with self.servo.lock:
             law = self.servo.law
-            if (config.kp, config.ki, config.kd) != (law.kp, law.ki, law.kd):
-                law.set_gains(config.kp, config.ki, config.kd)
+            try:
+                gains = {name: specs[name].convert(value) for name, value in requested.items()}
+            except ParamError as error:
+                rospy.logerr('%s: gains not changed: %s', rospy.get_name(), error)
+                config.kp, config.ki, config.kd = law.kp, law.ki, law.kd
+                return config
+            if (gains['kp'], gains['ki'], gains['kd']) != (law.kp, law.ki, law.kd):
+                law.set_gains(gains['kp'], gains['ki'], gains['kd'])
                 rospy.loginfo('%s: gains kp %.4g ki %.4g kd %.4g', rospy.get_name(), law.kp, law.ki, law.kd)
         return config
 
-
 def main():
-    rospy.init_node('TutorialServer')
-    try:
-        settings = check_output_limits(read_private(NODE_PARAMS))
-    except ValueError as error:   # ParamError included
-        bad_parameter(error)
-    PidServer(settings)
-    rospy.spin()
+    run_node('TutorialServer', lambda: PidServer(check_output_limits(read_private(NODE_PARAMS))))
