@@ -29,7 +29,14 @@ MAX_CLIP_SETS = 4096   # overlapping-term sets; a sane partition has about twice
 
 
 def compile_definition(definition):
-    """The CompiledController for ``definition``, built once per distinct definition (digest)."""
+    """The CompiledController for ``definition``, built once per distinct definition (digest).
+
+    A general definition (FLL beyond the YAML format) gets a new ``engine.GeneralController`` each call:
+    the general path is slower and keeps state (lock-previous), so it is never shared.
+    """
+    if definition.is_general:
+        from tutorial_controller.fuzzy.engine import GeneralController
+        return GeneralController(definition)
     with _CACHE_LOCK:
         compiled = _CACHE.get(definition.digest)
         if compiled is None:

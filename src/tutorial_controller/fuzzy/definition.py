@@ -27,7 +27,8 @@ Shapes are ``[triangle, a, b, c]`` and ``[trapezoid, a, b, c, d]``; their vertic
 variable's range (so each out-of-range mode means the same in every evaluator, fuzzylite included).
 Variable and term names are identifiers (they go verbatim into FLL rules).
 
-API: ``load_definition(path)`` (``package_definition_path('servo')`` finds the package's files) or
+API: ``load_definition(path)`` (YAML, or a QtFuzzyLite/fuzzylite ``.fll`` file through ``fll_reader``;
+``package_definition_path('servo')`` finds the package's files) or
 ``FuzzyDefinition.from_dict(d)``; ``definition.with_out_of_range(mode)``;
 ``definition.digest`` (hash of the canonical content, the compile cache key); ``build_skfuzzy(definition)``.
 Evaluate with ``tutorial_controller.fuzzy.compiled.compile_definition(definition)``.
@@ -35,6 +36,7 @@ Evaluate with ``tutorial_controller.fuzzy.compiled.compile_definition(definition
 import hashlib
 import json
 import math
+import os
 import re
 
 from tutorial_controller.fuzzy.membership import parse_shape
@@ -59,20 +61,42 @@ class Variable(object):
 
 
 class FuzzyDefinition(object):
-    """A validated Mamdani controller with N inputs and one output. Immutable by convention."""
+    """A validated fuzzy controller. Immutable by convention.
+
+    *Classic* (the YAML format: Mamdani, N inputs, one output): ``inputs``, ``output``, ``rules``,
+    ``and_operator``, ``resolution``, ``out_of_range``; compiled to the fast path, expressible in
+    scikit-fuzzy. *General* (``is_general``; from an FLL file beyond the YAML format, see ``fll_reader``):
+    ``engine`` (an ``engine.Engine``), ``inputs``, ``outputs`` (``output`` is the first), evaluated by
+    ``engine.GeneralController``. Both have ``name``, ``default``, ``law_gain``, ``law_limits``, ``digest``.
+    """
 
     def __init__(self, raw):
         self._raw = raw   # the normalised dict it was built from (to_dict, digest, with_out_of_range)
         self.name = raw['name']
+        self.law_gain = float(raw['law'].get('gain', 1.0))
+        self.law_limits = tuple(float(v) for v in raw['law'].get('limits', (-math.inf, math.inf)))
+        self.is_general = 'engine' in raw
+        if self.is_general:
+            self.digest = hashlib.sha256(json.dumps(raw, sort_keys=True).encode()).hexdigest()
+            from tutorial_controller.fuzzy.engine import build_engine
+            self.engine = build_engine(raw['engine'])
+            self.inputs, self.outputs = self.engine.inputs, self.engine.outputs
+            self.output = self.outputs[0]
+            self.default = self.output.default
+            locks = {v.lock_range for v in self.inputs}
+            self.out_of_range = ('clamp' if locks == {True} else 'zero') if len(locks) == 1 else 'per input'
+            self.and_operator = self.resolution = self.rules = None
+            return
+        self.engine = None
         self.inputs = [_parse_variable(v, 'input', with_default=False) for v in raw['inputs']]
         self.output = _parse_variable(raw['output'], 'output', with_default=True)
+        self.outputs = [self.output]
         self.default = float(raw['output'].get('default', 0.0))
         self.and_operator = raw['and']
         self.resolution = raw['resolution']
         self.out_of_range = raw['out_of_range']
-        self.law_gain = float(raw['law'].get('gain', 1.0))
-        self.law_limits = tuple(float(v) for v in raw['law'].get('limits', (-math.inf, math.inf)))
         self.rules = _parse_rules(raw['rules'], self.inputs, self.output)
+        self._raw = raw = _float_numbers(raw)   # 7 and 7.0 are the same definition (YAML vs FLL)
         self.digest = hashlib.sha256(json.dumps(raw, sort_keys=True).encode()).hexdigest()
 
     @classmethod
@@ -80,16 +104,35 @@ class FuzzyDefinition(object):
         """Validates ``data`` (the parsed YAML); raises ValueError saying what is wrong."""
         return cls(_normalise(data))
 
+    @classmethod
+    def from_engine(cls, spec, law=None):
+        """A general definition from an engine description (``fll_reader``'s); ValueError if invalid."""
+        law = dict(law or {})
+        if set(law) - {'gain', 'limits'}:
+            raise ValueError('law: expected gain and/or limits, got %r' % (law,))
+        raw = json.loads(json.dumps({'name': str(spec.get('name') or 'fuzzy'), 'engine': spec, 'law': law}))
+        return cls(raw)
+
     def to_dict(self):
         return json.loads(json.dumps(self._raw))
 
     def with_out_of_range(self, mode):
-        """The same controller with another out-of-range mode (the servers' ~out_of_range param)."""
+        """The same controller with another out-of-range mode (the servers' ~out_of_range param); on a
+        general definition: every input's lock-range (clamp: true, zero: false)."""
+        if mode not in OUT_OF_RANGE_MODES:
+            raise ValueError('out_of_range: must be one of %s, got %r' % (', '.join(OUT_OF_RANGE_MODES), mode))
         raw = self.to_dict()
+        if self.is_general:
+            for variable in raw['engine']['inputs']:
+                variable['lock_range'] = mode == 'clamp'
+            return FuzzyDefinition(raw)
         raw['out_of_range'] = mode
         return FuzzyDefinition.from_dict(raw)
 
     def __repr__(self):
+        if self.is_general:
+            return 'FuzzyDefinition(%r, general: %d inputs, %d outputs, %d rules)' % (
+                self.name, len(self.inputs), len(self.outputs), sum(len(b.rules) for b in self.engine.blocks))
         return 'FuzzyDefinition(%r, %d inputs, %d rules, out_of_range=%s)' % (
             self.name, len(self.inputs), len(self.rules), self.out_of_range)
 
@@ -100,8 +143,18 @@ def package_definition_path(name='servo'):
     return package_file('config', 'fuzzy', name + '.yaml')
 
 
+DEFINITION_EXTENSIONS = ('.yaml', '.yml', '.fll')
+
+
 def load_definition(path):
-    """Reads and validates a YAML definition file."""
+    """Reads and validates a definition file: YAML (.yaml, .yml) or fuzzylite FLL (.fll, ``fll_reader``)."""
+    extension = os.path.splitext(str(path))[1].lower()
+    if extension == '.fll':
+        from tutorial_controller.fuzzy.fll_reader import load_fll
+        return load_fll(path)
+    if extension not in DEFINITION_EXTENSIONS:
+        raise ValueError('%s: unknown definition format %r (expected %s)'
+                         % (path, extension, ', '.join(DEFINITION_EXTENSIONS)))
     import yaml
     with open(path) as stream:
         data = yaml.safe_load(stream)
@@ -157,6 +210,20 @@ def _normalise(data):
     if 'limits' in law:
         _ordered_pair(law['limits'], 'law.limits')
     return json.loads(json.dumps(raw))   # a plain copy: YAML anchors and tuples flattened
+
+
+def _float_numbers(raw):
+    """A copy of a validated classic raw dict with every range, vertex, default and law number a float."""
+    raw = json.loads(json.dumps(raw))
+    for variable in raw['inputs'] + [raw['output']]:
+        variable['range'] = [float(v) for v in variable['range']]
+        variable['terms'] = {name: [spec[0]] + [float(v) for v in spec[1:]] for name, spec in variable['terms'].items()}
+    raw['output']['default'] = float(raw['output'].get('default', 0.0))
+    if 'gain' in raw['law']:
+        raw['law']['gain'] = float(raw['law']['gain'])
+    if 'limits' in raw['law']:
+        raw['law']['limits'] = [float(v) for v in raw['law']['limits']]
+    return raw
 
 
 def _finite(value, where):
@@ -238,10 +305,15 @@ def _parse_rules(rows, inputs, output):
 def build_skfuzzy(definition):
     """The definition as scikit-fuzzy objects: (ControlSystem, [Antecedent], Consequent).
 
+    Classic definitions only: a general one (FLL beyond the YAML format) raises ValueError, as
+    scikit-fuzzy's Mamdani ControlSystem cannot express it (docs/fuzzy.md lists what is beyond it).
+
     Universes are the range sampled at ``resolution + 1`` points plus every vertex, so skfuzzy's
     interpolated memberships are exact at the breakpoints. Use one ControlSystemSimulation per thread:
     the simulation keeps per-instance state, and a shared one mixes up inputs.
     """
+    if definition.is_general:
+        raise ValueError('%s: scikit-fuzzy cannot express this definition (general FLL engine)' % definition.name)
     import numpy as np
     import skfuzzy as fuzz
     from skfuzzy import control as ctrl

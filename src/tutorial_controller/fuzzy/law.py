@@ -21,6 +21,12 @@ class IncrementalFuzzyLaw(object):
         if controller.input_count != 2:
             raise ValueError('the incremental law needs a two-input (e, ce) controller, %r has %d'
                              % (definition.name, controller.input_count))
+        if len(definition.outputs) != 1:
+            raise ValueError('the incremental law needs one output, %r has %d (%s)' % (
+                definition.name, len(definition.outputs), ', '.join(v.name for v in definition.outputs)))
+        if not math.isfinite(definition.default):
+            raise ValueError('the incremental law needs a finite output default, %r has default %r (set '
+                             '"default:" of output %s)' % (definition.name, definition.default, definition.output.name))
         self.controller = controller
         self.gain = float(definition.law_gain if gain is None else gain)
         low, high = definition.law_limits if limits is None else limits
@@ -46,5 +52,6 @@ class IncrementalFuzzyLaw(object):
         self.previous_error = error
         out = self.controller.evaluate(error, change)
         self.last_change, self.last_output = change, out
-        self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)
+        if out == out:   # a general engine's defuzzifier can give NaN (0/0): hold rather than poison u
+            self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)
         return self.u
