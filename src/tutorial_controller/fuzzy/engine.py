@@ -314,6 +314,8 @@ def proposition(tokens, position, variables, input_count, antecedent):
 class GeneralController(object):
     """fuzzylite's Engine::process over an Engine; ``evaluate(*inputs)``; keeps the previous outputs."""
 
+    stateful = True   # previous outputs (lock-previous, Function terms of outputs): one controller per user
+
     def __init__(self, definition):
         self.definition = definition
         engine = self.engine = definition.engine
@@ -321,6 +323,10 @@ class GeneralController(object):
         self.output_count = len(engine.outputs)
         self._samples = [self._sampling(output) for output in engine.outputs]
         self.reset()
+
+    def fresh(self):
+        """A new controller of the same definition, without this one's previous outputs."""
+        return GeneralController(self.definition)
 
     def reset(self):
         self.values = [math.nan] * self.output_count
@@ -398,7 +404,7 @@ class GeneralController(object):
         if isinstance(node, Proposition):
             hedges = node.hedges
             if hedges and hedges[-1] == 'any':
-                result = 1.0
+                result = fl_ops.HEDGES['any'](math.nan)
                 for hedge in reversed(hedges[:-1]):
                     result = fl_ops.HEDGES[hedge](result)
                 return result

@@ -2,7 +2,8 @@
 build closures; nothing is handed to Python's eval or compile (pure, no rospy).
 
 Grammar (fuzzylite's FunctionFactory, lowest precedence first): ``or``, ``and``, ``+ -``, ``* / %``,
-``^`` (right associative), the unary ``~`` (negation), ``!`` (logical not) and ``-``; numbers; variable
+``^`` (right associative), the unary ``~`` (negation; fuzzylite has no unary ``-``) and ``!`` (logical
+not); numbers; variable
 names; calls of fuzzylite's functions (``sin(x)``, ``pow(x, 2)``, ``fabs(a - b)``, ...). Logical results
 are 1.0 or 0.0, with fuzzylite's tolerant equality. ``parse(text, names)`` returns ``f(variables) ->
 float`` and raises ValueError (unknown name, function or syntax) at parse time, never at evaluation.
@@ -61,7 +62,7 @@ _BINARY = {
     '*': (4, False, lambda a, b: a * b), '/': (4, False, _c_div), '%': (4, False, _c_fmod),
     '^': (5, True, _guard(math.pow)),
 }
-_UNARY = {'~': lambda a: -a, '-': lambda a: -a, '!': lambda a: _flag(not is_eq(a, 1.0))}
+_UNARY = {'~': lambda a: -a, '!': lambda a: _flag(not is_eq(a, 1.0))}   # '-' is binary only, as in fuzzylite
 _TOKEN = re.compile(r'\s*(?:(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_.]*)'
                     r'|(?P<op>[-+*/%^~!(),]))')
 

@@ -126,10 +126,12 @@ def run_fuzzylite_file(fll, input_names, output_names, points, program=None, dec
         with open(inputs, 'w') as stream:
             stream.write(' '.join(input_names) + '\n')
             stream.writelines(' '.join(repr(float(v)) for v in point) + '\n' for point in points)
-        subprocess.run([program, '-i', fll, '-of', 'fld', '-d', inputs, '-o', outputs,
-                        '-decimals', str(decimals)], check=True, capture_output=True, timeout=120)
+        run = subprocess.run([program, '-i', fll, '-of', 'fld', '-d', inputs, '-o', outputs,
+                              '-decimals', str(decimals)], check=True, capture_output=True, timeout=120)
         with open(outputs) as stream:
             rows = [line.split() for line in stream if line.strip()]
+    if not rows:   # the program reports its errors on stdout and still exits 0
+        raise RuntimeError('fuzzylite wrote nothing for %s: %s' % (fll, (run.stdout + run.stderr).decode().strip()))
     if rows[0] != list(input_names) + list(output_names) or len(rows) != len(points) + 1:
         raise RuntimeError('unexpected fuzzylite output: header %r, %d rows for %d points'
                            % (rows[0], len(rows) - 1, len(points)))

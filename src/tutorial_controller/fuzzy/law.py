@@ -27,6 +27,8 @@ class IncrementalFuzzyLaw(object):
         if not math.isfinite(definition.default):
             raise ValueError('the incremental law needs a finite output default, %r has default %r (set '
                              '"default:" of output %s)' % (definition.name, definition.default, definition.output.name))
+        if getattr(controller, 'stateful', False):   # a general engine: one per law, as fuzzylite's engine
+            controller = controller.fresh()
         self.controller = controller
         self.gain = float(definition.law_gain if gain is None else gain)
         low, high = definition.law_limits if limits is None else limits
@@ -41,6 +43,8 @@ class IncrementalFuzzyLaw(object):
     def reset(self, measurement):
         self.u = min(max(float(measurement), self.output_min), self.output_max)
         self.previous_error = None
+        if getattr(self.controller, 'stateful', False):
+            self.controller.reset()   # lock-previous values belong to the last goal
 
     def update(self, setpoint, measurement, dt):
         error = setpoint - measurement
