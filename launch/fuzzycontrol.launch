@@ -9,7 +9,7 @@
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
   <arg name="record" default="false" doc="record a rosbag of the servo topics"/>
   <arg name="bag" default="$(env HOME)/.ros/tutorial_fuzzy.bag" doc="rosbag file when record is true"/>
-  <arg name="definition" default="$(find tutorial_controller)/config/fuzzy/servo.yaml" doc="fuzzy definition YAML"/>
+  <arg name="definition" default="$(find tutorial_controller)/config/fuzzy/servo.yaml" doc="fuzzy definition: YAML, or an .fll file saved by QtFuzzyLite"/>
   <arg name="out_of_range" default="zero" doc="zero (fuzzylite, the original) or clamp (scikit-fuzzy)"/>
   <arg name="rate" default="100.0" doc="control rate of FuzzyServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>

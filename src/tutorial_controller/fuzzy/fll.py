@@ -75,6 +75,10 @@ def _flag(value):
     return 'true' if value else 'false'
 
 
+def _description(item):
+    return ['  description: %s' % item['description']] if item.get('description') else []
+
+
 def _general_fll(spec, law):
     description = ' '.join(part for part in (spec.get('description', ''), law_description(law)) if part)
     if law_description(law) and law_description(law) in spec.get('description', ''):
@@ -82,18 +86,20 @@ def _general_fll(spec, law):
     lines = ['Engine: %s' % spec['name']] + (['description: %s' % description] if description else [])
     for key, section in (('inputs', 'InputVariable'), ('outputs', 'OutputVariable')):
         for variable in spec[key]:
-            lines += ['%s: %s' % (section, variable['name']), '  enabled: %s' % _flag(variable.get('enabled', True)),
+            lines += ['%s: %s' % (section, variable['name'])] + _description(variable) + [
+                      '  enabled: %s' % _flag(variable.get('enabled', True)),
                       '  range: %s %s' % tuple(_number(v) for v in variable['range']),
                       '  lock-range: %s' % _flag(variable.get('lock_range', False))]
             if key == 'outputs':
                 defuzzifier = variable.get('defuzzifier')
                 lines += ['  aggregation: %s' % (variable.get('aggregation') or 'none'),
                           '  defuzzifier: %s' % (' '.join(p for p in defuzzifier if p) if defuzzifier else 'none'),
-                          '  default: %s' % _number(variable.get('default', float('nan'))).replace('nan', 'nan'),
+                          '  default: %s' % _number(variable.get('default', float('nan'))),
                           '  lock-previous: %s' % _flag(variable.get('lock_previous', False))]
             lines += ['  term: %s %s %s' % tuple(term) for term in variable['terms']]
     for block in spec['rule_blocks']:
-        lines += ['RuleBlock: %s' % block.get('name', ''), '  enabled: %s' % _flag(block.get('enabled', True))]
+        lines += ['RuleBlock: %s' % block.get('name', '')] + _description(block) + [
+            '  enabled: %s' % _flag(block.get('enabled', True))]
         lines += ['  %s: %s' % (key, block.get(key) or 'none') for key in ('conjunction', 'disjunction', 'implication')]
         lines += ['  activation: %s' % (block.get('activation') or 'none')]
         lines += ['  rule: %s' % rule for rule in block['rules']]
