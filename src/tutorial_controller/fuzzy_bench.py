@@ -2,7 +2,8 @@
 
 * ``fuzzy_inference``: per-call time of scikit-fuzzy's stock ``ControlSystemSimulation.compute()``
   (cache on and off) against the package's compiled evaluation, side by side on the same inputs, with the
-  ratio; and the largest difference between the two on those inputs.
+  ratio; and the largest difference between the two on those inputs. Also the compiled fast path against
+  the general FLL engine (``fuzzy.engine``) on the same servo controller, timed alternately call by call.
 * ``fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
   the time of one tick and whether 100 Hz fits.
 * ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
@@ -20,7 +21,8 @@ import statistics
 import time
 
 from tutorial_controller import ros_processes
-from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path
+from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path, to_fll
+from tutorial_controller.fuzzy.fll_reader import read_fll
 
 
 def _inputs(count, seed=7):
@@ -60,7 +62,7 @@ def _servo(definition=None):
     return definition or load_definition(package_definition_path('servo')).with_out_of_range('clamp')
 
 
-def fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None):
+def fuzzy_inference(stock_calls=300, compiled_calls=20000, general_calls=2000, definition=None):
     """Per-call inference: stock scikit-fuzzy compute() vs the compiled evaluation, same servo inputs."""
     import warnings
     warnings.filterwarnings('ignore', category=DeprecationWarning)   # skfuzzy's np.maximum call
@@ -73,13 +75,18 @@ def fuzzy_inference(stock_calls=300, compiled_calls=20000, definition=None):
     stock_median, stock_p99 = _per_call_us(stock, points)
     uncached_median, _ = _per_call_us(stock_uncached, points[: stock_calls // 2])
     compiled_median, compiled_p99 = _per_call_us(compiled.evaluate, _inputs(compiled_calls, seed=8))
+    general = compile_definition(read_fll(to_fll(definition), classic=False))
+    side = [_per_call_us(f, _inputs(general_calls, seed=11)) for f in (compiled.evaluate, general.evaluate) * 2]
+    fast_us, general_us = (statistics.median([side[i][0], side[i + 2][0]]) for i in (0, 1))
     return {
         'skfuzzy_compute_median_us': round(stock_median, 1), 'skfuzzy_compute_p99_us': round(stock_p99, 1),
         'skfuzzy_compute_cache_off_median_us': round(uncached_median, 1),
         'compiled_median_us': round(compiled_median, 2), 'compiled_p99_us': round(compiled_p99, 2),
         'speedup_median': round(stock_median / compiled_median, 1),
         'max_abs_difference_compiled_vs_skfuzzy': float('%.3g' % difference),
-        'calls': {'skfuzzy': stock_calls, 'compiled': compiled_calls},
+        'side_by_side_fast_path_median_us': round(fast_us, 2), 'side_by_side_general_fll_median_us': round(general_us, 1),
+        'general_over_fast_ratio': round(general_us / fast_us, 1),
+        'calls': {'skfuzzy': stock_calls, 'compiled': compiled_calls, 'side_by_side': 4 * general_calls},
     }
 
 

@@ -41,8 +41,9 @@ def load_fll(path):
     return read_fll(text, source=path)
 
 
-def read_fll(text, source='<fll>'):
-    """The FuzzyDefinition of the FLL ``text``; ValueError 'source:line: reason' on anything unsupported."""
+def read_fll(text, source='<fll>', classic=True):
+    """The FuzzyDefinition of the FLL ``text``; ValueError 'source:line: reason' on anything unsupported.
+    ``classic=False`` keeps even a YAML-expressible file on the general engine (the bench compares them)."""
     from tutorial_controller.fuzzy.definition import FuzzyDefinition
     spec, lines = _parse(text, source)
     try:
@@ -50,7 +51,7 @@ def read_fll(text, source='<fll>'):
     except EngineError as error:
         raise ValueError('%s:%s: %s' % (source, _line_of(error.where, lines), error))
     law, law_line = _law(spec.get('description', ''), source, lines)
-    classic = _as_classic(spec, engine, law)
+    classic = _as_classic(spec, engine, law) if classic else None
     if classic is not None:
         try:
             return FuzzyDefinition.from_dict(classic)
