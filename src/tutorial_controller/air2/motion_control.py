@@ -59,7 +59,8 @@ Command = collections.namedtuple('Command', [
 
 
 def load_compiled(path):
-    """The compiled (cached, stateless, shareable) evaluator of a YAML fuzzy definition."""
+    """The compiled evaluator of a fuzzy definition file (.yaml or .fll): cached, stateless and shareable
+    on the fast path; a general FLL engine is stateful, and each law takes its own copy of it."""
     return compile_definition(load_definition(path))
 
 

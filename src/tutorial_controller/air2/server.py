@@ -43,7 +43,7 @@ new clock are taken (``restartable_action_server``).
     ``~resteer_threshold`` (float, 0.05): rad of steering change made while driving.
     ``~imu_time_constant`` (float, 0.5): s, low-pass filter of the IMU's theta_dot.
     ``~wheel_definition``, ``~steering_definition`` (str, config/fuzzy/air2_wheel_speed.yaml,
-    config/fuzzy/air2_steering.yaml): the fuzzy definitions.
+    config/fuzzy/air2_steering.yaml): the fuzzy definitions, YAML or fuzzylite .fll (QtFuzzyLite).
     ``~gains`` (dict, {}): per mode, ``{wheel: g, steering: g}`` replacing a definition's law gain.
     ``~goal_tolerance`` (float, 0.0): fraction of each commanded component; > 0 enables success once the
     feedback stays within it for ``~settle_time`` (float, 1.0, s). 0: run until preempted.
