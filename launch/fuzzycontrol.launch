@@ -27,7 +27,8 @@
 
   <node pkg="tutorial_controller" type="FuzzyServer" name="FuzzyServer" output="$(arg output)">
     <param name="command_mode" value="position"/>
-    <param name="definition" value="$(arg definition)"/>
+    <!-- a relative definition:=my.fll is taken from where roslaunch runs (nodes run in ROS_HOME) -->
+    <param name="definition" value="$(eval arg('definition') if arg('definition').startswith('/') or not arg('definition') else optenv('PWD', '.') + '/' + arg('definition'))"/>
     <param name="out_of_range" value="$(arg out_of_range)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
