@@ -239,19 +239,15 @@ def parse_rule(text, inputs, outputs):
         position[0] += 1
         return tokens[position[0] - 1]
 
-    def disjunction():
-        node = conjunction()
-        while peek() == 'or':
-            take()
-            node = ('or', node, conjunction())
-        return node
-
-    def conjunction():
-        node = primary()
-        while peek() == 'and':
-            take()
-            node = ('and', node, primary())
-        return node
+    def joined(operator, operand):
+        """Left-associative chain of ``operand`` joined by ``operator``."""
+        def parse():
+            node = operand()
+            while peek() == operator:
+                take()
+                node = (operator, node, operand())
+            return node
+        return parse
 
     def primary():
         if peek() == '(':
@@ -263,6 +259,7 @@ def parse_rule(text, inputs, outputs):
             return node
         return proposition(tokens, position, inputs + outputs, len(inputs), antecedent=True)
 
+    disjunction = joined('or', joined('and', primary))
     antecedent = disjunction()
     if peek() is not None:
         raise ValueError('unexpected %r in the antecedent' % peek())

@@ -198,34 +198,32 @@ def _z_curve(x, start, end):
     return 0.0
 
 
-class SShape(Term):
+class _SZShape(Term):
+    """SShape and ZShape: Octave's smf/zmf curves and fuzzylite's inverse of them (Tsukamoto)."""
+
     arity = 2
     monotonic = True
+    rising = True
 
     def membership(self, x):
-        return self.height * _s_curve(x, *self.params)
+        return self.height * (_s_curve if self.rising else _z_curve)(x, *self.params)
 
     def tsukamoto(self, w, low, high):
+        """Of two candidates, the one whose membership is nearer w (fuzzylite's formulas)."""
         start, end = self.params
         difference = end - start
-        a = start + math.sqrt(w * difference * difference / 2.0)
-        b = end + math.sqrt(max(0.0, difference * difference * (w - 1.0) / -2.0))
+        lower = math.sqrt(w * difference * difference / 2.0)
+        upper = math.sqrt(max(0.0, difference * difference * (w - 1.0) / -2.0))
+        a, b = (start + lower, end + upper) if self.rising else (start + upper, end + lower)
         return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
 
 
-class ZShape(Term):
-    arity = 2
-    monotonic = True
+class SShape(_SZShape):
+    rising = True
 
-    def membership(self, x):
-        return self.height * _z_curve(x, *self.params)
 
-    def tsukamoto(self, w, low, high):
-        start, end = self.params
-        difference = end - start
-        a = start + math.sqrt(max(0.0, difference * difference * (w - 1.0) / -2.0))
-        b = end + math.sqrt(w * difference * difference / 2.0)
-        return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
+class ZShape(_SZShape):
+    rising = False
 
 
 class PiShape(Term):
