@@ -109,6 +109,7 @@ def _with(old, new):
     (_with('defuzzifier: Centroid 100', 'defuzzifier: LargestOfArea 100'), 11, "defuzzifier 'LargestOfArea'"),
     (_with('aggregation: Maximum', 'aggregation: Average'), 10, "aggregation 'Average'"),
     (_with('aggregation: Maximum', 'accumulation: Maximum'), 10, "'accumulation' is not supported"),
+    (_with('activation: General', 'activation: Minimum'), 20, 'a fuzzylite 4/5 file'),
     (_with('if a is high then y is high', 'if a is high and a is low then y is high'), 22, 'conjunction: none'),
     (_with('if a is high then y is high', 'if a is tall then y is high'), 22, "a has no term 'tall'"),
     (_with('if a is high then y is high', 'if a is high then y is very'), 22, 'expected a term'),

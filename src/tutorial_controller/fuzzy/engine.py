@@ -182,6 +182,10 @@ def _rule_block(spec, where, inputs, outputs):
     disjunction = _norm(spec.get('disjunction'), fl_ops.SNORMS, where + ('disjunction',), 'disjunction')
     implication = _norm(spec.get('implication'), fl_ops.TNORMS, where + ('implication',), 'implication')
     activation = spec.get('activation', 'General')
+    if activation in fl_ops.TNORMS:   # fuzzylite 4/5 (QtFuzzyLite 4, the chapter's): activation meant implication
+        raise EngineError('activation %r is a T-norm: a fuzzylite 4/5 file, where activation meant the '
+                          'implication; save it with QtFuzzyLite 6 (or write implication: %s, activation: General)'
+                          % (activation, activation), where + ('activation',))
     if activation not in ACTIVATIONS:
         raise EngineError('activation %r is not supported (supported: %s)' % (activation, ', '.join(ACTIVATIONS)),
                           where + ('activation',))
