@@ -9,7 +9,10 @@ Typical use (one compiled controller per definition; share it freely, it is stat
     law = IncrementalFuzzyLaw(controller)                          # the chapter's u += out/90 servo law
 
 Modules: ``definition`` (YAML format, validation, ``build_skfuzzy``), ``membership`` (shapes),
-``compiled`` (exact fast evaluation, ``evaluate_reference``), ``fll`` (``to_fll`` export), ``law``.
+``compiled`` (exact fast evaluation, ``evaluate_reference``), ``fll`` (``to_fll`` export), ``law``;
+``fll_reader`` (``.fll`` files, what QtFuzzyLite saves: ``load_definition`` dispatches on the extension) and
+the general engine for FLL beyond the YAML format: ``engine`` (fuzzylite 6.0's inference), ``fl_terms``,
+``fl_ops`` (tolerant comparisons, norms, hedges), ``fl_expression`` (safe Function formulas).
 """
 from tutorial_controller.fuzzy.compiled import CompiledController, compile_definition, evaluate_reference
 from tutorial_controller.fuzzy.definition import (OUT_OF_RANGE_MODES, FuzzyDefinition, build_skfuzzy,
