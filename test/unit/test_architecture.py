@@ -56,7 +56,7 @@ def imports_of(path, module, is_package):
                 base = '.'.join(parts + ([node.module] if node.module else []))
             else:
                 base = node.module
-            names.add(base)
+            # ``from pkg import sub`` depends on the module ``pkg.sub`` when there is one, else on ``pkg``
             names.update('%s.%s' % (base, alias.name) for alias in node.names)
     return names
 
@@ -74,7 +74,8 @@ def import_graph():
                     continue
                 while name not in files and '.' in name:   # 'pkg.mod.Class' -> 'pkg.mod'
                     name = name.rsplit('.', 1)[0]
-                if name in files and name != module and name != PACKAGE:
+                # a module's own ancestor packages are imported before it anyway: not an edge of a cycle
+                if name in files and name != module and name != PACKAGE and not module.startswith(name + '.'):
                     deps.add(name)
             else:
                 outside.add(name.split('.')[0])
@@ -188,4 +189,4 @@ def test_relative_and_function_level_imports_are_read(tmp_path):
     path = tmp_path / 'mod.py'
     path.write_text('def f():\n    from . import sibling\n    import rospy\n')
     assert imports_of(str(path), 'tutorial_controller.servo.mod', False) >= {
-        'tutorial_controller.servo', 'tutorial_controller.servo.sibling', 'rospy'}
+        'tutorial_controller.servo.sibling', 'rospy'}

@@ -31,7 +31,7 @@ import math
 from tutorial_controller.air2 import sequencer as seq
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP
 from tutorial_controller.fuzzy.compiled import compile_definition
-from tutorial_controller.fuzzy.definition import load_definition
+from tutorial_controller.fuzzy.files import load_definition
 from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 
 MOTION_MODES = (LINEAR, ORIENTATION, FREE)
@@ -59,7 +59,8 @@ Command = collections.namedtuple('Command', [
 
 
 def load_compiled(path):
-    """The compiled (cached, stateless, shareable) evaluator of a YAML fuzzy definition."""
+    """The compiled evaluator of a fuzzy definition file (.yaml or .fll): cached, stateless and shareable
+    on the fast path; a general FLL engine is stateful, and each law takes its own copy of it."""
     return compile_definition(load_definition(path))
 
 

@@ -9,11 +9,14 @@ Typical use (one compiled controller per definition; share it freely, it is stat
     law = IncrementalFuzzyLaw(controller)                          # the chapter's u += out/90 servo law
 
 Modules: ``definition`` (YAML format, validation, ``build_skfuzzy``), ``membership`` (shapes),
-``compiled`` (exact fast evaluation, ``evaluate_reference``), ``fll`` (``to_fll`` export), ``law``.
+``compiled`` (exact fast evaluation, ``evaluate_reference``), ``fll`` (``to_fll`` export), ``law``;
+``files`` (``load_definition`` dispatches on the extension), ``fll_reader`` (``.fll`` files, what QtFuzzyLite saves) and
+the general engine for FLL beyond the YAML format: ``engine`` (fuzzylite 6.0's inference), ``fl_terms``,
+``fl_ops`` (tolerant comparisons, norms, hedges), ``fl_expression`` (safe Function formulas).
 """
 from tutorial_controller.fuzzy.compiled import CompiledController, compile_definition, evaluate_reference
-from tutorial_controller.fuzzy.definition import (OUT_OF_RANGE_MODES, FuzzyDefinition, build_skfuzzy,
-                                                  load_definition, package_definition_path)
+from tutorial_controller.fuzzy.definition import OUT_OF_RANGE_MODES, FuzzyDefinition, build_skfuzzy, package_definition_path
+from tutorial_controller.fuzzy.files import load_definition
 from tutorial_controller.fuzzy.fll import to_fll
 from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 

@@ -4,7 +4,7 @@ Each control step: ``e = setpoint - measurement``, ``ce = e - e_prev`` (change o
 second, as the original), ``out = fuzzy(e, ce)``, ``u += out * gain`` (gain 1/90), ``u`` clamped to the
 limits ([-pi, pi]); ``u`` is the servo's target angle. It implements the control-law interface of
 ``tutorial_controller.pid`` (``reset(measurement)``, ``update(setpoint, measurement, dt) -> command``) so
-``servo_server.ServoActionServer`` runs it unchanged.
+``servo.server.ServoActionServer`` runs it unchanged.
 
 ``reset`` starts ``u`` at the measured angle (the servo holds where it is: no bump when a goal starts or
 the server takes over again) and forgets ``e_prev``, so the first step of a goal has ``ce = 0`` rather than
@@ -23,6 +23,14 @@ class IncrementalFuzzyLaw(object):
         if controller.input_count != 2:
             raise ValueError('the incremental law needs a two-input (e, ce) controller, %r has %d'
                              % (definition.name, controller.input_count))
+        if len(definition.outputs) != 1:
+            raise ValueError('the incremental law needs one output, %r has %d (%s)' % (
+                definition.name, len(definition.outputs), ', '.join(v.name for v in definition.outputs)))
+        if not math.isfinite(definition.default):
+            raise ValueError('the incremental law needs a finite output default, %r has default %r (set '
+                             '"default:" of output %s)' % (definition.name, definition.default, definition.output.name))
+        if getattr(controller, 'stateful', False):   # a general engine: one per law, as fuzzylite's engine
+            controller = controller.fresh()
         self.controller = controller
         self.gain = float(definition.law_gain if gain is None else gain)
         low, high = definition.law_limits if limits is None else limits
@@ -38,6 +46,8 @@ class IncrementalFuzzyLaw(object):
     def reset(self, measurement):
         self.u = min(max(float(measurement), self.output_min), self.output_max)
         self.previous_error = None
+        if getattr(self.controller, 'stateful', False):
+            self.controller.reset()   # lock-previous values belong to the last goal
 
     def update(self, setpoint, measurement, dt):
         error = setpoint - measurement
@@ -49,5 +59,6 @@ class IncrementalFuzzyLaw(object):
         self.previous_error = error
         out = self.controller.evaluate(error, change)
         self.last_change, self.last_output = change, out
-        self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)
+        if out == out:   # a general engine's defuzzifier can give NaN (0/0): hold rather than poison u
+            self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)
         return self.u
