@@ -51,7 +51,7 @@ configure_file(cmake/rewrite_shebangs.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rewri
 install(SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/rewrite_shebangs.cmake)
 
 # from their real paths: in the quick start's workspace the folders are links, which install() refuses
-foreach(dir action cfg config launch urdf)
+foreach(dir action cfg config launch urdf web)
   get_filename_component(real_dir ${PROJECT_SOURCE_DIR}/${dir} REALPATH)
   install(DIRECTORY ${real_dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${dir})
 endforeach()

@@ -3,6 +3,7 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.air2'],
+    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.air2',
+              'tutorial_controller.dashboard'],
     package_dir={'': 'src'},
 ))

@@ -17,6 +17,9 @@
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
+  <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
+  <arg name="port" default="8080" doc="dashboard: TCP port (0: any free one; the node sets ~url)"/>
+  <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
     <arg name="ns" value="$(arg ns)"/>
@@ -40,5 +43,10 @@
     </node>
     <node if="$(arg client)" pkg="tutorial_controller" type="air2_client" name="air2_client"
           output="$(arg output)"/>
+    <node if="$(arg dashboard)" pkg="tutorial_controller" type="dashboard" name="dashboard" output="$(arg output)">
+      <param name="controller" value="air2"/>
+      <param name="port" value="$(arg port)"/>
+      <param name="bind" value="$(arg bind)"/>
+    </node>
   </group>
 </launch>

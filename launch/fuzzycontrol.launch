@@ -15,6 +15,9 @@
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
+  <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
+  <arg name="port" default="8080" doc="dashboard: TCP port (0: any free one; the node sets ~url)"/>
+  <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
     <arg name="command_mode" value="position"/>
@@ -36,4 +39,10 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record_fuzzy"
         args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /fuzzy_control/goal /fuzzy_control/result /fuzzy_control/feedback /fuzzy_control/status"/>
+
+  <node if="$(arg dashboard)" pkg="tutorial_controller" type="dashboard" name="dashboard" output="$(arg output)">
+    <param name="controller" value="fuzzy"/>
+    <param name="port" value="$(arg port)"/>
+    <param name="bind" value="$(arg bind)"/>
+  </node>
 </launch>

@@ -14,10 +14,12 @@
   <arg name="initial_position" default="0.0" doc="joint angle at start, rad"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
+  <arg name="respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
-  <node pkg="tutorial_controller" type="servo_sim" name="servo_sim" output="$(arg output)" required="false">
+  <node pkg="tutorial_controller" type="servo_sim" name="servo_sim" output="$(arg output)" required="false"
+        respawn="$(arg respawn)" respawn_delay="1">
     <param name="command_mode" value="$(arg command_mode)"/>
     <param name="gui" value="$(arg gui)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>

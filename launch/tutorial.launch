@@ -12,6 +12,10 @@
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
+  <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
+  <arg name="port" default="8080" doc="dashboard: TCP port (0: any free one; the node sets ~url)"/>
+  <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
+  <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
     <arg name="command_mode" value="velocity"/>
@@ -20,6 +24,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="respawn" value="$(arg sim_respawn)"/>
   </include>
 
   <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)">
@@ -31,4 +36,10 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record_tutorial"
         args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /pid_control/goal /pid_control/result /pid_control/feedback /pid_control/status"/>
+
+  <node if="$(arg dashboard)" pkg="tutorial_controller" type="dashboard" name="dashboard" output="$(arg output)">
+    <param name="controller" value="pid"/>
+    <param name="port" value="$(arg port)"/>
+    <param name="bind" value="$(arg bind)"/>
+  </node>
 </launch>

@@ -44,6 +44,7 @@ from nav_msgs.msg import Odometry
 from tutorial_controller import params as P
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
+from tutorial_controller.air2.unrolled import unroll
 from tutorial_controller.goal_client import STATE_NAMES
 from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.step_metrics import step_metrics
@@ -169,8 +170,8 @@ def plot(rows, truth, output_dir, tank_radius, odometry=()):
     # Path on the sphere
     fig = plt.figure(figsize=(12, 5.5))
     ax = fig.add_subplot(1, 2, 1, projection='3d')
-    lon = np.arctan2(pos[:, 1], pos[:, 0])
-    lat = np.arcsin(np.clip(pos[:, 2] / np.linalg.norm(pos, axis=1), -1, 1))
+    along, up = unroll(pos[:, 0], pos[:, 1], pos[:, 2], tank_radius)
+    lon, lat = along / tank_radius, up / tank_radius
     pad = max(0.05, 0.6 * max(np.ptp(lon), np.ptp(lat)))
     u = np.linspace(lon.mean() - pad, lon.mean() + pad, 20)
     v = np.linspace(lat.mean() - pad, lat.mean() + pad, 20)
@@ -186,8 +187,8 @@ def plot(rows, truth, output_dir, tank_radius, odometry=()):
     ax2 = fig.add_subplot(1, 2, 2)
     for n, row in enumerate(rows):
         sel = span(row)
-        ax2.plot(tank_radius * lon[sel], tank_radius * lat[sel], color=colours[n % len(colours)], label=row['label'])
-    ax2.plot(tank_radius * lon[:1], tank_radius * lat[:1], 'ko', label='start')
+        ax2.plot(along[sel], up[sel], color=colours[n % len(colours)], label=row['label'])
+    ax2.plot(along[:1], up[:1], 'ko', label='start')
     ax2.set_xlabel('along the equator, R * longitude (m)'), ax2.set_ylabel('up the tank, R * latitude (m)')
     ax2.set_aspect('equal', adjustable='datalim'), ax2.grid(True), ax2.legend(fontsize=8)
     ax2.set_title('unrolled')
