@@ -1,0 +1,70 @@
+"""What the dashboard's browser tests share: Debian's chromium driven by Playwright (never a browser of
+Playwright's own download), headless, with a fresh profile; the dashboard's address from its ~url param;
+page conditions waited for with the test's own (wall-clock) patience, generous for a loaded machine.
+"""
+import os
+import shutil
+import tempfile
+
+import rospy
+
+from rostest_support import wait_until
+
+CHROMIUM = '/usr/bin/chromium'
+CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+                 '--disable-sync', '--no-first-run', '--disable-quic']
+IMAGES = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'docs', 'images')
+PATIENCE_MS = 60000   # for one page condition
+
+
+class Browser(object):
+    """One headless chromium with a profile of its own, removed on close; ``page()`` opens a tab."""
+
+    def __init__(self):
+        # Playwright must never fetch a browser; the executable below is Debian's
+        os.environ.setdefault('PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD', '1')
+        from playwright.sync_api import sync_playwright
+        self._profile = tempfile.mkdtemp(prefix='dashboard_test_profile_')
+        self._playwright = sync_playwright().start()
+        self.context = self._playwright.chromium.launch_persistent_context(
+            self._profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
+            viewport={'width': 1280, 'height': 900})
+        self.context.set_default_timeout(PATIENCE_MS)
+        self.errors = []
+
+    def page(self, url):
+        page = self.context.new_page()
+        page.on('pageerror', lambda error: self.errors.append(str(error)))
+        page.goto(url)
+        page.wait_for_selector('#conn.connected')
+        return page
+
+    def close(self):
+        try:
+            self.context.close()
+            self._playwright.stop()
+        finally:
+            shutil.rmtree(self._profile, ignore_errors=True)
+
+
+def dashboard_url(param='/dashboard/url', timeout=60.0):
+    """The address the dashboard serves (it sets ~url once it listens)."""
+    if not wait_until(lambda: rospy.has_param(param), timeout, 0.1):
+        raise RuntimeError('the dashboard never set %s' % param)
+    return rospy.get_param(param)
+
+
+def screenshot(page, name):
+    """docs/images/<name> of the checkout, for the README."""
+    os.makedirs(IMAGES, exist_ok=True)
+    page.screenshot(path=os.path.join(IMAGES, name), full_page=True)
+
+
+def wait_for(page, script, arg=None, timeout_ms=PATIENCE_MS):
+    """Waits until the page's JavaScript ``script`` (a function of ``arg``) returns a true value."""
+    page.wait_for_function(script, arg=arg, timeout=timeout_ms)
+
+
+GOAL_STATE = '''([target, state, text]) => [...document.querySelectorAll('#goals tr')].some((row) =>
+    row.cells[0].textContent === target && row.cells[1].textContent === state &&
+    row.cells[2].textContent.includes(text))'''
