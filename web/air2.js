@@ -10,7 +10,7 @@ const series = [[], [], []].map(() => [[], [], []]);   // per axis: t, desired, 
 const charts = ['vx', 'vy', 'vtheta'].map((id, k) => Dash.chart(document.getElementById(id), axes[k] + (k < 2 ? ' (m/s)' : ' (rad/s)'), [
   { label: 'desired', stroke: '#d33', width: 1.5 },
   { label: 'obtained', stroke: '#07c', width: 1 },
-], 170));
+], 170, k < 2 ? 0.02 : 0.05));
 let chartsDirty = false;
 
 function drawPath() {

@@ -52,10 +52,12 @@ const Dash = {
     message.goals.forEach((g, i) => { body.rows[i].cells[2].textContent = g.text; });
     document.getElementById('server').textContent = message.server_up ? 'up' : 'not heard';
   },
-  chart(el, title, series, height) {
+  chart(el, title, series, height, minSpan) {
+    // minSpan: the y axis shows at least [-minSpan, minSpan], so that noise about 0 is not blown up
+    const yRange = minSpan ? (u, min, max) => [Math.min(min, -minSpan), Math.max(max, minSpan)] : undefined;
     const opts = {
       title: title, width: Math.max(280, el.clientWidth - 10), height: height || 260,
-      scales: { x: { time: false } },
+      scales: { x: { time: false }, y: yRange ? { range: yRange } : {} },
       series: [{ label: 't (s)' }].concat(series),
       axes: [{ label: 'ROS time (s)' }, {}],
     };

@@ -43,7 +43,6 @@ from tutorial_controller.params import Param, ParamError, non_negative, one_of, 
 from tutorial_controller.resources import package_file
 
 STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
-LOOPBACK = ('127.0.0.1', 'localhost', '::1')
 METRICS_EVERY = 15          # frames between two step-metric updates (2 a second)
 
 
@@ -59,10 +58,6 @@ PARAMS = [
     Param('window', 20.0, float, positive, 's of the servo plot'),
 ]
 SERVERS = {'pid': 'TutorialServer', 'fuzzy': 'FuzzyServer', 'air2': 'air2_server'}
-
-
-def binds_wider_than_loopback(address):
-    return not (address in LOOPBACK or address.startswith('127.'))
 
 
 class Lazy(object):
@@ -278,7 +273,7 @@ class Dashboard(object):
         host = self.settings['bind'] if ':' not in self.settings['bind'] else '[%s]' % self.settings['bind']
         url = 'http://%s:%d/' % ('localhost' if host == '127.0.0.1' else host, port)
         rospy.set_param('~url', url)
-        if binds_wider_than_loopback(self.settings['bind']):
+        if validation.wider_than_loopback(self.settings['bind']):
             rospy.logwarn('%s: listening on %s, wider than this machine: anyone who reaches port %d can drive '
                           'the robot (bind:=127.0.0.1 keeps it local)', rospy.get_name(), self.settings['bind'], port)
         rospy.loginfo('%s: %s page on %s', rospy.get_name(), self.side.config['page'], url)
