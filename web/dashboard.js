@@ -4,6 +4,7 @@
 const Dash = {
   ws: null,
   handlers: {},
+  received: 0,   // messages from the node, for the bench
   on(type, fn) { this.handlers[type] = fn; },
   connect() {
     const ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws');
@@ -14,6 +15,7 @@ const Dash = {
       setTimeout(() => this.connect(), 1000);
     };
     ws.onmessage = (event) => {
+      this.received += 1;
       const message = JSON.parse(event.data);
       if (message.type === 'reply') this.message(message.text, message.ok);
       const handler = this.handlers[message.type];

@@ -14,7 +14,7 @@ import sys
 import threading
 import time
 
-from tutorial_controller import fuzzy_bench
+from tutorial_controller import dashboard_bench, fuzzy_bench
 from tutorial_controller.demo import READY_S, EncoderWatch
 from tutorial_controller.resources import output_dir
 from tutorial_controller.ros_processes import Running, RosSession, start_launch, start_process, wait_until
@@ -318,7 +318,7 @@ BENCHES = [
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),     # issue 4
     ('air2_control_tick', air2_control_tick),                     # issue 5
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),
-]
+] + dashboard_bench.BENCHES   # issue 12: the dashboard's CPU, the server's loop with and without a page
 
 
 def main(argv=None):

@@ -22,6 +22,7 @@ from tutorial_controller.air2.plant import default_urdf_path as air2_urdf
 files = [default_urdf_path(), air2_urdf(), package_definition_path('servo'),
          resources.package_file('config', 'air2.yaml'), resources.package_file('config', 'air2_control.yaml')]
 files += [p.default for p in server.SERVER_PARAMS if p.name.endswith('_definition')]
+files += [resources.package_file('web', name) for name in ('servo.html', 'air2.html', 'vendor/uplot/uPlot.iife.min.js')]
 print(resources.in_checkout())
 for f in files:
     print(f, os.path.isfile(f))
@@ -66,7 +67,7 @@ def test_the_package_finds_its_files_in_share(install_space):
     assert lines[0] == 'False'   # not the checkout: the install space's own files
     share = str(install_space / 'share' / 'tutorial_controller')
     checked = [line.rsplit(' ', 1) for line in lines[1:] if line.endswith((' True', ' False'))]
-    assert len(checked) == 7, result.stdout
+    assert len(checked) == 10, result.stdout
     for path, exists in checked:
         assert path.startswith(share) and exists == 'True', path
     assert lines[len(checked) + 1].endswith('.ros/tutorial_controller/demo'), result.stdout

@@ -3,32 +3,23 @@ Playwright's own download), headless, with a fresh profile; the dashboard's addr
 page conditions waited for with the test's own (wall-clock) patience, generous for a loaded machine.
 """
 import os
-import shutil
-import tempfile
 
 import rospy
 
 from rostest_support import wait_until
+from tutorial_controller.dashboard_bench import HeadlessChromium
 
-CHROMIUM = '/usr/bin/chromium'
-CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-                 '--disable-sync', '--no-first-run', '--disable-quic']
 IMAGES = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'docs', 'images')
 PATIENCE_MS = 60000   # for one page condition
 
 
 class Browser(object):
-    """One headless chromium with a profile of its own, removed on close; ``page()`` opens a tab."""
+    """One headless chromium (``dashboard_bench.HeadlessChromium``: Debian's, a fresh profile); ``page()``
+    opens a tab on the dashboard and waits until it is connected."""
 
     def __init__(self):
-        # Playwright must never fetch a browser; the executable below is Debian's
-        os.environ.setdefault('PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD', '1')
-        from playwright.sync_api import sync_playwright
-        self._profile = tempfile.mkdtemp(prefix='dashboard_test_profile_')
-        self._playwright = sync_playwright().start()
-        self.context = self._playwright.chromium.launch_persistent_context(
-            self._profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS,
-            viewport={'width': 1280, 'height': 900})
+        self._chromium = HeadlessChromium()
+        self.context = self._chromium.context
         self.context.set_default_timeout(PATIENCE_MS)
         self.errors = []
 
@@ -40,11 +31,7 @@ class Browser(object):
         return page
 
     def close(self):
-        try:
-            self.context.close()
-            self._playwright.stop()
-        finally:
-            shutil.rmtree(self._profile, ignore_errors=True)
+        self._chromium.close()
 
 
 def dashboard_url(param='/dashboard/url', timeout=60.0):

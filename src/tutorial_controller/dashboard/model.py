@@ -78,7 +78,7 @@ class StepRecord(object):
     (or ROS time jumped back); ``figures()`` are the step metrics of the package's ``step_metrics``.
     Past ``max_samples`` every other sample is dropped, so a long goal keeps its shape in bounded memory."""
 
-    def __init__(self, max_samples=6000):
+    def __init__(self, max_samples=2000):
         self._lock = threading.Lock()
         self.max_samples = max_samples
         self._times, self._positions = [], []

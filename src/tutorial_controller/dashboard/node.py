@@ -22,13 +22,15 @@ beyond that.
     (anyone who reaches it can drive the robot).
     ``~window`` (float, 20.0): s of the servo plot shown (ROS time).
 :Subscribed topics (servo):
-    ``/control/error`` (geometry_msgs/Vector3) while a page is open; ``<action>/goal``, ``<action>/result``,
+    ``/control/error`` (geometry_msgs/Vector3, read raw) while a page is open; ``<action>/goal``, ``<action>/result``,
     ``<action>/status``.
 :Subscribed topics (air2):
     ``ground_truth/odom`` (nav_msgs/Odometry) and ``air2_control/feedback`` while a page is open;
     ``air2_control/goal``, ``air2_control/result``, ``air2_control/status``.
 """
 import json
+import signal
+import struct
 import sys
 import threading
 
@@ -43,7 +45,8 @@ from tutorial_controller.params import Param, ParamError, non_negative, one_of, 
 from tutorial_controller.resources import package_file
 
 STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
-METRICS_EVERY = 15          # frames between two step-metric updates (2 a second)
+VECTOR3 = struct.Struct('<3d')
+METRICS_EVERY = 30          # frames between two step-metric updates (1 a second: a few ms each)
 
 
 def port_number(value):
@@ -61,15 +64,16 @@ SERVERS = {'pid': 'TutorialServer', 'fuzzy': 'FuzzyServer', 'air2': 'air2_server
 
 
 class Lazy(object):
-    """Subscriptions held only while a page is connected."""
+    """Subscriptions held only while a page is connected: (topic, class, callback, queue size[, nodelay])."""
 
     def __init__(self, specs):
         self._specs, self._subs = specs, []
 
     def start(self):
         if not self._subs:
-            self._subs = [rospy.Subscriber(topic, cls, cb, queue_size=queue, tcp_nodelay=True)
-                          for topic, cls, cb, queue in self._specs]
+            self._subs = [rospy.Subscriber(spec[0], spec[1], spec[2], queue_size=spec[3],
+                                           tcp_nodelay=spec[4] if len(spec) > 4 else True)
+                          for spec in self._specs]
 
     def stop(self):
         for sub in self._subs:
@@ -84,6 +88,11 @@ class ActionSide(object):
         spec = action_class()
         self.name = rospy.resolve_name(action)
         self.client = actionlib.SimpleActionClient(action, action_class)
+        # The client only sends and cancels; what the page shows comes from the server's topics below.
+        # Its feedback subscription would take every control step's feedback (100 Hz on the servo),
+        # which measured 2 % of a core with no page open: it goes (wait_for_server needs it, so the
+        # server's presence is judged by server_up instead).
+        self.client.action_client.feedback_sub.unregister()
         self.goals = GoalLog()
         self.changed = threading.Event()
         self._target_of = target_of
@@ -108,6 +117,8 @@ class ActionSide(object):
             self.changed.set()
 
     def server_up(self):
+        """Whether the server's status was heard and it is connected to our goal topic (actionlib keeps
+        both on its ActionClient, which SimpleActionClient exposes)."""
         return self.client.action_client.last_status_msg is not None and bool(
             self.client.action_client.pub_goal.get_num_connections())
 
@@ -117,7 +128,6 @@ class ServoSide(object):
     page = 'servo.html'
 
     def __init__(self, settings, server):
-        from geometry_msgs.msg import Vector3
         from tutorial_controller.servo_server import SERVO_PARAMS
         if settings['controller'] == 'pid':
             from tutorial_controller.msg import TutorialAction as action_class, TutorialGoal as goal_class
@@ -131,7 +141,8 @@ class ServoSide(object):
         self.action = ActionSide(action, action_class, lambda goal: goal.position)
         self.samples = FrameBuffer(('setpoint', 'position', 'error'))
         self.step = StepRecord()
-        self.lazy = Lazy(self.action.lazy + [('/control/error', Vector3, self._on_error, 50)])
+        # read raw: three float64s, unpacked here rather than through a genpy message at 100 Hz
+        self.lazy = Lazy(self.action.lazy + [('/control/error', rospy.AnyMsg, self._on_error, 50)])
         self.gains = Gains(server) if settings['controller'] == 'pid' else None
         self.config = {'page': 'servo', 'controller': settings['controller'], 'action': self.action.name,
                        'server': rospy.resolve_name(server), 'limits': self.limits, 'window': settings['window'],
@@ -139,8 +150,9 @@ class ServoSide(object):
 
     def _on_error(self, msg):
         t = rospy.get_rostime().to_sec()   # Vector3 has no stamp: when it came, in ROS time
-        self.samples.add((t, msg.x, msg.y, msg.z))
-        self.step.add(t, msg.x, msg.y)
+        setpoint, position, error = VECTOR3.unpack(msg._buff)   # geometry_msgs/Vector3: x, y, z
+        self.samples.add((t, setpoint, position, error))
+        self.step.add(t, setpoint, position)
 
     def goal(self, request):
         position = validation.setpoint(request.get('setpoint'), self.limits)
@@ -354,8 +366,8 @@ class Dashboard(object):
         """One request of a page; the answer goes to that page only."""
         op = message.get('op') if isinstance(message, dict) else None
         try:
-            if op in ('goal', 'cancel', 'gain'):
-                self.limit.check({'goal': 'goal', 'cancel': 'cancel', 'gain': 'gain change'}[op])
+            if op in ('goal', 'gain'):   # never a cancel: STOP must always get through
+                self.limit.check({'goal': 'goal', 'gain': 'gain change'}[op])
             if op == 'goal':
                 text = self.side.goal(message)
             elif op == 'cancel':
@@ -412,7 +424,9 @@ def _handlers():
 
 
 def main():
-    rospy.init_node('dashboard')
+    # rospy's own SIGINT handler does not get the tornado loop to stop (measured: the node ran on after
+    # SIGINT until roslaunch escalated), so this node handles the signals itself
+    rospy.init_node('dashboard', disable_signals=True)
     try:
         settings = read_private(PARAMS)
     except ParamError as error:
@@ -426,5 +440,12 @@ def main():
     except OSError as error:
         rospy.logfatal('%s: cannot listen on %s:%d: %s', rospy.get_name(), settings['bind'], settings['port'], error)
         sys.exit(1)
-    rospy.on_shutdown(lambda: dashboard.loop.add_callback(dashboard.loop.stop))
-    dashboard.loop.start()
+    def stop(signum, _frame):
+        dashboard.loop.add_callback_from_signal(dashboard.loop.stop)
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, stop)
+    rospy.on_shutdown(lambda: dashboard.loop.add_callback(dashboard.loop.stop))   # e.g. rosnode kill
+    try:
+        dashboard.loop.start()
+    finally:
+        rospy.signal_shutdown('dashboard stopped')
