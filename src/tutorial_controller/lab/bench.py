@@ -10,7 +10,7 @@ import json
 import os
 import sys
 
-from tutorial_controller.lab import fuzzy_bench, servo_bench
+from tutorial_controller.lab import dashboard_bench, fuzzy_bench, servo_bench
 from tutorial_controller.lab.processes import RosSession
 from tutorial_controller.resources import output_dir
 
@@ -40,7 +40,7 @@ BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),
     ('air2_control_tick', air2_control_tick),
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),
-]
+] + dashboard_bench.BENCHES
 
 
 def main(argv=None):
