@@ -16,6 +16,8 @@
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
+  <arg name="server_respawn" default="false" doc="respawn air2_server when it dies"/>
+  <arg name="command_timeout" default="1.0" doc="s of sim time: the simulator stops and holds a wheel whose command is older; 0: never"/>
   <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
@@ -27,11 +29,13 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="respawn" value="$(arg sim_respawn)"/>
+    <arg name="command_timeout" value="$(arg command_timeout)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
   <group ns="$(arg ns)">
-    <node pkg="tutorial_controller" type="air2_server" name="air2_server" output="$(arg output)">
+    <node pkg="tutorial_controller" type="air2_server" name="air2_server" output="$(arg output)"
+          respawn="$(arg server_respawn)" respawn_delay="1">
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2_control.yaml"/>
       <param name="goal_tolerance" value="$(arg goal_tolerance)"/>

@@ -13,6 +13,10 @@
   <arg name="out_of_range" default="zero" doc="zero (fuzzylite, the original) or clamp (scikit-fuzzy)"/>
   <arg name="rate" default="100.0" doc="control rate of FuzzyServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
+  <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
+  <arg name="command_timeout" default="0.1" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
+  <arg name="server_respawn" default="false" doc="respawn FuzzyServer when it dies"/>
+  <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
 
@@ -21,16 +25,20 @@
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="command_timeout" value="$(arg command_timeout)"/>
+    <arg name="respawn" value="$(arg sim_respawn)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
-  <node pkg="tutorial_controller" type="FuzzyServer" name="FuzzyServer" output="$(arg output)">
+  <node pkg="tutorial_controller" type="FuzzyServer" name="FuzzyServer" output="$(arg output)"
+        respawn="$(arg server_respawn)" respawn_delay="1">
     <param name="command_mode" value="position"/>
     <param name="definition" value="$(arg definition)"/>
     <param name="out_of_range" value="$(arg out_of_range)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+    <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
   </node>
   <node pkg="tutorial_controller" type="FuzzyClient" name="FuzzyClient" output="$(arg output)"/>
 

@@ -12,12 +12,15 @@
   <arg name="clock_rate" default="1000.0" doc="/clock messages per simulated second"/>
   <arg name="physics_rate" default="1000.0" doc="physics steps per simulated second"/>
   <arg name="initial_position" default="0.0" doc="joint angle at start, rad"/>
+  <arg name="command_timeout" default="0.1" doc="s of sim time: an older command is replaced by the safe one (velocity 0 / hold the angle); 0: never"/>
+  <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
-  <node pkg="tutorial_controller" type="servo_sim" name="servo_sim" output="$(arg output)" required="false">
+  <node pkg="tutorial_controller" type="servo_sim" name="servo_sim" output="$(arg output)" required="false"
+        respawn="$(arg respawn)" respawn_delay="1">
     <param name="command_mode" value="$(arg command_mode)"/>
     <param name="gui" value="$(arg gui)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -28,6 +31,7 @@
     <param name="clock_rate" value="$(arg clock_rate)"/>
     <param name="physics_rate" value="$(arg physics_rate)"/>
     <param name="initial_position" value="$(arg initial_position)"/>
+    <param name="command_timeout" value="$(arg command_timeout)"/>
   </node>
 
   <group if="$(arg rviz)">

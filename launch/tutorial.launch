@@ -10,6 +10,10 @@
   <arg name="bag" default="$(env HOME)/.ros/tutorial_pid.bag" doc="rosbag file when record is true"/>
   <arg name="rate" default="100.0" doc="control rate of TutorialServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
+  <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
+  <arg name="command_timeout" default="0.1" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
+  <arg name="server_respawn" default="false" doc="respawn TutorialServer when it dies"/>
+  <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
 
@@ -18,14 +22,18 @@
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="command_timeout" value="$(arg command_timeout)"/>
+    <arg name="respawn" value="$(arg sim_respawn)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
-  <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)">
+  <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)"
+        respawn="$(arg server_respawn)" respawn_delay="1">
     <param name="command_mode" value="velocity"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
+    <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
   </node>
   <node pkg="tutorial_controller" type="TutorialClient" name="TutorialClient" output="$(arg output)"/>
 

@@ -17,7 +17,7 @@ ROOT = os.path.join(os.path.dirname(__file__), '..', '..', 'src')
 PACKAGE = 'tutorial_controller'
 
 # pure: no rospy, directly or through the package's own modules
-PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.settle',
+PURE = ['tutorial_controller.pid', 'tutorial_controller.command_watchdog', 'tutorial_controller.params', 'tutorial_controller.settle',
         'tutorial_controller.readings', 'tutorial_controller.joint_state', 'tutorial_controller.sim_clock',
         'tutorial_controller.step_metrics', 'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
         'tutorial_controller.servo.logic', 'tutorial_controller.air2.kinematics',

@@ -30,6 +30,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.air2.server': lambda m: m.SERVER_PARAMS,
     'tutorial_controller.air2.odometry_node': lambda m: m.PARAMS,
     'tutorial_controller.air2.sim_node': lambda m: m.NODE_PARAMS + m.PHYSICAL_PARAMS,
+    'tutorial_controller.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')

@@ -6,7 +6,15 @@ the time the reading was sampled) at ``~encoder_rate``, and with ``/use_sim_time
 (rosgraph_msgs/Clock) at ``~clock_rate``, pacing the simulation by ``~real_time_factor``. Without sim time it
 runs in real time on wall time and publishes no clock. See docs/servo_sim.md for the parameters and figures.
 
+A command older than ``~command_timeout`` (simulated seconds, counted in physics steps) is replaced by the
+safe one: velocity 0, or hold the measured angle in position mode, with one warning each time (the controller
+is gone or cut off; the servo must not run on into its end stop).
+
 The subscriber callback only hands the command over; the stepping loop in the main thread does the work.
+
+:ROS Parameters:
+    The list that follows here (see ``pydoc``) is appended from the specs (``PARAMS``), so that it cannot
+    drift from them: each name, its default and its meaning with the unit.
 """
 import collections
 import math
@@ -15,6 +23,7 @@ import threading
 import time
 
 from tutorial_controller import params as P
+from tutorial_controller.command_watchdog import CommandWatchdog, timeout_steps
 from tutorial_controller.ros.publishers import sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
@@ -37,7 +46,13 @@ PARAMS = [
     P.Param('seed', 0, int, None, 'seed of the encoder noise'),
     P.Param('clock_rate', 1000.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
     P.Param('start_time', 0.0, float, P.non_negative, 'simulated time at start, s'),
+    P.Param('command_timeout', 0.1, float, P.non_negative,
+            'a command older than this (s of sim time) is replaced by the safe one (velocity 0, or hold the '
+            'measured angle); 0: never'),
 ]
+
+if __doc__:   # absent under python -OO
+    __doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
 
 
 def encoder_delay_steps(delay_s, step_s):
@@ -76,7 +91,9 @@ class ServoSim(object):
         self._lock = threading.Lock()
         self._pending = None
         self._warn_bad = WallThrottle(2.0)
+        self._warn_timeout = WallThrottle(2.0)
         self.rejected = 0
+        self.watchdog = CommandWatchdog(timeout_steps(cfg['command_timeout'], self.step_s))
 
         self.encoder_pub = sync_publisher('/sensor/encoder/servo', JointState)
         self.clock_pub = None
@@ -148,21 +165,34 @@ class ServoSim(object):
             wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
             sim = self.clock.step_index * self.step_s
             rospy.loginfo('servo_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
-                          '(%.3f s per simulated s), %d pacing overruns, %d commands ignored',
+                          '(%.3f s per simulated s), %d pacing overruns, %d commands ignored, %d command timeouts '
+                          '(longest wait between commands in time %.3f s)',
                           sim, wall, sim / wall if wall > 0 else math.inf, cpu, cpu / sim if sim > 0 else 0.0,
-                          self.clock.overruns, self.rejected)
+                          self.clock.overruns, self.rejected, self.watchdog.stops,
+                          self.watchdog.longest_gap_steps * self.step_s)
 
     def _loop(self):
         rospy = self._rospy
         plant, clock = self.plant, self.clock
         delayed = self.delay_steps > 0
+        watchdog = self.watchdog
         while not rospy.is_shutdown():
             command = self._take_command()
-            if command is not None and not plant.set_command(command):
-                self.rejected += 1
-                if self._warn_bad():
-                    rospy.logwarn('servo_sim: ignored a non-finite command on /motor/servo (%r); keeping %g '
-                                  '(%d ignored so far)', command, plant.command, self.rejected)
+            if command is not None:
+                if plant.set_command(command):
+                    watchdog.commanded(clock.step_index)
+                else:
+                    self.rejected += 1
+                    if self._warn_bad():
+                        rospy.logwarn('servo_sim: ignored a non-finite command on /motor/servo (%r); keeping %g '
+                                      '(%d ignored so far)', command, plant.command, self.rejected)
+            elif watchdog.expired(clock.step_index):
+                plant.hold()
+                if self._warn_timeout():
+                    rospy.logwarn('servo_sim: no command on /motor/servo for %g s (~command_timeout): %s (%d '
+                                  'timeouts so far)', self.cfg['command_timeout'],
+                                  'holding %.4f rad' % plant.command if self.cfg['command_mode'] == 'position'
+                                  else 'stopped (velocity 0)', watchdog.stops)
             plant.step()
             k = clock.tick()
             if delayed:
