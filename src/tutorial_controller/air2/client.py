@@ -17,7 +17,7 @@ import rospy
 from geometry_msgs.msg import Twist
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
-from tutorial_controller.ros.node import bad_parameter
+from tutorial_controller.ros.node import bad_parameter, init_node
 from tutorial_controller.air2.server import ACTION_NAME
 
 
@@ -50,7 +50,7 @@ class Air2Client(TopicGoalClient):
 
 
 def main():
-    rospy.init_node('air2_client')
+    init_node('air2_client')
     try:
         Air2Client()
     except ValueError as error:   # ParamError included

@@ -28,7 +28,7 @@ from tutorial_controller.air2.dead_reckoning import DeadReckoning
 from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, WHEEL_JOINTS,
                                                  CrossKinematics)
 from tutorial_controller.joint_state import JointStateReader
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import bad_parameter, init_node, read_private
 
 
 PARAMS = GEOMETRY_PARAMS + [
@@ -117,7 +117,7 @@ class Air2Odometry(object):
 def main(argv=None):
     import sys
     import rospy
-    rospy.init_node('air2_odometry', argv=argv if argv is not None else sys.argv)
+    init_node('air2_odometry', argv=argv if argv is not None else sys.argv)
     try:
         node = Air2Odometry(read_private(PARAMS))
     except ValueError as e:   # ParamError included

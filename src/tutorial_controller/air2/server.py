@@ -79,7 +79,7 @@ from tutorial_controller.joint_state import JointStateError, JointStateReader
 from tutorial_controller.readings import Readings, Sensor
 from tutorial_controller.resources import package_file
 from tutorial_controller.ros.control_server import WARN_PERIOD, ControlServer
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import bad_parameter, init_node, read_private
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.settle import SettleCheck
 
@@ -290,7 +290,7 @@ class Air2ControlServer(ControlServer):
 
 
 def main():
-    rospy.init_node('air2_server')
+    init_node('air2_server')
     try:
         server = Air2ControlServer(read_private(SERVER_PARAMS))
     except ValueError as error:   # ParamError included

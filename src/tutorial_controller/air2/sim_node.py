@@ -45,7 +45,7 @@ from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEE
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
-from tutorial_controller.ros.publishers import sync_publisher
+from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 
 GROUND_TRUTH_TOPIC = 'ground_truth/odom'
@@ -124,15 +124,15 @@ class Air2Sim(object):
         self._pending = {}
         self._warn = {kind: WallThrottle(2.0) for kind in ('bad', 'clipped', 'timeout')}
 
-        self.joint_pub = sync_publisher('joint_states', JointState)
-        self.imu_pub = sync_publisher('imu', Imu)
-        self.truth_pub = sync_publisher(GROUND_TRUTH_TOPIC, Odometry)
-        self.tf_pub = sync_publisher('/tf', TFMessage) if cfg['publish_tf'] else None
+        self.joint_pub = sync_publisher('joint_states', JointState, SIMULATOR_STALL_GUARD)
+        self.imu_pub = sync_publisher('imu', Imu, SIMULATOR_STALL_GUARD)
+        self.truth_pub = sync_publisher(GROUND_TRUTH_TOPIC, Odometry, SIMULATOR_STALL_GUARD)
+        self.tf_pub = sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD) if cfg['publish_tf'] else None
         self.marker_pub = rospy.Publisher(TANK_MARKER_TOPIC, Marker, queue_size=1, latch=True)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = sync_publisher('/clock', Clock)
+            self.clock_pub = sync_publisher('/clock', Clock, SIMULATOR_STALL_GUARD)
             self._set_rostime = take_over_clock()
         self.subscribers = []
         for i, wheel in enumerate(WHEELS):

@@ -45,7 +45,7 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION
 from tutorial_controller.ros.goal_client import STATE_NAMES
-from tutorial_controller.ros.node import read_private
+from tutorial_controller.ros.node import init_node, read_private
 from tutorial_controller.resources import output_dir, package_file
 from tutorial_controller.step_metrics import step_metrics
 
@@ -357,7 +357,7 @@ def main():
     args = parser.parse_args(rospy.myargv()[1:])
     if args.standalone:
         raise SystemExit(0 if standalone(args.rtf, args.hold) else 1)
-    rospy.init_node('air2_experiment')
+    init_node('air2_experiment')
     settings = read_private(PARAMS)
     experiment = Experiment(settings)
     rows, truth = experiment.run()

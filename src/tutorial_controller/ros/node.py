@@ -21,3 +21,52 @@ def bad_parameter(error):
     import rospy
     rospy.logfatal('%s: bad parameter: %s', rospy.get_name(), error)
     sys.exit(BAD_PARAMETER_EXIT)
+
+
+SHUTDOWN_DEADLINE = 1.0   # wall s from SIGINT/SIGTERM to the exit, at the latest (the promise is 2 s)
+
+
+def init_node(name, **kwargs):
+    """``rospy.init_node`` for the package's nodes, with a bounded stop (``bound_shutdown``)."""
+    import rospy
+    rospy.init_node(name, **kwargs)
+    bound_shutdown()
+
+
+def bound_shutdown(deadline=SHUTDOWN_DEADLINE):
+    """SIGINT and SIGTERM end the node within ``deadline`` wall seconds, whatever it is doing.
+
+    rospy's own handler only sets its shutdown flag and runs its hooks: a thread stuck in a socket write
+    to a peer across a cut link, or rospy unregistering from a master it cannot reach, kept a node alive
+    until roslaunch's SIGKILL (15 s after SIGINT). This handler, chained in front of rospy's, starts a
+    watchdog thread on the wall clock; if the node has not exited by the deadline, it names what the main
+    thread is stuck in on stderr and exits at once with status 1. A clean stop never waits for it."""
+    import signal
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        previous = signal.getsignal(signum)
+
+        def handler(sig, frame, previous=previous):
+            _start_exit_watchdog(deadline, sig)
+            if callable(previous):
+                previous(sig, frame)
+        signal.signal(signum, handler)
+
+
+def _start_exit_watchdog(deadline, signum):
+    import threading
+    thread = threading.Thread(target=_exit_after, args=(deadline, signum), name='exit watchdog', daemon=True)
+    thread.start()
+
+
+def _exit_after(deadline, signum):
+    import os
+    import threading
+    import time
+    import traceback
+    time.sleep(deadline)
+    frame = sys._current_frames().get(threading.main_thread().ident)
+    where = ''.join(traceback.format_stack(frame, limit=3)).strip() if frame is not None else '?'
+    sys.stderr.write('%s: not stopped %g s after signal %d; exiting now. Main thread at:\n%s\n'
+                     % (os.path.basename(sys.argv[0]), deadline, signum, where))
+    sys.stderr.flush()
+    os._exit(1)

@@ -47,8 +47,8 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     import pybullet
     import rospy
     from tutorial_controller import params
-    from tutorial_controller.ros.node import bad_parameter, read_private
-    rospy.init_node(node_name, argv=argv if argv is not None else sys.argv)
+    from tutorial_controller.ros.node import bad_parameter, init_node, read_private
+    init_node(node_name, argv=argv if argv is not None else sys.argv)
     try:
         cfg = read_private(param_specs)
     except params.ParamError as e:

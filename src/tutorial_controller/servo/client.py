@@ -15,7 +15,7 @@ import rospy
 from std_msgs.msg import Float64
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
-from tutorial_controller.ros.node import bad_parameter
+from tutorial_controller.ros.node import bad_parameter, init_node
 
 
 class ServoClient(TopicGoalClient):
@@ -36,7 +36,7 @@ class ServoClient(TopicGoalClient):
 
 def run(node_name, action_name, action_class, goal_class):
     """A client node's whole main()."""
-    rospy.init_node(node_name)
+    init_node(node_name)
     try:
         ServoClient(action_name, action_class, goal_class)
     except ValueError as error:   # ParamError included

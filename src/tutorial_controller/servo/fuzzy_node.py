@@ -23,7 +23,7 @@ import rospy
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
                                        package_definition_path)
 from tutorial_controller.params import Param, ParamError, one_of, ordered_limits, positive
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import bad_parameter, init_node, read_private
 from tutorial_controller.servo.logic import COMMAND_MODES
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
@@ -64,7 +64,7 @@ def make_law(definition, settings):
 
 
 def main():
-    rospy.init_node('FuzzyServer')
+    init_node('FuzzyServer')
     try:
         definition, settings = load_settings()
         law = make_law(definition, settings)

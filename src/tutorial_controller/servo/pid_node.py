@@ -21,7 +21,7 @@ import rospy
 
 from tutorial_controller.params import Param, non_negative, one_of, ordered_limits
 from tutorial_controller.pid import ANTI_WINDUP_MODES, CHAPTER_GAINS, DERIVATIVE_SOURCES, PidLaw
-from tutorial_controller.ros.node import bad_parameter, read_private
+from tutorial_controller.ros.node import bad_parameter, init_node, read_private
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 GAIN_MAX = 100.0   # cfg/Pid.cfg's upper bound
@@ -77,7 +77,7 @@ class PidServer(object):
 
 
 def main():
-    rospy.init_node('TutorialServer')
+    init_node('TutorialServer')
     try:
         settings = check_output_limits(read_private(NODE_PARAMS))
     except ValueError as error:   # ParamError included

@@ -24,7 +24,7 @@ import time
 
 from tutorial_controller import params as P
 from tutorial_controller.command_watchdog import CommandWatchdog, timeout_steps
-from tutorial_controller.ros.publishers import sync_publisher
+from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
@@ -95,11 +95,11 @@ class ServoSim(object):
         self.rejected = 0
         self.watchdog = CommandWatchdog(timeout_steps(cfg['command_timeout'], self.step_s))
 
-        self.encoder_pub = sync_publisher('/sensor/encoder/servo', JointState)
+        self.encoder_pub = sync_publisher('/sensor/encoder/servo', JointState, SIMULATOR_STALL_GUARD)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
-            self.clock_pub = sync_publisher('/clock', Clock)
+            self.clock_pub = sync_publisher('/clock', Clock, SIMULATOR_STALL_GUARD)
             self._clock_msg = Clock()
             self._set_rostime = take_over_clock()
         self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
