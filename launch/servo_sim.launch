@@ -12,7 +12,7 @@
   <arg name="clock_rate" default="1000.0" doc="/clock messages per simulated second"/>
   <arg name="physics_rate" default="1000.0" doc="physics steps per simulated second"/>
   <arg name="initial_position" default="0.0" doc="joint angle at start, rad"/>
-  <arg name="command_timeout" default="0.1" doc="s of sim time: an older command is replaced by the safe one (velocity 0 / hold the angle); 0: never"/>
+  <arg name="command_timeout" default="0.2" doc="s of sim time: an older command is replaced by the safe one (velocity 0 / hold the angle); 0: never"/>
   <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>

@@ -11,7 +11,7 @@
   <arg name="rate" default="100.0" doc="control rate of TutorialServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
-  <arg name="command_timeout" default="0.1" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
+  <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn TutorialServer when it dies"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>

@@ -24,7 +24,7 @@ RTF = 5.0
 ENCODER_PERIOD = 0.01
 PATIENCE = 90.0         # wall s for the stalled sockets to fill and be dropped
 BEFORE = AFTER = 5.0    # wall s watched before the stall and after the drops
-MIN_PACE_RATIO = 0.8    # of the pace before
+MIN_PACE_RATIO = 0.5    # of the pace before: a blocked simulator has none; the load of a shared machine moves it by 20 %
 MAX_WALL_GAP = 1.0      # s between two encoder readings arriving (a blocked simulator: for ever)
 
 

@@ -46,7 +46,7 @@ PARAMS = [
     P.Param('seed', 0, int, None, 'seed of the encoder noise'),
     P.Param('clock_rate', 1000.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
     P.Param('start_time', 0.0, float, P.non_negative, 'simulated time at start, s'),
-    P.Param('command_timeout', 0.1, float, P.non_negative,
+    P.Param('command_timeout', 0.2, float, P.non_negative,
             'a command older than this (s of sim time) is replaced by the safe one (velocity 0, or hold the '
             'measured angle); 0: never'),
 ]

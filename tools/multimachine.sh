@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The multi-machine check (issue 9), as root: two network namespaces stand for two machines, "robot"
+# (master + servo_sim + a robot-local recorder) and "off-board" (TutorialServer + TutorialClient + the
+# driver), each with one end of a veth pair; the other ends meet in a third namespace where a user-space
+# relay (tools/multimachine_relay.py: delay, loss, cuts without netem) passes the frames across.
+# Addresses 10.213.7.1 (robot) and 10.213.7.2 (off-board) exist only inside these namespaces. The driver
+# (tools/multimachine_check.py) runs a 1 rad step, goal switches, a step with 20 ms delay and 1 % loss each
+# way, a 5 s cut mid-goal and a new goal after it; the report (stdout, and output/multimachine/report.txt)
+# judges the cut on the robot's own record. Everything it starts runs in its namespaces, which it removes
+# on exit (trap). Bounded: about 2 min, at most MM_TIMEOUT s (default 300). Real time (real_time_factor 1).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+[ "$(id -u)" -eq 0 ] || { echo "multimachine: needs root (ip netns)" >&2; exit 2; }
+[ -f "$root/.ws/devel/setup.bash" ] || { echo "multimachine: run 'make build' first" >&2; exit 2; }
+out=${MM_OUTPUT:-$root/output/multimachine}
+limit=${MM_TIMEOUT:-300}
+command_timeout=${MM_COMMAND_TIMEOUT:-0.2}
+id=$$
+R=tcmm$id-robot; O=tcmm$id-off; L=tcmm$id-link
+RA=10.213.7.1; OA=10.213.7.2
+master=http://$RA:11311
+rm -rf "$out"; mkdir -p "$out/logs"
+relay_sock="$out/relay.sock"
+
+cleanup() {
+  for ns in $O $R $L; do
+    pids=$(ip netns pids "$ns" 2>/dev/null)
+    [ -n "$pids" ] && kill -INT $pids 2>/dev/null
+  done
+  sleep 2
+  for ns in $O $R $L; do
+    pids=$(ip netns pids "$ns" 2>/dev/null)
+    [ -n "$pids" ] && { echo "multimachine: SIGKILL to what still runs in $ns: $pids" >&2; kill -KILL $pids 2>/dev/null; }
+    ip netns del "$ns" 2>/dev/null
+  done
+  rm -f "$relay_sock"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+for ns in $R $O $L; do ip netns add "$ns" && ip -n "$ns" link set lo up || exit 1; done
+ip link add "mm${id}r0" type veth peer name "mm${id}rl" && ip link add "mm${id}o0" type veth peer name "mm${id}ol" || exit 1
+ip link set "mm${id}r0" netns $R; ip link set "mm${id}rl" netns $L
+ip link set "mm${id}o0" netns $O; ip link set "mm${id}ol" netns $L
+ip -n $R addr add $RA/24 dev "mm${id}r0"; ip -n $O addr add $OA/24 dev "mm${id}o0"
+for pair in "$R mm${id}r0" "$O mm${id}o0" "$L mm${id}rl" "$L mm${id}ol"; do
+  set -- $pair
+  ip -n "$1" link set "$2" up
+  ip netns exec "$1" /usr/bin/python3 "$root/tools/multimachine_relay.py" offload-off "$2"
+done
+ip netns exec $L /usr/bin/python3 "$root/tools/multimachine_relay.py" relay "mm${id}rl" "mm${id}ol" "$relay_sock" \
+  2> "$out/logs/relay.log" &
+
+# ROS in a namespace: its own address, the robot's master, logs under $out
+in_ns() { local ns=$1 ip=$2; shift 2
+  ip netns exec "$ns" env -u ROS_HOSTNAME ROS_MASTER_URI=$master ROS_IP=$ip ROS_LOG_DIR="$out/logs" \
+    ROS_HOME="$out/ros_home" "$root/tools/env.sh" "$@"; }
+wait_for() { local what=$1 seconds=$2; shift 2
+  for _ in $(seq 1 $((seconds * 2))); do "$@" > /dev/null 2>&1 && return 0; sleep 0.5; done
+  echo "multimachine: no $what after $seconds s" >&2; return 1; }
+
+in_ns $R $RA roscore -p 11311 > "$out/logs/roscore.out" 2>&1 &
+wait_for "master" 60 in_ns $O $OA rosparam get /run_id || exit 1
+in_ns $R $RA roslaunch tutorial_controller servo_sim.launch command_timeout:=$command_timeout output:=screen \
+  > "$out/logs/servo_sim.out" 2>&1 &
+wait_for "/use_sim_time" 60 in_ns $O $OA rosparam get /use_sim_time || exit 1
+in_ns $R $RA python "$root/tools/multimachine_check.py" record "$out/robot.csv" > "$out/logs/recorder.out" 2>&1 &
+in_ns $O $OA rosrun tutorial_controller TutorialServer _command_mode:=velocity > "$out/logs/server.out" 2>&1 &
+in_ns $O $OA rosrun tutorial_controller TutorialClient > "$out/logs/client.out" 2>&1 &
+
+echo "multimachine: robot $RA (master, servo_sim), off-board $OA (TutorialServer, TutorialClient); running the phases"
+in_ns $O $OA timeout "$limit" python "$root/tools/multimachine_check.py" drive "$relay_sock" "$out/drive.json" \
+  > "$out/logs/driver.out" 2>&1
+drive_rc=$?
+[ $drive_rc -eq 0 ] || { echo "multimachine: the driver failed ($drive_rc), see $out/logs/driver.out" >&2; tail -n 20 "$out/logs/driver.out" >&2; }
+"$root/tools/env.sh" python "$root/tools/multimachine_check.py" report "$out/robot.csv" "$out/drive.json" "$command_timeout" \
+  | tee "$out/report.txt"
+rc=${PIPESTATUS[0]}
+[ $drive_rc -eq 0 ] && exit $rc || exit 1
