@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench clean
+.PHONY: setup viz-setup build demo test unit rostest bench clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -33,3 +33,8 @@ bench: build
 
 clean:
 	rm -rf .ws output
+
+# The multi-machine check (root: network namespaces; about 4 min; not part of `make test`):
+# tools/multimachine.sh, report in output/multimachine/report.txt.
+multimachine: build
+	@bash tools/multimachine.sh

@@ -7,13 +7,14 @@
 # (tools/multimachine_check.py) runs a 1 rad step, goal switches, a step with 20 ms delay and 1 % loss each
 # way, a 5 s cut mid-goal and a new goal after it; the report (stdout, and output/multimachine/report.txt)
 # judges the cut on the robot's own record. Everything it starts runs in its namespaces, which it removes
-# on exit (trap). Bounded: about 2 min, at most MM_TIMEOUT s (default 300). Real time (real_time_factor 1).
+# on exit (trap). Bounded: about 4 min, at most MM_TIMEOUT s (default 400) for the phases. Real time
+# (real_time_factor 1). MM_CUT_S sets the cut's length (default 5 s), MM_COMMAND_TIMEOUT the simulator's.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 [ "$(id -u)" -eq 0 ] || { echo "multimachine: needs root (ip netns)" >&2; exit 2; }
 [ -f "$root/.ws/devel/setup.bash" ] || { echo "multimachine: run 'make build' first" >&2; exit 2; }
 out=${MM_OUTPUT:-$root/output/multimachine}
-limit=${MM_TIMEOUT:-300}
+limit=${MM_TIMEOUT:-400}
 command_timeout=${MM_COMMAND_TIMEOUT:-0.2}
 id=$$
 R=tcmm$id-robot; O=tcmm$id-off; L=tcmm$id-link
@@ -27,10 +28,23 @@ cleanup() {
     pids=$(ip netns pids "$ns" 2>/dev/null)
     [ -n "$pids" ] && kill -INT $pids 2>/dev/null
   done
+  [ -d "$out/logs" ] && echo "multimachine: logs in $out/logs" >&2
   sleep 2
   for ns in $O $R $L; do
     pids=$(ip netns pids "$ns" 2>/dev/null)
-    [ -n "$pids" ] && { echo "multimachine: SIGKILL to what still runs in $ns: $pids" >&2; kill -KILL $pids 2>/dev/null; }
+    [ -n "$pids" ] && { echo "multimachine: still running in $ns 2 s after SIGINT:" >&2
+                        ps -o pid=,args= -p "$(echo $pids | tr ' ' ',')" | cut -c1-150 >&2; }
+  done
+  for _ in 1 2 3 4 5 6 7 8 9 10; do   # roslaunch and roscore take longer than the nodes
+    [ -z "$(for ns in $O $R $L; do ip netns pids "$ns" 2>/dev/null; done)" ] && break
+    sleep 0.5
+  done
+  for ns in $O $R $L; do
+    pids=$(ip netns pids "$ns" 2>/dev/null)
+    if [ -n "$pids" ]; then
+      echo "multimachine: SIGKILL to what still runs in $ns 7 s after SIGINT: $pids" >&2
+      kill -KILL $pids 2>/dev/null
+    fi
     ip netns del "$ns" 2>/dev/null
   done
   rm -f "$relay_sock"
@@ -69,11 +83,15 @@ in_ns $O $OA rosrun tutorial_controller TutorialServer _command_mode:=velocity >
 in_ns $O $OA rosrun tutorial_controller TutorialClient > "$out/logs/client.out" 2>&1 &
 
 echo "multimachine: robot $RA (master, servo_sim), off-board $OA (TutorialServer, TutorialClient); running the phases"
-in_ns $O $OA timeout "$limit" python "$root/tools/multimachine_check.py" drive "$relay_sock" "$out/drive.json" \
+in_ns $O $OA env MM_CUT_S="${MM_CUT_S:-5}" timeout "$limit" python "$root/tools/multimachine_check.py" drive "$relay_sock" "$out/drive.json" \
   > "$out/logs/driver.out" 2>&1
 drive_rc=$?
 [ $drive_rc -eq 0 ] || { echo "multimachine: the driver failed ($drive_rc), see $out/logs/driver.out" >&2; tail -n 20 "$out/logs/driver.out" >&2; }
-"$root/tools/env.sh" python "$root/tools/multimachine_check.py" report "$out/robot.csv" "$out/drive.json" "$command_timeout" \
-  | tee "$out/report.txt"
+{ "$root/tools/env.sh" python "$root/tools/multimachine_check.py" report "$out/robot.csv" "$out/drive.json" "$command_timeout"
+  rc=$?
+  echo "TutorialServer's goal log from the cut on:"
+  awk '/preempted by a new goal 1\.0000/ {buf = ""} {buf = buf "  " $0 "\n"} END {printf "%s", buf}' \
+    "$out/logs/server.out" | tail -n 8
+  exit $rc; } | tee "$out/report.txt"
 rc=${PIPESTATUS[0]}
 [ $drive_rc -eq 0 ] && exit $rc || exit 1

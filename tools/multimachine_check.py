@@ -22,7 +22,7 @@ import time
 
 STEP_HOLD = 10.0        # simulated s per step
 SWITCHES = 20
-CUT_S = 5.0             # wall s
+CUT_S = float(os.environ.get('MM_CUT_S', 5.0))   # wall s
 AFTER_CUT_S = 10.0      # wall s watched after the link returns
 SAME, AT_REST = 1e-4, 1e-3
 
@@ -255,7 +255,7 @@ def report(csv_path, json_path, command_timeout=0.2):
     if c:
         cut_at, restored_at = c['cut_at'], c['restored_at']
         during = [e for e in encoder if cut_at <= e[0] <= restored_at]
-        lines.append('5 s cut mid-goal (link down %.2f s wall):' % (restored_at - cut_at))
+        lines.append('%g s cut mid-goal (link down %.2f s wall):' % (CUT_S, restored_at - cut_at))
         if len(during) > 1:
             stamps = [e[1] for e in during]
             arrivals = [e[0] for e in during]
@@ -277,9 +277,9 @@ def report(csv_path, json_path, command_timeout=0.2):
             lines.append('  servo: NOT at rest after the cut began')
         last_cmd = [x for x in commands if x[0] < restored_at]
         first_back = [x for x in commands if x[0] >= restored_at]
-        lines.append('  commands at the robot: last before the link returned at wall +%.2f s of the cut, next '
-                     '%.2f s after it returned' % (
-                         (last_cmd[-1][0] - cut_at) if last_cmd else float('nan'),
+        lines.append('  commands at the robot: the last one arrived %.3f s (wall) before the cut, the next one '
+                     '%.2f s after the link returned' % (
+                         (cut_at - last_cmd[-1][0]) if last_cmd else float('nan'),
                          (first_back[0][0] - restored_at) if first_back else float('nan')))
         lines.append('  off-board: encoder back %s after the link returned; goal during the cut %s, %s after it '
                      '(%s), position then %.3f rad; relay: %s' % (
