@@ -24,7 +24,6 @@ STEP_HOLD = 10.0        # simulated s per step
 SWITCHES = 20
 CUT_S = float(os.environ.get('MM_CUT_S', 5.0))   # wall s
 AFTER_CUT_S = 10.0      # wall s watched after the link returns
-SAME, AT_REST = 1e-4, 1e-3
 
 
 # --- robot side ----------------------------------------------------------------------------------------
@@ -209,21 +208,11 @@ def drive(relay_path, out_path):
 
 
 # --- the report ----------------------------------------------------------------------------------------
-def stop_after_cut(encoder, cut_at):
-    """(stamp where the last command's speed plateau began, its speed, stamp of the rest that followed, the
-    rest's position) among the readings after ``cut_at``-1 s wall, or None."""
-    readings = [r for r in encoder if r[0] >= cut_at - 1.0]
-    rest = next((i for i in range(1, len(readings)) if readings[i][0] >= cut_at and all(
-        abs(r[3]) < AT_REST for r in readings[i:i + 20])), None)
-    if rest is None:
-        return None
-    end = rest - 1
-    if abs(readings[end][3] - readings[end - 1][3]) > SAME:
-        end -= 1
-    start = end
-    while start > 0 and abs(readings[start - 1][3] - readings[end][3]) <= SAME:
-        start -= 1
-    return readings[start][1], readings[end][3], readings[rest][1], readings[rest][2]
+def stop_after_cut(encoder, cut_at, restored_at):
+    """How the servo stopped, from the robot's readings (wall, stamp, position, velocity) between 1 s
+    before the cut and the link's return (``command_watchdog.stop_after_last_command``), or None."""
+    from tutorial_controller.command_watchdog import stop_after_last_command
+    return stop_after_last_command([r[1:] for r in encoder if cut_at - 1.0 <= r[0] <= restored_at])
 
 
 def report(csv_path, json_path, command_timeout=0.2):
@@ -267,7 +256,7 @@ def report(csv_path, json_path, command_timeout=0.2):
                              max(b - a for a, b in zip(arrivals, arrivals[1:]))))
         else:
             lines.append('  robot-local subscriber during the cut: NO readings (the simulator blocked)')
-        stop = stop_after_cut(encoder, cut_at)
+        stop = stop_after_cut(encoder, cut_at, restored_at)
         if stop:
             plateau, speed, rest, position = stop
             lines.append('  servo: last command %.3f rad/s held from %.3f s, at rest from %.3f s: stopped %.3f s after '
@@ -292,7 +281,7 @@ def report(csv_path, json_path, command_timeout=0.2):
             'settled within 0.03 rad' if v['new_goal_settled'] else 'did NOT settle', v['wall_s'],
             ': '.join(v['goal_state'])))
     print('\n'.join(lines))
-    ok = bool(c) and bool(stop_after_cut(encoder, c['cut_at'])) and bool(v) and v['new_goal_settled']
+    ok = bool(c) and bool(stop_after_cut(encoder, c['cut_at'], c['restored_at'])) and bool(v) and v['new_goal_settled']
     return 0 if ok else 1
 
 

@@ -15,17 +15,11 @@ import rosgraph
 import rospy
 import rostest
 
+from rostest_support import node_pid
 from servo_test_support import ServoProbe, wait_until
 
 NODES = ('/servo_sim', '/TutorialServer', '/TutorialClient')
 BOUND = 2.0          # wall s
-
-
-def node_pid(name):
-    master = rosgraph.Master(rospy.get_name())
-    code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(rospy.get_name())
-    assert code == 1
-    return pid
 
 
 def master_pid():

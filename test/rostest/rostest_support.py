@@ -22,6 +22,17 @@ def wait_until(predicate, timeout, poll=0.005):
     return True
 
 
+def node_pid(name):
+    """The process id of the node ``name`` (its slave API's getPid)."""
+    import xmlrpc.client
+    import rosgraph
+    master = rosgraph.Master(rospy.get_name())
+    code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(rospy.get_name())
+    if code != 1:
+        raise RuntimeError('getPid of %s failed' % name)
+    return pid
+
+
 def listening(topic, publisher_topic):
     """True once the node that publishes ``publisher_topic`` has a live subscription to ``topic`` (asked as
     ``rosnode info`` does, through the master and the node's getBusInfo)."""

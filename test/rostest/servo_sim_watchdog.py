@@ -7,46 +7,21 @@ from one reading to the next; once the server is dead its last command holds the
 plateau), until the watchdog stops the servo. Without the watchdog the servo runs on into its end stop."""
 import os
 import signal
-import xmlrpc.client
-
-import rosgraph
-import rospy
-import rostest
 import unittest
 
+import rospy
+import rostest
+
+from rostest_support import node_pid
 from servo_sim_support import SimProbe, wait_until
 from servo_test_support import ServoProbe
+from tutorial_controller.command_watchdog import stop_after_last_command
 
 GOAL = 1.5             # rad: PID speed about 1.5 * error, below its +-pi clamp, so it changes every step
 KILL_AT = 0.3          # rad: kill the server once the servo is on its way
 END_STOP = 3.5         # rad
 ENCODER_PERIOD = 0.01  # s
-SAME = 1e-4            # rad/s: "unchanged" between readings (the PID changes it by ~0.02 per period)
 AT_REST = 1e-3         # rad/s
-
-
-def node_pid(name):
-    master = rosgraph.Master(rospy.get_name())
-    code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(name)).getPid(rospy.get_name())
-    assert code == 1
-    return pid
-
-
-def last_plateau_and_stop(readings):
-    """(stamp where the final constant non-zero speed began, its speed, stamp of the first reading of the
-    final rest) from (stamp, position, velocity) readings, or None when the servo is not at rest at the end."""
-    rest = len(readings)
-    while rest > 0 and abs(readings[rest - 1][2]) < AT_REST:
-        rest -= 1
-    if rest == len(readings) or rest < 3:
-        return None
-    end = rest - 1
-    if abs(readings[end][2] - readings[end - 1][2]) > SAME:   # one reading caught mid-deceleration
-        end -= 1
-    start = end
-    while start > 0 and abs(readings[start - 1][2] - readings[end][2]) <= SAME:
-        start -= 1
-    return readings[start][0], readings[end][2], readings[rest][0]
 
 
 class Watchdog(unittest.TestCase):
@@ -65,9 +40,9 @@ class Watchdog(unittest.TestCase):
         self.assertTrue(sim.wait_stamp(killed_at + 2.0, 60))
         with sim.lock:
             readings = [(stamp, p[0], v[0]) for _, stamp, _, p, v in sim.encoder if stamp >= killed_at - 1.0]
-        found = last_plateau_and_stop(readings)
+        found = stop_after_last_command(readings, at_rest=AT_REST)
         self.assertIsNotNone(found, 'the servo is not at rest 2 s after the kill: %r' % (readings[-3:],))
-        plateau, speed, stopped = found
+        plateau, speed, stopped, _ = found
         final = readings[-1][1]
         print('last command held %.3f rad/s from %.3f s; at rest from %.3f s: %.3f s after the last command '
               '(command_timeout %g s); at rest at %.3f rad' % (speed, plateau, stopped, stopped - plateau,

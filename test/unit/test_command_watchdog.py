@@ -44,3 +44,15 @@ def test_zero_never_fires():
 def test_negative_is_refused():
     with pytest.raises(ValueError):
         CommandWatchdog(-1)
+
+
+def test_the_stop_is_read_off_the_encoder():
+    from tutorial_controller.command_watchdog import stop_after_last_command
+    commanded = [(0.01 * k, 0.02 * k, 2.0 - 0.02 * k) for k in range(10)]        # the PID's speed falls
+    held = [(0.01 * k, 0.02 * k, 1.75) for k in range(10, 30)]                     # the last command, held
+    braking = [(0.30, 0.6, 0.4)]
+    rest = [(0.01 * k, 0.61, 0.0) for k in range(31, 60)]
+    assert stop_after_last_command(commanded + held + braking + rest) == (0.10, 1.75, 0.31, 0.61)
+    assert stop_after_last_command(commanded + held + rest)[:3] == (0.10, 1.75, 0.31)
+    assert stop_after_last_command(commanded + held) is None                       # not at rest
+    assert stop_after_last_command(rest) is None                                   # never moved
