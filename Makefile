@@ -34,7 +34,7 @@ bench: build
 clean:
 	rm -rf .ws output
 
-# The multi-machine check (root: network namespaces; about 4 min; not part of `make test`):
+# The multi-machine check (root: network namespaces; 2-4 min; not part of `make test`):
 # tools/multimachine.sh, report in output/multimachine/report.txt.
 multimachine: build
 	@bash tools/multimachine.sh

@@ -7,7 +7,7 @@
 # (tools/multimachine_check.py) runs a 1 rad step, goal switches, a step with 20 ms delay and 1 % loss each
 # way, a 5 s cut mid-goal and a new goal after it; the report (stdout, and output/multimachine/report.txt)
 # judges the cut on the robot's own record. Everything it starts runs in its namespaces, which it removes
-# on exit (trap). Bounded: about 4 min, at most MM_TIMEOUT s (default 400) for the phases. Real time
+# on exit (trap). Bounded: 2-4 min, at most MM_TIMEOUT s (default 400) for the phases. Real time
 # (real_time_factor 1). MM_CUT_S sets the cut's length (default 5 s), MM_COMMAND_TIMEOUT the simulator's.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
