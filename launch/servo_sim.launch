@@ -12,9 +12,10 @@
   <arg name="clock_rate" default="1000.0" doc="/clock messages per simulated second"/>
   <arg name="physics_rate" default="1000.0" doc="physics steps per simulated second"/>
   <arg name="initial_position" default="0.0" doc="joint angle at start, rad"/>
+  <arg name="command_timeout" default="0.2" doc="s of sim time: an older command is replaced by the safe one (velocity 0 / hold the angle); 0: never"/>
+  <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
-  <arg name="respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -30,6 +31,7 @@
     <param name="clock_rate" value="$(arg clock_rate)"/>
     <param name="physics_rate" value="$(arg physics_rate)"/>
     <param name="initial_position" value="$(arg initial_position)"/>
+    <param name="command_timeout" value="$(arg command_timeout)"/>
   </node>
 
   <group if="$(arg rviz)">
