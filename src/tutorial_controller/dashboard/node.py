@@ -42,6 +42,7 @@ from tutorial_controller.dashboard import validation
 from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog, StepRecord, UnrolledPath, json_figures
 from tutorial_controller.params import Param, ParamError, one_of, positive
+from tutorial_controller.ros import rospy_internals
 from tutorial_controller.ros.node import bad_parameter, read_private
 from tutorial_controller.resources import package_file
 
@@ -93,7 +94,10 @@ class ActionSide(object):
         # Its feedback subscription would take every control step's feedback (100 Hz on the servo),
         # which measured 2 % of a core with no page open: it goes (wait_for_server needs it, so the
         # server's presence is judged by server_up instead).
-        self.client.action_client.feedback_sub.unregister()
+        try:
+            rospy_internals.drop_action_client_feedback(self.client)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
         self.goals = GoalLog()
         self.changed = threading.Event()
         self._target_of = target_of
@@ -118,10 +122,12 @@ class ActionSide(object):
             self.changed.set()
 
     def server_up(self):
-        """Whether the server's status was heard and it is connected to our goal topic (actionlib keeps
-        both on its ActionClient, which SimpleActionClient exposes)."""
-        return self.client.action_client.last_status_msg is not None and bool(
-            self.client.action_client.pub_goal.get_num_connections())
+        """Whether the server's status was heard and it is connected to our goal topic."""
+        try:
+            return rospy_internals.action_server_heard(self.client)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
+            return False
 
 
 class ServoSide(object):
@@ -151,7 +157,11 @@ class ServoSide(object):
 
     def _on_error(self, msg):
         t = rospy.get_rostime().to_sec()   # Vector3 has no stamp: when it came, in ROS time
-        setpoint, position, error = VECTOR3.unpack(msg._buff)   # geometry_msgs/Vector3: x, y, z
+        try:
+            setpoint, position, error = VECTOR3.unpack(rospy_internals.raw_bytes(msg))   # Vector3: x, y, z
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
+            return
         self.samples.add((t, setpoint, position, error))
         self.step.add(t, setpoint, position)
 

@@ -33,6 +33,12 @@ REQUIRED = [
      'time-jump detection on goal arrival'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'action_server', 'source',
      'one lock order with the action callbacks'),
+    ('actionlib.simple_action_client', 'SimpleActionClient', 'action_client', 'source',
+     "the dashboard's action client without feedback"),
+    ('actionlib.action_client', 'ActionClient', 'feedback_sub', 'source', "the dashboard's action client without feedback"),
+    ('actionlib.action_client', 'ActionClient', 'last_status_msg', 'source', "the dashboard's action client without feedback"),
+    ('actionlib.action_client', 'ActionClient', 'pub_goal', 'source', "the dashboard's action client without feedback"),
+    ('rospy.msg', 'AnyMsg', '_buff', 'source', 'raw reads of a topic (AnyMsg bytes)'),
 ]
 
 
@@ -180,3 +186,29 @@ def clamp_last_cancel(simple_server, now):
             inner.last_cancel = now
     except AttributeError as error:
         raise InternalsMissing('goals after a time jump', error)
+
+
+def drop_action_client_feedback(simple_client):
+    """Unsubscribes a SimpleActionClient's feedback (its server may send it every control step); the
+    client can then no longer ``wait_for_server``: ask ``action_server_heard`` instead."""
+    try:
+        simple_client.action_client.feedback_sub.unregister()
+    except AttributeError as error:
+        raise InternalsMissing("the dashboard's action client without feedback", error)
+
+
+def action_server_heard(simple_client):
+    """Whether the client has heard the server's status and the server listens to its goals."""
+    try:
+        inner = simple_client.action_client
+        return inner.last_status_msg is not None and bool(inner.pub_goal.get_num_connections())
+    except AttributeError as error:
+        raise InternalsMissing("the dashboard's action client without feedback", error)
+
+
+def raw_bytes(any_msg):
+    """The serialized bytes a ``rospy.AnyMsg`` subscriber received."""
+    try:
+        return any_msg._buff
+    except AttributeError as error:
+        raise InternalsMissing('raw reads of a topic (AnyMsg bytes)', error)
