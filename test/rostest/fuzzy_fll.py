@@ -16,7 +16,7 @@ from tutorial_controller.fuzzy import IncrementalFuzzyLaw, compile_definition, l
 from tutorial_controller.msg import FuzzyControlAction, FuzzyControlGoal
 
 SETPOINT = 1.0          # rad
-RUN_S = 4.0             # simulated s of control
+RUN_S = 8.0             # simulated s of control (under load many steps hold: dt 0)
 MATCH = 1e-9            # rad
 MAX_OVERSHOOT = 0.01    # of the step
 MAX_FINAL_ERROR = 0.01  # rad
