@@ -25,7 +25,7 @@ class BadInput(unittest.TestCase):
             # Position mode: an abort's safe command holds the measured angle (the servo starts at 0).
             self.assertTrue(all(abs(c[2]) < 1e-3 for c in probe.commands), probe.commands)
 
-        client_drops_nan(self, probe, goals_seen, len(BAD_GOALS), 'FuzzyClient', 0.02)
+        client_drops_nan(self, probe, goals_seen, len(BAD_GOALS), '/FuzzyClient', 0.02)
         with probe.lock:
             self.assertTrue(all(math.isfinite(c[2]) for c in probe.commands))
 

@@ -25,7 +25,7 @@ class BadGoal(unittest.TestCase):
             self.assertTrue(all(c[2] == 0.0 for c in probe.commands), 'only safe commands so far')
 
         # NaN through the chapter's client: nothing reaches the server.
-        client_drops_nan(self, probe, goals_seen, len(BAD_GOALS), 'the client', 0.05)
+        client_drops_nan(self, probe, goals_seen, len(BAD_GOALS), '/TutorialClient', 0.05)
 
 
 if __name__ == '__main__':

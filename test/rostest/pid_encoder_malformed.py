@@ -1,32 +1,37 @@
 #!/usr/bin/env python3
 """Malformed JointStates (no names, another joint, no position, NaN, inf) are ignored: alone they leave
-the server with no reading (a goal aborts, saying so); mixed with good ones they change nothing."""
+the server with no reading (a goal aborts, saying so); mixed with good ones they change nothing.
+
+The server's own warning on /rosout is the evidence that the malformed readings reached it before the
+goal: without it, the abort "no reading" would also pass for a server that never heard anything."""
 import math
-import time
 import unittest
 
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe
+from servo_test_support import STATE_NAMES, EncoderRelay, LogWatch, ServoProbe
+
+SERVER = '/TutorialServer'
 
 
 class MalformedEncoder(unittest.TestCase):
     def test_malformed_readings_are_ignored(self):
         probe = ServoProbe()
         relay = EncoderRelay()
-        self.assertTrue(probe.wait_for_server())
+        log = LogWatch()
+        self.assertTrue(probe.wait_for_server() and log.wait_connected(SERVER))
         relay.mode = 'malformed'
-        time.sleep(1.0)
+        self.assertTrue(log.wait_said(SERVER, 'ignored', 20), 'the server never said it ignored a reading')
         handle = probe.send(0.5)
         status, text, ok = probe.wait_terminal(handle, 10)
         self.assertEqual(status, GoalStatus.ABORTED, STATE_NAMES.get(status))
         self.assertIn('no reading of servo_joint', text)
         self.assertFalse(ok)
 
+        self.assertTrue(relay.pass_readings())
         relay.mode = 'mixed'
-        time.sleep(0.5)
         handle = probe.send(0.5)
         self.assertTrue(probe.wait_active(handle), 'the server no longer accepts goals')
         self.assertTrue(probe.wait_settled_near(0.5, 0.05, 30), 'good readings among bad ones do not drive the servo')

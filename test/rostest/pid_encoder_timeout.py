@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
 """Encoder faults: never heard at goal start -> ABORTED at once; silent for ~sensor_timeout (0.5 s)
-while a goal runs -> ABORTED with a reason and a 0 (velocity) command; the server takes goals after."""
-import time
+while a goal runs -> ABORTED with a reason and a 0 (velocity) command; the server takes goals after.
+
+Timing is the server's own: the silence it measured (its abort text), its result stamp, its step stamps."""
+import re
 import unittest
 
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe, wait_until
+from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe
+
+SENSOR_TIMEOUT = 0.5   # the server's default ~sensor_timeout
+LATE = 1.0             # s of simulated time past it: a loaded machine's margin (at 5x, 0.2 s wall)
 
 
 class EncoderTimeout(unittest.TestCase):
@@ -21,31 +26,30 @@ class EncoderTimeout(unittest.TestCase):
         self.assertEqual(status, GoalStatus.ABORTED, STATE_NAMES.get(status))
         self.assertIn('no reading of servo_joint on /sensor/encoder/servo yet', text)
 
-        relay.mode = 'pass'
-        self.assertTrue(wait_until(lambda: relay.last_sent is not None, 10))
+        self.assertTrue(relay.pass_readings())
         handle = probe.send(1.0)
         self.assertTrue(probe.wait_active(handle))
-        self.assertTrue(probe.wait_settled_near(1.0, 0.7, 30), 'the goal does not move the servo')
+        self.assertTrue(probe.wait_settled_near(1.0, 0.05, 30), 'the goal does not bring the servo to 1 rad')
         relay.mode = 'off'
-        silent_since = relay.last_sent
         status, text, ok = probe.wait_terminal(handle, 20)
-        aborted_at = rospy.get_rostime().to_sec()
         self.assertEqual(status, GoalStatus.ABORTED, '%s: %s' % (STATE_NAMES.get(status), text))
-        self.assertIn('encoder silent', text)
         self.assertFalse(ok)
-        # aborted ~sensor_timeout after the last reading: never before; after, within a margin for a
-        # loaded machine (at 5x real time a 50 ms stall of the server is 0.25 s of simulated time)
-        self.assertGreaterEqual(aborted_at - silent_since, 0.5)
-        self.assertLess(aborted_at - silent_since, 0.5 + 0.5)
-        self.assertTrue(wait_until(lambda: probe.commands[-1][2] == 0.0, 5), probe.commands[-3:])
-        with probe.lock:
-            late = [e for e in probe.errors if e[0] > silent_since + 0.5 + 0.25]
-        self.assertFalse(late, 'commands computed from a stale reading: %r' % late[:3])
+        silence = re.search(r'encoder silent for ([0-9.]+) s', text)
+        self.assertIsNotNone(silence, text)
+        # never before ~sensor_timeout; after it, within a margin for a stalled server
+        self.assertGreater(float(silence.group(1)), SENSOR_TIMEOUT)
+        self.assertLess(float(silence.group(1)), SENSOR_TIMEOUT + LATE)
+        ended = probe.ended_at(handle)
+        self.assertTrue(probe.wait_quiet(ended))
+        self.assertEqual(probe.steps_after(ended), [], 'the server kept stepping on a stale reading')
+        # one stop per abort (the first goal's and this one's), and the stop is the last command
+        self.assertEqual(probe.safe_commands(), 2, probe.commands[-3:])
+        self.assertEqual(probe.commands[-1][2], 0.0)
 
-        relay.mode = 'pass'
-        time.sleep(0.3)
+        self.assertTrue(relay.pass_readings())
         handle = probe.send(0.2)
         self.assertTrue(probe.wait_active(handle), 'the server no longer accepts goals')
+        self.assertTrue(probe.wait_settled_near(0.2, 0.05, 30), 'the server does not run goals again')
         probe.cancel_all()
 
 

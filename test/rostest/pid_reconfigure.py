@@ -24,7 +24,8 @@ class Reconfigure(unittest.TestCase):
         config = reconfigure.update_configuration({'kp': 3.0, 'ki': 0.5})
         after = time.monotonic()
         self.assertEqual((config['kp'], config['ki']), (3.0, 0.5))
-        time.sleep(0.3)
+        # the window closes with the first command heard after it, not after a guessed pause
+        self.assertTrue(wait_until(lambda: probe.commands_since(after + 0.1), 5))
         with probe.lock:
             window = [c for c in probe.commands if before - 0.1 <= c[1] <= after + 0.1]
             error = [e for e in probe.errors if e[1] <= before][-1][4]

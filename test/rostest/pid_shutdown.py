@@ -18,7 +18,7 @@ class Shutdown(unittest.TestCase):
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
         handle = probe.send(1.0)
         self.assertTrue(probe.wait_active(handle))
-        self.assertTrue(probe.wait_settled_near(1.0, 0.8, 30))
+        self.assertTrue(probe.wait_settled_near(1.0, 0.05, 30), 'the goal does not bring the servo to 1 rad')
         killed = time.monotonic()
         rosnode.kill_nodes(['/TutorialServer'])
         status, text, ok = probe.wait_terminal(handle, 10)

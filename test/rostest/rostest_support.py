@@ -36,6 +36,46 @@ def listening(topic, publisher_topic):
     return False
 
 
+def sends_to_me(node, topic):
+    """True once ``node`` holds a live outbound connection on ``topic`` to this node (its getBusInfo)."""
+    import xmlrpc.client
+    import rosgraph
+    me = rospy.get_name()
+    try:
+        uri = rosgraph.Master(me).lookupNode(node)
+        code, _, connections = xmlrpc.client.ServerProxy(uri).getBusInfo(me)
+    except Exception:
+        return False
+    return code == 1 and any(c[1] == me and c[2] == 'o' and c[4] == topic and c[5] for c in connections)
+
+
+class LogWatch(object):
+    """What the nodes say on /rosout (rostest starts no rosout node, so straight from each node): a
+    node's own evidence that it saw something, where a test would otherwise sleep and hope.
+    ``wait_connected(node)`` before causing the event: a line sent before the connection is lost."""
+
+    def __init__(self):
+        from rosgraph_msgs.msg import Log
+        self.lock = threading.Lock()
+        self.lines = []   # (node name, level, text, ROS time s of the node's stamp)
+        self._sub = rospy.Subscriber('/rosout', Log, self._on_log, queue_size=None)
+
+    def _on_log(self, msg):
+        with self.lock:
+            self.lines.append((msg.name, msg.level, msg.msg, msg.header.stamp.to_sec()))
+
+    def wait_connected(self, node, timeout=30.0):
+        return wait_until(lambda: sends_to_me(node, '/rosout'), timeout, poll=0.05)
+
+    def said(self, node, text):
+        """The lines of ``node`` (e.g. '/TutorialServer') that contain ``text``."""
+        with self.lock:
+            return [line for line in self.lines if line[0] == node and text in line[2]]
+
+    def wait_said(self, node, text, timeout=10.0):
+        return wait_until(lambda: self.said(node, text), timeout)
+
+
 class ActionProbe(object):
     """Sends goals through ``actionlib.ActionClient(action_name, action_class)``, keeps their handles and
     waits on their states; ``lock`` guards what a subclass records from its callbacks."""

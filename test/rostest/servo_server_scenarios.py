@@ -3,42 +3,45 @@ generic servo server, so a test script builds its ServoProbe, runs a scenario he
 only its controller or servo mode has (the thresholds, the safe command). ``test`` is the calling
 unittest.TestCase, whose assertions these use.
 """
-import time
-
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from std_msgs.msg import Float64
 
-from rostest_support import STATE_NAMES, wait_until
+from rostest_support import STATE_NAMES, LogWatch, wait_until
 from tutorial_controller.lab.servo_experiment import PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND, SETTLING_MIN_BAND
 from tutorial_controller.step_metrics import step_metrics
 
 
 def preempt_then_cancel(test, probe):
     """A second goal preempts the first (PREEMPTED, ok false, with a reason) and takes over; a cancel
-    preempts it too. Returns the servo commands from the cancel on, half a second after it went quiet,
-    for the caller's safe-command check."""
+    preempts it too. Judged by the server's own stamps and counts, not by when this test called cancel():
+    no control step stamped after the cancelled goal's terminal status, and exactly one command beyond
+    the steps' own over the whole run (the cancel's safe command; the first goal hands over without one).
+    Returns the last command, for the caller's check of the safe value."""
     test.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
     first = probe.send(1.0)
     test.assertTrue(probe.wait_active(first))
-    test.assertTrue(probe.wait_settled_near(1.0, 0.5, 30), 'the first goal does not move the servo')
+    test.assertTrue(probe.wait_settled_near(1.0, 0.05, 30), 'the first goal does not bring the servo to 1 rad')
     second = probe.send(-0.5)
     status, text, ok = probe.wait_terminal(first, 10)
     test.assertEqual(status, GoalStatus.PREEMPTED, STATE_NAMES.get(status))
     test.assertFalse(ok)
     test.assertIn('preempted by a new goal', text)
     test.assertTrue(probe.wait_active(second))
-    test.assertTrue(probe.wait_settled_near(-0.5, 0.3, 30), 'the second goal does not take over')
+    test.assertTrue(probe.wait_settled_near(-0.5, 0.05, 30), 'the second goal does not take over')
 
-    cancelled_at = time.monotonic()
     second.cancel()
     status, text, ok = probe.wait_terminal(second, 10)
     test.assertEqual(status, GoalStatus.PREEMPTED, STATE_NAMES.get(status))
     test.assertFalse(ok)
     test.assertIn('canceled', text)
-    test.assertTrue(wait_until(lambda: probe.commands_since(cancelled_at), 5))
-    time.sleep(0.5)   # nothing but the safe command may follow a cancel
-    return probe.commands_since(cancelled_at)
+    ended = probe.ended_at(second)
+    test.assertIsNotNone(ended, 'no result message for the cancelled goal')
+    test.assertTrue(probe.wait_quiet(ended), 'the topics never went quiet after the cancel')
+    test.assertEqual(probe.steps_after(ended), [], 'the server kept stepping after the cancel')
+    test.assertEqual(probe.safe_commands(), 1, 'commands beyond the control steps: one safe command expected, '
+                     'last commands %r' % probe.commands[-3:])
+    return probe.commands[-1][2]
 
 
 def record_goal_positions(topic, action_goal_class):
@@ -60,16 +63,20 @@ def bad_goals_abort(test, probe, bad_goals):
 
 
 def client_drops_nan(test, probe, goals_seen, goals_before, client, tolerance):
-    """NaN on /cmd_pos: the chapter's client (``client`` names it in the messages) sends no goal, and still
-    forwards the good setpoint after it, which the server runs to within ``tolerance``. ``goals_seen`` is
-    what record_goal_positions returned, ``goals_before`` how many goals were sent before."""
+    """NaN on /cmd_pos: the chapter's client (node ``client``) says it sent no goal, and still forwards
+    the good setpoint after it, which the server runs to within ``tolerance``. ``goals_seen`` is what
+    record_goal_positions returned, ``goals_before`` how many goals were sent before. The client's own
+    log line is the evidence that it has handled the NaN (it handles /cmd_pos in order), and the goal
+    topic, in order too, shows the good goal as the only one after the bad ones."""
+    log = LogWatch()
+    test.assertTrue(log.wait_connected(client))
     test.assertTrue(wait_until(lambda: probe.cmd_pos.get_num_connections() > 0, 30))
     test.assertTrue(wait_until(lambda: len(goals_seen) == goals_before, 5), goals_seen)
     probe.cmd_pos.publish(Float64(float('nan')))
-    time.sleep(1.0)
-    test.assertEqual(len(goals_seen), goals_before, '%s forwarded a NaN setpoint' % client)
+    test.assertTrue(log.wait_said(client, 'no goal sent', 10), '%s did not refuse the NaN setpoint' % client)
     probe.cmd_pos.publish(Float64(0.6))
-    test.assertTrue(wait_until(lambda: len(goals_seen) == goals_before + 1, 10), '%s stopped forwarding goals' % client)
+    test.assertTrue(wait_until(lambda: len(goals_seen) >= goals_before + 1, 10), '%s stopped forwarding goals' % client)
+    test.assertEqual(goals_seen[goals_before:], [0.6], '%s forwarded a NaN setpoint' % client)
     test.assertTrue(probe.wait_settled_near(0.6, tolerance, 30), 'the server did not run the good goal')
 
 

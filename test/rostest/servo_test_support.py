@@ -7,10 +7,14 @@ import rospy
 from geometry_msgs.msg import Vector3
 from std_msgs.msg import Float64
 
-from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, listening, wait_until
+from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, LogWatch, listening, wait_until
 from tutorial_controller.lab.servo_experiment import READY_S
 
-__all__ = ['EncoderRelay', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'wait_until']
+__all__ = ['EncoderRelay', 'LogWatch', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'goal_id', 'wait_until']
+
+
+def goal_id(handle):
+    return handle.comm_state_machine.action_goal.goal_id.id
 
 
 class ServoProbe(ActionProbe):
@@ -23,9 +27,19 @@ class ServoProbe(ActionProbe):
         self.goal_class = goal_class
         self.errors = []     # (ros time s, wall s, setpoint, feedback, error)
         self.commands = []   # (ros time s, wall s, command)
+        self.steps = []      # (goal id, server's ROS time s): the feedback every control step publishes
+        self.results = {}    # goal id -> (status, text, server's ROS time s of the terminal status)
         self.cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
-        rospy.Subscriber('/control/error', Vector3, self._on_error, queue_size=1000, tcp_nodelay=True)
-        rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1000, tcp_nodelay=True)
+        # unbounded queues: the counts below must not lose a message while this process is starved
+        self._subs = [
+            rospy.Subscriber('/control/error', Vector3, self._on_error, queue_size=None, tcp_nodelay=True),
+            rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=None, tcp_nodelay=True)]
+        spec = action_class()
+        self._subs += [
+            rospy.Subscriber('/%s/feedback' % action_name, type(spec.action_feedback), self._on_feedback,
+                             queue_size=None, tcp_nodelay=True),
+            rospy.Subscriber('/%s/result' % action_name, type(spec.action_result), self._on_result,
+                             queue_size=None, tcp_nodelay=True)]
 
     def _on_error(self, msg):
         with self.lock:
@@ -35,8 +49,56 @@ class ServoProbe(ActionProbe):
         with self.lock:
             self.commands.append((rospy.get_rostime().to_sec(), time.monotonic(), msg.data))
 
+    def _on_feedback(self, msg):
+        with self.lock:
+            self.steps.append((msg.status.goal_id.id, msg.header.stamp.to_sec()))
+
+    def _on_result(self, msg):
+        with self.lock:
+            self.results[msg.status.goal_id.id] = (msg.status.status, msg.status.text, msg.header.stamp.to_sec())
+
     def wait_for_server(self, timeout=30.0):
-        return wait_until(lambda: self.client.wait_for_server(rospy.Duration(0.05)), timeout)
+        """The action server is up and this probe hears its command, error and action topics."""
+        return (wait_until(lambda: self.client.wait_for_server(rospy.Duration(0.05)), timeout)
+                and wait_until(lambda: all(s.get_num_connections() > 0 for s in self._subs), timeout))
+
+    def ended_at(self, handle, timeout=10.0):
+        """The server's ROS time (s) of the goal's terminal status (its result's stamp), or None."""
+        key = goal_id(handle)
+        wait_until(lambda: key in self.results, timeout)
+        with self.lock:
+            return self.results[key][2] if key in self.results else None
+
+    def wait_quiet(self, since, quiet=0.5, still=0.3, timeout=10.0):
+        """Waits until ``quiet`` s of ROS time have passed since the server's stamp ``since`` and nothing
+        more has arrived for ``still`` wall s (what the server sent is in, not in flight)."""
+        if not wait_until(lambda: rospy.get_rostime().to_sec() >= since + quiet, timeout):
+            return False
+        deadline = time.monotonic() + timeout
+
+        def counts():
+            with self.lock:
+                return len(self.commands), len(self.errors), len(self.steps)
+        last, last_change = counts(), time.monotonic()
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            time.sleep(0.02)
+            now = counts()
+            if now != last:
+                last, last_change = now, time.monotonic()
+            elif time.monotonic() - last_change >= still:
+                return True
+        return False
+
+    def steps_after(self, since):
+        """Control steps the server stamped after ``since`` (its ROS time s)."""
+        with self.lock:
+            return [s for s in self.steps if s[1] > since]
+
+    def safe_commands(self):
+        """Commands beyond the control steps' own: every step publishes one command and one error, every
+        goal end that leaves the servo safe one more command. Exact once the topics are quiet."""
+        with self.lock:
+            return len(self.commands) - len(self.errors)
 
     def wait_for_encoder(self, timeout=30.0):
         """True once the encoder talks and the server listens to it (hearing it here does not mean the
@@ -87,8 +149,16 @@ class EncoderRelay(object):
         self.joint_name = joint_name
         self.mode = 'off'
         self.last_sent = None   # ROS time s of the last valid reading passed on
+        self.last_any = None    # ... of the last message of any kind
         self._pub = rospy.Publisher('/sensor/encoder/servo', JointState, queue_size=10)
         rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
+
+    def pass_readings(self, seconds=READY_S, timeout=30.0):
+        """Passes readings on from now; True once they have spanned ``seconds`` of ROS time (the server's
+        first readings are in before a goal is sent)."""
+        start = rospy.get_rostime().to_sec()
+        self.mode = 'pass'
+        return wait_until(lambda: self.last_sent is not None and self.last_sent >= start + seconds, timeout)
 
     def malformed(self, msg):
         value = msg.position[0] if msg.position else 0.0
@@ -106,3 +176,5 @@ class EncoderRelay(object):
         if mode in ('pass', 'mixed'):
             self._pub.publish(msg)
             self.last_sent = rospy.get_rostime().to_sec()
+        if mode != 'off':
+            self.last_any = rospy.get_rostime().to_sec()

@@ -6,9 +6,9 @@ import threading
 
 import numpy as np
 import pytest
+import yaml
 
-from tutorial_controller.fuzzy import (CompiledController, build_skfuzzy, compile_definition,
-                                       evaluate_reference, load_definition)
+from tutorial_controller.fuzzy import CompiledController, build_skfuzzy, compile_definition, load_definition
 
 pytestmark = pytest.mark.filterwarnings('ignore::DeprecationWarning')   # skfuzzy's np.maximum call
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
@@ -19,6 +19,59 @@ GRID = np.linspace(-8.0, 8.0, 41)
 ONLY = {'N': -3.5, 'Z': 0.0, 'P': 3.5}
 TABLE_1 = {('N', 'N'): 'NB', ('N', 'Z'): 'NS', ('N', 'P'): 'Z', ('Z', 'N'): 'NS', ('Z', 'Z'): 'Z',
            ('Z', 'P'): 'PS', ('P', 'N'): 'Z', ('P', 'Z'): 'PS', ('P', 'P'): 'PB'}
+
+
+with open(SERVO_YAML) as _f:
+    SERVO_RAW = yaml.safe_load(_f)
+
+
+def own_membership(spec, x):
+    """fuzzylite's triangle/trapezoid at x, from the YAML list [shape, vertices...], written out here."""
+    kind, vertices = spec[0], [float(v) for v in spec[1:]]
+    a, b, c, d = (vertices[0], vertices[1], vertices[1], vertices[2]) if kind == 'triangle' else vertices
+    if x < a or x > d:
+        return 0.0
+    if x < b:
+        return (x - a) / (b - a)
+    if x <= c:
+        return 1.0
+    if x < d:
+        return (d - x) / (d - c)
+    return 1.0 if c == d else 0.0
+
+
+def own_evaluation(raw, inputs, out_of_range, output_curves=None):
+    """The definition evaluated from its YAML alone, the textbook way, sharing nothing with the engine:
+    memberships of each input (zeroed or clamped out of range), each rule's min, the max per output
+    term, then fuzzylite's centroid over the output's sampled midpoints (``output_curves``: own_output_curves'
+    result, computed once). Returns (strengths, output)."""
+    memberships = []
+    for variable, x in zip(raw['inputs'], inputs):
+        low, high = variable['range']
+        if not low <= x <= high:
+            if out_of_range == 'zero':
+                memberships.append({name: 0.0 for name in variable['terms']})
+                continue
+            x = min(max(x, low), high)
+        memberships.append({name: own_membership(spec, x) for name, spec in variable['terms'].items()})
+    strengths = {name: 0.0 for name in raw['output']['terms']}
+    for rule in raw['rules']:
+        degree = min(mu[term] for mu, term in zip(memberships, rule[:-1]))
+        strengths[rule[-1]] = max(strengths[rule[-1]], degree)
+    xs, curves = output_curves or own_output_curves(raw)
+    levels = np.array([[strengths[name]] for name in raw['output']['terms']])
+    aggregated = np.minimum(curves, levels).max(axis=0)
+    area = aggregated.sum()
+    output = float((xs * aggregated).sum() / area) if area > 0 else raw['output']['default']
+    return [strengths[name] for name in raw['output']['terms']], output
+
+
+def own_output_curves(raw):
+    """The output's sample midpoints and each term's membership there (one row per term)."""
+    low, high = raw['output']['range']
+    n = raw['resolution']
+    xs = low + (np.arange(n) + 0.5) * (high - low) / n
+    return xs, np.array([[own_membership(spec, x) for x in xs] for spec in raw['output']['terms'].values()])
 
 
 def sampled_centroid(vertices, low=-3.5, high=3.5, n=200):
@@ -77,14 +130,28 @@ def test_symmetry_on_the_grid():
             assert controller.evaluate(-e, -ce) == pytest.approx(-controller.evaluate(e, ce), abs=1e-12)
 
 
-def test_compiled_equals_direct_sampled_evaluation():
+def test_compiled_equals_an_independent_evaluation():
+    """Firing strengths and output against own_evaluation (the YAML, evaluated here from scratch): on a
+    grid through the breakpoints, just outside the ranges, and at random points, in both out-of-range modes."""
     rng = random.Random(3)
-    for definition in (SERVO, SERVO_CLAMP):
+    edges = [-7.01, -7.0, -1.75, -0.875, 0.0, 0.4375, 1.75, 7.0, 7.01]
+    points = [(e, ce) for e in GRID[::2] for ce in GRID[::2]] + [(e, ce) for e in edges for ce in edges]
+    points += [(rng.uniform(-8, 8), rng.uniform(-8, 8)) for _ in range(300)]
+    curves = own_output_curves(SERVO_RAW)
+    for definition, mode in ((SERVO, 'zero'), (SERVO_CLAMP, 'clamp')):
         controller = compile_definition(definition)
-        points = [(e, ce) for e in GRID for ce in GRID]
-        points += [(rng.uniform(-8, 8), rng.uniform(-8, 8)) for _ in range(2000)]
-        worst = max(abs(controller.evaluate(*p) - evaluate_reference(definition, p)) for p in points)
-        assert worst < 1e-12
+        for p in points:
+            strengths, output = own_evaluation(SERVO_RAW, p, mode, curves)
+            assert controller.firing_strengths(*p) == pytest.approx(strengths, abs=1e-12), (mode, p)
+            assert controller.evaluate(*p) == pytest.approx(output, abs=1e-12), (mode, p)
+
+
+def test_the_independent_evaluation_is_not_the_engine_in_disguise():
+    # a rule's consequent changed in the YAML moves own_evaluation off the shipped controller
+    raw = yaml.safe_load(open(SERVO_YAML))
+    raw['rules'][0] = ['N', 'N', 'Z']
+    assert own_evaluation(raw, (-3.5, -3.5), 'zero')[1] == pytest.approx(0.0, abs=1e-12)
+    assert compile_definition(SERVO).evaluate(-3.5, -3.5) < -2.0
 
 
 def test_zero_mode_fires_nothing_outside_the_range():

@@ -14,16 +14,23 @@ def test_chapter_defaults():
 
 
 def test_hand_computed_steps():
-    law = PidLaw(kp=1.5, ki=0.1, kd=0.2)
+    # Small errors, so no step saturates at +-pi: every term of u = kp*e + ki*errSum + kd*dErr counts.
+    law = PidLaw(kp=1.5, ki=2.0, kd=0.2)
     law.reset(0.0)
-    # e = 1 - 0.2 = 0.8; errSum = 0.008; dErr = (0.8 - 0)/0.01 = 80
-    assert law.update(1.0, 0.2, 0.01) == pytest.approx(min(1.5 * 0.8 + 0.1 * 0.008 + 0.2 * 80, math.pi))
-    # e = 0.5; errSum = 0.013; dErr = (0.5 - 0.8)/0.01 = -30 -> 0.75 + 0.0013 - 6 = -5.2487 -> clamped -pi
-    assert law.update(1.0, 0.5, 0.01) == pytest.approx(-math.pi)
-    assert law.err_sum == pytest.approx(0.013)
-    law.kd = 0.0
-    # e = 0.1; errSum = 0.013 + 0.001; u = 0.15 + 0.0014
-    assert law.update(1.0, 0.9, 0.01) == pytest.approx(0.15 + 0.0014)
+    # e = 1 - 0.9 = 0.1; errSum = 0.1*0.01 = 0.001; dErr = (0.1 - 0)/0.01 = 10 (the chapter's lastError 0)
+    # u = 0.15 + 0.002 + 2.0
+    assert law.update(1.0, 0.9, 0.01) == pytest.approx(2.152, abs=1e-12)
+    # e = 0.08; errSum = 0.001 + 0.0008 = 0.0018; dErr = (0.08 - 0.1)/0.01 = -2
+    # u = 0.12 + 0.0036 - 0.4
+    assert law.update(1.0, 0.92, 0.01) == pytest.approx(-0.2764, abs=1e-12)
+    assert law.err_sum == pytest.approx(0.0018, abs=1e-15)
+    # dt 0.02: e = 0.05; errSum = 0.0018 + 0.001 = 0.0028; dErr = (0.05 - 0.08)/0.02 = -1.5
+    # u = 0.075 + 0.0056 - 0.3
+    assert law.update(1.0, 0.95, 0.02) == pytest.approx(-0.2194, abs=1e-12)
+    # a negative error: e = -0.2; errSum = 0.0028 - 0.002 = 0.0008; dErr = (-0.2 - 0.05)/0.01 = -25
+    # u = -0.3 + 0.0016 - 5.0 = -5.2984 -> clamped at -pi (the one saturated step)
+    assert law.update(1.0, 1.2, 0.01) == pytest.approx(-math.pi)
+    assert law.err_sum == pytest.approx(0.0008, abs=1e-15)
 
 
 def test_output_limits():
