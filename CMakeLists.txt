@@ -63,4 +63,9 @@ if(CATKIN_ENABLE_TESTING)
   foreach(T ${ROSTESTS})
     add_rostest(${T})
   endforeach()
+  # The unit tests (pytest, no master) too, under the nodes' interpreter (PyBullet, scikit-fuzzy):
+  # target run_tests_tutorial_controller_pytest_unit, results in test_results/tutorial_controller/.
+  catkin_run_tests_target(pytest unit pytest-unit.xml
+    COMMAND "${NODE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

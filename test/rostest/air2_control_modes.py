@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """AIR-2's scheduled fuzzy controllers converge in each mode: the experiment's five set-points, judged on
-the simulator's ground truth (which the controllers never see)."""
+the simulator's ground truth (which the controllers never see): each commanded component within 5 %, each
+one held at 0 within the experiment's DRIFT_LIMIT / SPIN_LIMIT."""
 import unittest
 
 import rospy
@@ -27,6 +28,11 @@ class Modes(unittest.TestCase):
             self.assertEqual(sorted(row['axes']), sorted(commanded))
             for axis, figures in row['axes'].items():
                 self.assertLessEqual(figures['ss_error_pct'], 5.0, '%s %s\n%s' % (row['label'], axis, report))
+            # the components held at 0: no drift, no spin beyond the stated limits
+            self.assertEqual(sorted(row['uncommanded']), sorted(set(experiment.AXES) - set(commanded)))
+            for axis, held in row['uncommanded'].items():
+                self.assertTrue(held['ok'], '%s %s drifts at %+.4f (limit %.4f)\n%s' % (
+                    row['label'], axis, held['mean'], held['limit'], report))
         # the wheels had to be re-oriented for every set-point but the first (they start straight)
         self.assertEqual(rows[0]['reorienting_time'], 0.0, report)
         for row in rows[1:]:

@@ -10,6 +10,7 @@ from tutorial_controller.air2.client import twist_problem
 from tutorial_controller.air2.server import _is_gains, relative_error
 
 R, WHEEL = 7.5, 0.05
+AXES = experiment.AXES
 ON_TANK = (R + WHEEL - 0.002, 0.0, 0.0)
 
 
@@ -68,6 +69,26 @@ def test_each_target_can_fail(obtained, feedback_mode, position, ended, failing)
     assert row['axes']['x_dot']['ss_ok'] == (failing != 'ss')
     if ended:
         assert 'ended early: ABORTED' in experiment.format_rows([row])
+
+
+@pytest.mark.parametrize('obtained, axis', [
+    ((0.05, 0.003, 0.0), 'y_dot'),      # drifts sideways at 6 % of the speed
+    ((0.05, 0.0, -0.006), 'theta_dot'),  # spins
+])
+def test_uncommanded_components_are_bounded(obtained, axis):
+    goal = (0.05, 0.0, 0.0)
+    row = experiment.evaluate([('x', goal, 'linear', 0.0, 10.0, None)], recording(goal, obtained),
+                              feedback_for(0, 'linear'), 3.0, WHEEL, R, 0.01)[0]
+    assert row['axes']['x_dot']['ss_ok'] and row['mode_ok'] and row['attached']
+    assert not row['ok']
+    assert sorted(row['uncommanded']) == ['theta_dot', 'y_dot']
+    assert not row['uncommanded'][axis]['ok']
+    assert row['uncommanded'][axis]['mean'] == pytest.approx(obtained[AXES.index(axis)])
+    assert 'NO' in experiment.format_rows([row])
+    within = tuple(0.8 * v if i else v for i, v in enumerate(obtained))   # 80 % of the limit breach: 0.0024, 0.0048
+    row = experiment.evaluate([('x', goal, 'linear', 0.0, 10.0, None)], recording(goal, within),
+                              feedback_for(0, 'linear'), 3.0, WHEEL, R, 0.01)[0]
+    assert row['ok'], row['uncommanded']
 
 
 def test_feedback_is_filed_by_goal_not_by_time():

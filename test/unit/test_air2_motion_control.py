@@ -1,10 +1,12 @@
 """The scheduled fuzzy controllers on an ideal-kinematics plant: set-points by inverse kinematics per
-mode, 8 fuzzy controllers per motion controller, convergence with slip and IMU noise, and the wheels never
-driven while the steering is off."""
+mode, 8 fuzzy controllers per motion controller, convergence with weak motors (which the encoders see),
+slip (which only the IMU sees) and IMU noise, and the wheels never driven while the steering is off.
+The controllers are built from the shipped config/air2_control.yaml (gains, thresholds, IMU filter)."""
 import math
 import random
 
 import pytest
+import yaml
 
 from tutorial_controller.air2 import motion_control as mc
 from tutorial_controller.air2.kinematics import CrossKinematics
@@ -17,30 +19,45 @@ WHEEL_DEF = package_file('config', 'fuzzy', 'air2_wheel_speed.yaml')
 STEER_DEF = package_file('config', 'fuzzy', 'air2_steering.yaml')
 
 
+with open(package_file('config', 'air2_control.yaml')) as _f:
+    SHIPPED = yaml.safe_load(_f)
+with open(package_file('config', 'air2.yaml')) as _f:
+    GEOMETRY = yaml.safe_load(_f)
+
+
 def make_kinematics():
-    return CrossKinematics(half_span=0.18, wheel_radius=0.05)
+    return CrossKinematics(half_span=GEOMETRY['half_span'], wheel_radius=GEOMETRY['wheel_radius'])
 
 
 def make_control():
-    return mc.build(make_kinematics(), Switcher(0.002, 0.005, 0.1, 0.2),
-                    StopSteerDrive(stop_speed=0.05, steer_tolerance=0.02, resteer_threshold=0.05),
-                    WHEEL_DEF, STEER_DEF, {ORIENTATION: {'wheel': 0.01}}, max_wheel_speed=4.0)
+    """The server's controller with the shipped settings (its build_control, without ROS)."""
+    c = SHIPPED
+    return mc.build(make_kinematics(),
+                    Switcher(c['linear_threshold'], c['angular_threshold'], c['max_linear_speed'],
+                             c['max_angular_speed']),
+                    StopSteerDrive(c['stop_speed'], c['steer_tolerance'], c['resteer_threshold'], c['stop_timeout']),
+                    WHEEL_DEF, STEER_DEF, c['gains'], max_wheel_speed=c['max_wheel_speed'])
 
 
 class IdealPlant(object):
-    """Servos slew toward their command at <= 3 rad/s with a 30 ms lag, motors follow theirs with a 50 ms
-    lag; the body moves by the kinematics times ``slip`` (what the encoders cannot see), which the
-    feedback sees through a 'true' measurement, with Gaussian noise on the IMU."""
+    """Servos slew toward their command at <= 3 rad/s with a 30 ms lag, motors follow ``motor_gain`` times
+    their command with a 50 ms lag (weak motors: the encoders read what the wheels really do). The body
+    moves by the kinematics times ``slip``, which the encoders cannot see: the odometry is the encoder
+    readings through the forward kinematics, as air2_odometry computes it; only the IMU (Gaussian noise,
+    the server's low-pass of the shipped time constant) measures the true theta_dot."""
 
-    def __init__(self, slip=1.0, imu_noise=0.0, seed=1):
+    def __init__(self, slip=1.0, motor_gain=1.0, imu_noise=0.0, seed=1):
         self.kin = make_kinematics()
         self.steering, self.rates, self.wheels = [0.0] * 4, [0.0] * 4, [0.0] * 4
-        self.slip, self.imu_noise = slip, imu_noise
+        self.slip, self.motor_gain, self.imu_noise = slip, motor_gain, imu_noise
         self.random = random.Random(seed)
         self.imu_filtered = None
 
+    def encoder_velocity(self):
+        return tuple(self.kin.forward(self.steering, self.wheels))
+
     def true_velocity(self):
-        return tuple(self.slip * v for v in self.kin.forward(self.steering, self.wheels))
+        return tuple(self.slip * v for v in self.encoder_velocity())
 
     def step(self, command):
         for i in range(4):
@@ -48,16 +65,14 @@ class IdealPlant(object):
             rate = max(-3.0, min(3.0, wanted))
             self.rates[i] = rate
             self.steering[i] += rate * DT
-            self.wheels[i] += (command.wheel_speeds[i] - self.wheels[i]) * DT / 0.05
+            self.wheels[i] += (self.motor_gain * command.wheel_speeds[i] - self.wheels[i]) * DT / 0.05
 
     def measure(self):
-        true = self.true_velocity()
-        imu = true[2] + self.random.gauss(0.0, self.imu_noise)
-        alpha = 1.0 - math.exp(-DT / 0.3)
+        imu = self.true_velocity()[2] + self.random.gauss(0.0, self.imu_noise)
+        alpha = 1.0 - math.exp(-DT / SHIPPED['imu_time_constant'])
         self.imu_filtered = imu if self.imu_filtered is None else self.imu_filtered + alpha * (imu - self.imu_filtered)
-        # the odometry: encoders through the forward kinematics, scaled by the slip as a wheel odometry
-        # fused with a ground reference would be (the loop must close on what is really achieved)
-        return mc.Measurement(true, self.imu_filtered, list(self.steering), list(self.rates), list(self.wheels))
+        return mc.Measurement(self.encoder_velocity(), self.imu_filtered, list(self.steering), list(self.rates),
+                              list(self.wheels))
 
 
 def run(control, plant, seconds, log=None):
@@ -133,22 +148,55 @@ def test_a_step_of_no_time_keeps_the_steering_commands():
     assert controller.steer([1.0] * 4, measurement, 0.01) != pytest.approx([0.1, -0.2, 0.3, 0.0])
 
 
+def mean_of_last(log, seconds, velocity):
+    rows = [velocity(m) for _, m in log[-int(round(seconds / DT)):]]
+    return [sum(r[k] for r in rows) / len(rows) for k in range(3)]
+
+
 @pytest.mark.parametrize('goal, mode', [
     ((0.05, 0.0, 0.0), LINEAR), ((0.0, 0.05, 0.0), LINEAR), ((0.035, 0.035, 0.0), LINEAR),
-    ((0.05, 0.0, 0.1), FREE), ((0.0, 0.0, 0.1), ORIENTATION),
+    ((0.05, 0.0, 0.1), FREE),
 ])
-def test_each_mode_settles_within_5_percent_despite_slip(goal, mode):
-    control, plant = make_control(), IdealPlant(slip=0.85, imu_noise=0.02 if mode == ORIENTATION else 0.0)
+def test_encoder_loops_settle_within_5_percent_despite_weak_motors(goal, mode):
+    """The motors deliver 85 % of their command; the encoders see it and the corrections make it up:
+    the true velocity (no slip here) settles within 5 % of each commanded component, the others near 0."""
+    control, plant = make_control(), IdealPlant(motor_gain=0.85)
     assert control.set_goal(*goal) == mode
     log = []
     run(control, plant, 8.0, log)
-    achieved = [sum(m.odometry[k] for _, m in log[-200:]) / 200 for k in range(3)]   # the last 2 s
-    for want, got in zip(goal, achieved):
-        if abs(want) > 0:
-            assert abs(got - want) <= 0.05 * abs(want), (goal, achieved)
+    achieved = mean_of_last(log, 2.0, lambda m: m.odometry)   # slip 1: the encoders' velocity is the true one
+    for k, (want, got) in enumerate(zip(goal, achieved)):
+        # commanded: within 5 %; held at 0: within the experiment's drift / spin limits
+        bound = 0.05 * abs(want) if want else (0.0025, 0.0025, 0.005)[k]
+        assert abs(got - want) <= bound, (goal, achieved)
     assert all(c.mode == mode for c, _ in log)
-    # the corrections, not the feed-forward, made up the 15 % slip
-    assert any(abs(c.u) > 0.05 for c in control.controllers[mode].wheels)
+    assert any(abs(c.u) > 0.05 for c in control.controllers[mode].wheels)   # corrections, not the feed-forward
+
+
+def test_orientation_loop_closes_on_the_imu_despite_slip():
+    """Slip of 15 % that the encoders cannot see, and IMU noise: the orientation loop closes on the IMU, so
+    the true theta_dot settles within 5 % while the encoder odometry reads more."""
+    goal = (0.0, 0.0, 0.1)
+    control, plant = make_control(), IdealPlant(slip=0.85, imu_noise=0.02)
+    assert control.set_goal(*goal) == ORIENTATION
+    log = []
+    run(control, plant, 12.0, log)
+    true_theta = [plant.slip * m.odometry[2] for _, m in log[-300:]]
+    assert sum(true_theta) / len(true_theta) == pytest.approx(0.1, rel=0.05)
+    assert mean_of_last(log, 3.0, lambda m: m.odometry)[2] > 0.1 * 1.1   # the encoders overstate it
+    assert all(c.mode == ORIENTATION for c, _ in log)
+
+
+def test_linear_loop_cannot_see_slip():
+    """What the encoder odometry cannot do: with 15 % slip the linear loop holds the *encoders* at the
+    set-point and the robot really makes 85 % of it (the experiment, on the simulator's ground truth,
+    is where real slip is judged)."""
+    control, plant = make_control(), IdealPlant(slip=0.85)
+    control.set_goal(0.05, 0.0, 0.0)
+    log = []
+    run(control, plant, 8.0, log)
+    assert mean_of_last(log, 2.0, lambda m: m.odometry)[0] == pytest.approx(0.05, rel=0.05)
+    assert plant.true_velocity()[0] == pytest.approx(0.85 * 0.05, rel=0.05)
 
 
 def test_wheels_never_drive_while_steering_and_stop_before_it():

@@ -239,3 +239,19 @@ def test_urdf_passes_check_urdf_when_installed():
     out = subprocess.run([tool, default_urdf_path()], capture_output=True, text=True, timeout=30)
     assert out.returncode == 0, out.stdout + out.stderr
     assert 'Successfully Parsed' in out.stdout
+
+
+def test_command_bias_is_a_constant_disturbance():
+    with ServoPlant(command_mode='velocity', time_step=STEP, command_bias=-0.3) as plant:
+        assert plant.set_command(0.0)
+        run(plant, 1.0)
+        assert plant.velocity == pytest.approx(-0.3, rel=1e-3)   # turns on a 0 command
+        assert plant.set_command(10.0)
+        run(plant, 0.1)
+        assert plant.velocity == pytest.approx(plant.max_velocity, rel=1e-3)   # clipped after the bias
+    with ServoPlant(command_mode='position', time_step=STEP, command_bias=0.2) as plant:
+        assert plant.set_command(0.5)
+        run(plant, 2.0)
+        assert plant.position == pytest.approx(0.7, abs=1e-3)
+    with pytest.raises(ValueError, match='command_bias'):
+        ServoPlant(time_step=STEP, command_bias=float('nan'))

@@ -16,6 +16,9 @@ only, the controllers never see it) and the server's feedback, then writes to ``
 
 The targets of issue 5 are checked and printed: steady-state error <= 5 % of each commanded component,
 the expected mode throughout every set-point, the robot attached (gap below ``~detach_gap``) all along.
+The components a set-point leaves at 0 are bounded too (issue 10): their mean over the last ``~ss_window``
+s within ``DRIFT_LIMIT`` (sideways or forward drift, m/s) or ``SPIN_LIMIT`` (rad/s), so that a robot that
+drifts or spins while it holds another component does not pass.
 Exits 0 when every target is met, 1 otherwise.
 
 :ROS Parameters:
@@ -50,6 +53,10 @@ from tutorial_controller.step_metrics import step_metrics
 
 AXES = ('x_dot', 'y_dot', 'theta_dot')
 TARGET_SS_ERROR = 0.05
+# Uncommanded components: 5 % of the experiment's speeds (0.05 m/s, 0.1 rad/s), the commanded ones' band.
+DRIFT_LIMIT = 0.0025   # m/s, x_dot or y_dot
+SPIN_LIMIT = 0.005     # rad/s, theta_dot
+UNCOMMANDED_LIMITS = (DRIFT_LIMIT, DRIFT_LIMIT, SPIN_LIMIT)
 
 PARAMS = [
     P.Param('hold', 20.0, float, P.positive, 's per set-point'),
@@ -89,7 +96,7 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
         samples = [(t, xi, pos) for t, xi, pos in truth if start <= t < end]
         fb = [(t, m, ph) for t, i, m, ph in feedback if i == index]
         row = {'label': label, 'goal': list(goal), 'expected_mode': mode, 'start': start, 'end': end,
-               'modes': sorted({m for _, m, _ in fb}), 'axes': {}, 'ended_early': ended_early}
+               'modes': sorted({m for _, m, _ in fb}), 'axes': {}, 'uncommanded': {}, 'ended_early': ended_early}
         # Re-orienting: feedback samples outside the driving phase, each worth its interval.
         reorienting = 0.0
         for (t0, _, phase), (t1, _, _) in zip(fb, fb[1:]):
@@ -102,7 +109,14 @@ def evaluate(setpoints, truth, feedback, ss_window, wheel_radius, tank_radius, d
         row['attached'] = bool(gaps) and max(gaps) < detach_gap
         row['mode_ok'] = bool(fb) and row['modes'] == [mode]
         ok = row['mode_ok'] and row['attached'] and ended_early is None
+        tail = [xi for t, xi, _ in samples if t >= end - ss_window]
         for k, axis in enumerate(AXES):
+            if goal[k] == 0.0 and tail:
+                # held at 0: the mean over the steady-state window, against its stated limit
+                mean = sum(xi[k] for xi in tail) / len(tail)
+                row['uncommanded'][axis] = {'mean': mean, 'limit': UNCOMMANDED_LIMITS[k],
+                                            'ok': abs(mean) <= UNCOMMANDED_LIMITS[k]}
+                ok = ok and row['uncommanded'][axis]['ok']
             if goal[k] == 0.0 or not samples:
                 continue
             times = [t for t, _, _ in samples]
@@ -146,6 +160,11 @@ def format_rows(rows):
                 row['reorienting_time'],
                 cell(None if row['max_gap'] is None else 1000 * row['max_gap'], '%.2f'),
                 'yes' if (f['ss_ok'] and row['mode_ok'] and row['attached']) else 'NO'))
+    for row in rows:
+        for axis, u in row.get('uncommanded', {}).items():
+            lines.append('%-18s %-11s %-9s %8s   held at 0: mean %+.4f (limit %.4f) %s' % (
+                row['label'], '/'.join(row['modes']) or '-', axis, '0', u['mean'], u['limit'],
+                'yes' if u['ok'] else 'NO'))
     for row in rows:
         if row['ended_early']:
             lines.append('%s: the goal ended early: %s' % (row['label'], row['ended_early']))

@@ -12,6 +12,11 @@ The servo stands in for the chapter's V-REP servo scene. Two ways to drive it, a
     The command is the target joint speed (rad/s), clipped to the speed limit: PyBullet's VELOCITY_CONTROL
     motor with the torque limit (the horn reaches 6 rad/s from rest in about 15 ms).
 
+``command_bias`` (default 0) is added to every command before it is clipped: a constant disturbance, like
+a drive's offset or a load that turns the horn back (in velocity mode the servo turns at ``command_bias``
+on a 0 command). A proportional law leaves a steady error of bias / kp against it; only an integral term
+removes it. Tests use it to need the integral.
+
 Torque, speed and travel limits come from the URDF's ``<limit>`` on the joint, so the URDF is the one place
 that states them. PyBullet's own defaults that would fight the command are switched off: link and joint
 damping are zeroed, the URDF inertia is used (PyBullet otherwise recomputes it from the collision box), and
@@ -49,7 +54,7 @@ class ServoPlant(object):
     """
 
     def __init__(self, urdf_path=None, command_mode='velocity', time_step=1e-3, joint_name=DEFAULT_JOINT,
-                 initial_position=0.0, position_bandwidth=8.0, gui=False):
+                 initial_position=0.0, position_bandwidth=8.0, gui=False, command_bias=0.0):
         import pybullet
         if command_mode not in COMMAND_MODES:
             raise ValueError('command_mode must be one of %s, got %r' % (', '.join(COMMAND_MODES), command_mode))
@@ -61,6 +66,9 @@ class ServoPlant(object):
         self.command_mode = command_mode
         self.time_step = float(time_step)
         self.position_bandwidth = float(position_bandwidth)
+        if not math.isfinite(command_bias):
+            raise ValueError('command_bias must be finite, got %r' % (command_bias,))
+        self.command_bias = float(command_bias)
         self.urdf_path = urdf_path or default_urdf_path()
         if not os.path.isfile(self.urdf_path):
             raise ValueError('no URDF at %s' % self.urdf_path)
@@ -121,6 +129,7 @@ class ServoPlant(object):
             return False
         if not math.isfinite(value):
             return False
+        value += self.command_bias
         if self.command_mode == 'position':
             if self.limited:
                 value = min(max(value, self.lower_limit), self.upper_limit)

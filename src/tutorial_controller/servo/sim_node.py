@@ -30,6 +30,8 @@ PARAMS = [
     P.Param('joint_name', DEFAULT_JOINT, str, None, 'the driven joint, and the name in the JointState'),
     P.Param('initial_position', 0.0, float, None, 'joint angle at start, rad'),
     P.Param('position_bandwidth', 8.0, float, P.positive, 'position mode: loop gain, (rad/s) per rad of error'),
+    P.Param('command_bias', 0.0, float, None,
+            'added to every command (rad/s or rad): a constant disturbance that only an integral removes'),
     P.Param('encoder_rate', 100.0, float, P.positive, 'encoder readings per simulated second'),
     P.Param('encoder_delay', 0.0, float, P.non_negative, 'age of the published reading, s'),
     P.Param('encoder_noise', 0.0, float, P.non_negative, 'std dev of Gaussian noise on the position, rad'),
@@ -56,7 +58,8 @@ class ServoSim(object):
         self.plant = ServoPlant(cfg['urdf'] or default_urdf_path(), command_mode=cfg['command_mode'],
                                 time_step=self.step_s, joint_name=cfg['joint_name'],
                                 initial_position=cfg['initial_position'],
-                                position_bandwidth=cfg['position_bandwidth'], gui=cfg['gui'])
+                                position_bandwidth=cfg['position_bandwidth'], gui=cfg['gui'],
+                                command_bias=cfg['command_bias'])
         rtf = cfg['real_time_factor'] if use_sim_time else 1.0
         if not use_sim_time and cfg['real_time_factor'] != 1.0:
             rospy.logwarn('servo_sim: /use_sim_time is false, so it runs in real time (~real_time_factor %g '
