@@ -13,10 +13,10 @@ frame), which preempts the one before.
 """
 import math
 
-import rospy
 from geometry_msgs.msg import Twist
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
+from tutorial_controller.ros.node import run_node
 from tutorial_controller.air2.server import ACTION_NAME
 
 
@@ -49,6 +49,4 @@ class Air2Client(TopicGoalClient):
 
 
 def main():
-    rospy.init_node('air2_client')
-    Air2Client()
-    rospy.spin()
+    run_node('air2_client', Air2Client)

@@ -10,18 +10,18 @@ and lets dynamic_reconfigure (cfg/Pid.cfg) change kp, ki and kd at run time with
     ``~tracking_gain`` (1.0): 1/s, back_calculation only.
     ``~derivative_on`` ('error'): 'error' (chapter) | 'measurement' (no derivative kick).
     ``~derivative_filter`` (0.0): s, derivative low-pass time constant; 0 = off.
-    Plus every ``servo_server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``,
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~joint_name``, ``~command_mode``,
     ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
-Topics: see ``servo_server``. Dynamic reconfigure: ``/TutorialServer/set_parameters`` (kp, ki, kd).
+Topics: see ``servo.server``. Dynamic reconfigure: ``/TutorialServer/set_parameters`` (kp, ki, kd).
 """
 import math
-import sys
 
 import rospy
 
-from tutorial_controller.params import Param, ParamError, non_negative, one_of, read_private
-from tutorial_controller.pid import ANTI_WINDUP_MODES, DERIVATIVE_SOURCES, PidLaw
+from tutorial_controller.params import Param, ParamError, non_negative, one_of, ordered_limits
+from tutorial_controller.pid import ANTI_WINDUP_MODES, CHAPTER_GAINS, DERIVATIVE_SOURCES, PidLaw
+from tutorial_controller.ros.node import read_private, run_node
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 GAIN_MAX = 100.0   # cfg/Pid.cfg's upper bound
@@ -32,7 +32,8 @@ def gain(value):
 
 
 PID_PARAMS = [
-    Param('kp', 1.5, float, gain), Param('ki', 0.1, float, gain), Param('kd', 0.0, float, gain),
+    Param('kp', CHAPTER_GAINS['kp'], float, gain), Param('ki', CHAPTER_GAINS['ki'], float, gain),
+    Param('kd', CHAPTER_GAINS['kd'], float, gain),
     Param('output_min', -math.pi), Param('output_max', math.pi),
     Param('anti_windup', 'clamp', str, one_of(*ANTI_WINDUP_MODES)),
     Param('tracking_gain', 1.0, float, non_negative),
@@ -46,9 +47,7 @@ NODE_PARAMS = PID_PARAMS + SERVO_PARAMS
 
 def check_output_limits(settings):
     """The one check across params; returns the settings when they are fine."""
-    if not settings['output_min'] < settings['output_max']:
-        raise ParamError('~output_min (%r) must be < ~output_max (%r)' % (
-            settings['output_min'], settings['output_max']))
+    ordered_limits(settings['output_min'], settings['output_max'])
     return settings
 
 
@@ -69,20 +68,23 @@ class PidServer(object):
         self._reconfigure = Server(PidConfig, self._on_reconfigure)
 
     def _on_reconfigure(self, config, level):
+        """Takes new gains without a bump; a value the ~kp/~ki/~kd specs refuse (dynamic_reconfigure clamps
+        to the bounds but lets NaN through) is refused with one error line, and the gains in force are
+        reported back."""
+        requested = {'kp': config.kp, 'ki': config.ki, 'kd': config.kd}
+        specs = {spec.name: spec for spec in PID_PARAMS}
         with self.servo.lock:
             law = self.servo.law
-            if (config.kp, config.ki, config.kd) != (law.kp, law.ki, law.kd):
-                law.set_gains(config.kp, config.ki, config.kd)
+            try:
+                gains = {name: specs[name].convert(value) for name, value in requested.items()}
+            except ParamError as error:
+                rospy.logerr('%s: gains not changed: %s', rospy.get_name(), error)
+                config.kp, config.ki, config.kd = law.kp, law.ki, law.kd
+                return config
+            if (gains['kp'], gains['ki'], gains['kd']) != (law.kp, law.ki, law.kd):
+                law.set_gains(gains['kp'], gains['ki'], gains['kd'])
                 rospy.loginfo('%s: gains kp %.4g ki %.4g kd %.4g', rospy.get_name(), law.kp, law.ki, law.kd)
         return config
 
-
 def main():
-    rospy.init_node('TutorialServer')
-    try:
-        settings = check_output_limits(read_private(NODE_PARAMS))
-    except ParamError as error:
-        rospy.logfatal('%s: bad parameter: %s', rospy.get_name(), error)
-        sys.exit(2)
-    PidServer(settings)
-    rospy.spin()
+    run_node('TutorialServer', lambda: PidServer(check_output_limits(read_private(NODE_PARAMS))))
