@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench clean
+.PHONY: setup viz-setup build demo test unit rostest bench mutants clean
 
 setup:
 	@bash tools/setup.sh
@@ -30,6 +30,11 @@ rostest: build
 
 bench: build
 	@tools/env.sh rosrun tutorial_controller bench
+
+# The mutation check (not part of `make test`): hand-written bugs in the runtime code, each applied to a
+# scratch copy (output/mutants/), must make the tests meant to catch it fail. Prints `mutants: K/N killed`.
+mutants: build
+	@/usr/bin/python3 tools/mutants.py
 
 clean:
 	rm -rf .ws output

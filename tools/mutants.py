@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""The mutation check (`make mutants`; not part of `make test`): does the suite fail where the code is wrong?
+
+Each mutant is a small, plausible bug in the runtime code (or its shipped config), written as an exact
+search/replace patch. For each one this tool applies the patch to a scratch copy of the checkout, runs only
+the tests that should catch it (unit test files first, then rostests; it stops at the first that fails)
+and prints a table: mutant, tests run, killed or survived, seconds; then ``mutants: K/N killed``.
+
+A patch whose search text does not occur exactly once in its file is reported **stale** (the code moved
+on: rewrite the mutant), never counted as killed. Before the mutants, the same tests run once unmutated
+(the baseline): a test that fails without a mutant would "kill" every mutant for nothing.
+
+The scratch copy is ``output/mutants/checkout``: the checkout's files (tracked and untracked, not the
+ignored ones) with its own catkin workspace ``.ws`` (``tools/build.sh`` links a workspace to the entries
+of *its* checkout, so the scratch copy needs its own); the venv is reused (``VENV``, default the
+checkout's ``.venv``).
+
+    python3 tools/mutants.py                 # all mutants
+    python3 tools/mutants.py pid-kp-sign ... # some, by name
+    python3 tools/mutants.py --list          # names and the tests each one runs
+    python3 tools/mutants.py --no-baseline   # skip the unmutated run
+Exit status 0 only when every mutant selected was killed.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCRATCH = os.path.join(ROOT, 'output', 'mutants', 'checkout')
+TEST_TIMEOUT = 900   # s per test run: a mutant that hangs a test is killed by the test's own time limit first
+
+
+class Mutant(object):
+    def __init__(self, name, path, old, new, tests, why):
+        self.name, self.path, self.old, self.new, self.why = name, path, old, new, why
+        self.tests = list(tests)   # 'test/unit/x.py' (pytest) or 'name.test' (rostest), in the order run
+
+
+SRC = 'src/tutorial_controller/'
+MUTANTS = [
+    # --- pure cores ------------------------------------------------------------------------------
+    Mutant('pid-kp-sign', SRC + 'pid.py',
+           'return self.kp * error + self.ki * err_sum + self.kd * derivative',
+           'return -self.kp * error + self.ki * err_sum + self.kd * derivative',
+           ['test/unit/test_pid.py'], 'the proportional gain acts the wrong way'),
+    Mutant('pid-no-integral', SRC + 'pid.py',
+           'return self.kp * error + self.ki * err_sum + self.kd * derivative',
+           'return self.kp * error + self.kd * derivative',
+           ['test/unit/test_pid.py', 'pid_integral.test'], 'a dead integral term'),
+    Mutant('pid-node-ki-not-passed', SRC + 'servo/pid_node.py',
+           "PidLaw(kp=settings['kp'], ki=settings['ki'], kd=settings['kd'],",
+           "PidLaw(kp=settings['kp'], kd=settings['kd'],",
+           ['pid_integral.test'], "the node builds its law without ~ki (the law's default instead)"),
+    Mutant('pid-integral-clamp-removed', SRC + 'pid.py',
+           "        if self.anti_windup == 'clamp':\n            err_sum = clamp(err_sum, self.output_min, self.output_max)\n",
+           '',
+           ['test/unit/test_pid.py'], "the chapter's clamp of errSum removed (windup)"),
+    Mutant('pid-derivative-on-error-always', SRC + 'pid.py',
+           "if self.derivative_on == 'error':",
+           'if True:',
+           ['test/unit/test_pid.py'], 'derivative on error even when derivative_on is measurement'),
+    Mutant('pid-integral-without-dt', SRC + 'pid.py',
+           'err_sum = self.err_sum + error * dt',
+           'err_sum = self.err_sum + error',
+           ['test/unit/test_pid.py'], 'the integral sums errors, not error x dt'),
+    Mutant('fuzzy-rule-consequent-swapped', 'config/fuzzy/servo.yaml',
+           '  - [N, P, Z]\n',
+           '  - [N, P, NS]\n',
+           ['test/unit/test_fuzzy_engine.py'], "a rule of the chapter's Table 1 with another consequent"),
+    Mutant('fuzzy-breakpoint-moved', 'config/fuzzy/servo.yaml',
+           '  - name: e\n    range: [-7, 7]\n    terms:\n      N: [trapezoid, -7, -7, -1.75, 0]',
+           '  - name: e\n    range: [-7, 7]\n    terms:\n      N: [trapezoid, -7, -7, -1.5, 0]',
+           ['test/unit/test_fuzzy_engine.py'], "a membership breakpoint of e's N term moved"),
+    Mutant('fuzzy-shoulder-end-zero', SRC + 'fuzzy/membership.py',
+           '    if x < a or x > d:\n        return 0.0',
+           '    if x < a or x >= d:\n        return 0.0',
+           ['test/unit/test_fuzzy_engine.py'], 'a shoulder term is 0 at its range end (fuzzylite: 1)'),
+    Mutant('fuzzy-out-of-range-clamped', SRC + 'fuzzy/compiled.py',
+           '            if not self._clamp:\n                return [0.0] * len(shapes)\n',
+           '',
+           ['test/unit/test_fuzzy_engine.py'], 'out-of-range inputs clamped instead of firing nothing'),
+    Mutant('fuzzy-law-increment-sign', SRC + 'fuzzy/law.py',
+           'self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)',
+           'self.u = min(max(self.u - out * self.gain, self.output_min), self.output_max)',
+           ['test/unit/test_fuzzy_law.py'], 'the incremental law integrates the wrong way'),
+    Mutant('settle-immediately', SRC + 'settle.py',
+           'return now - self.inside_since >= self.settle_time',
+           'return True',
+           ['test/unit/test_servo_server_logic.py'], 'success as soon as the error enters the band'),
+    Mutant('servo-goal-limits-removed', SRC + 'servo/logic.py',
+           'if not low <= setpoint <= high:',
+           'if False:',
+           ['test/unit/test_servo_server_logic.py'], 'goals outside ~position_limits accepted'),
+    Mutant('air2-speed-limit-removed', SRC + 'air2/switcher.py',
+           'if speed > self.max_linear_speed:',
+           'if False:',
+           ['test/unit/test_air2_switcher.py'], 'AIR-2 goals beyond max_linear_speed accepted'),
+    Mutant('switcher-xdot-thetadot-linear', SRC + 'air2/switcher.py',
+           '        if moving and turning:\n            return FREE\n',
+           '',
+           ['test/unit/test_air2_switcher.py'], 'x_dot + theta_dot gets the linear controller, not free'),
+    Mutant('sequencer-drives-before-steered', SRC + 'air2/sequencer.py',
+           'if self.phase == STEERING and all(abs(m - t) <= self.steer_tolerance',
+           'if self.phase == STEERING and any(abs(m - t) <= self.steer_tolerance',
+           ['test/unit/test_air2_sequencer.py'], 'driving once one wheel, not all four, is steered'),
+    Mutant('kinematics-steering-sign', SRC + 'air2/kinematics.py',
+           'math.atan2(vy, vx), speed, None if current_steering is None else current[i])',
+           'math.atan2(-vy, vx), speed, None if current_steering is None else current[i])',
+           ['test/unit/test_air2_kinematics.py'], 'the inverse kinematics steer the mirrored way'),
+    Mutant('sensor-timeout-ignored', SRC + 'readings.py',
+           'if age > timeout:',
+           'if False:',
+           ['test/unit/test_readings.py', 'pid_encoder_timeout.test'], 'a silent sensor never aborts a goal'),
+    # --- the control-server base (ros/control_server.py, as main has it since 7fc75a0) -------------
+    Mutant('safe-command-skipped-on-cancel', SRC + 'ros/control_server.py',
+           "self.finish('preempt', 'canceled by a client')",
+           "self.finish('preempt', 'canceled by a client', safe=False)",
+           ['pid_preempt.test', 'fuzzy_preempt.test'], 'a cancel leaves the last command in force'),
+    Mutant('safe-command-skipped-on-sensor-timeout', SRC + 'ros/control_server.py',
+           "            self.finish('abort', problem)\n            return\n        dt =",
+           "            self.finish('abort', problem, safe=False)\n            return\n        dt =",
+           ['pid_encoder_timeout.test'], 'an encoder timeout aborts but leaves the servo driven'),
+    Mutant('time-jump-handling-removed', SRC + 'ros/control_server.py',
+           "        with self.lock:\n            rospy.logwarn('%s: ROS time moved backwards",
+           "        return\n        with self.lock:\n            rospy.logwarn('%s: ROS time moved backwards",
+           ['pid_time_jump.test'], 'a simulator restart neither ends the goal nor lets new goals in'),
+    Mutant('dt-from-wall-time', SRC + 'ros/control_server.py',
+           '        dt = (now - self._last_step).to_sec()\n',
+           '        import time\n        wall = time.monotonic()\n'
+           '        dt = wall - getattr(self, "_wall_step", wall)\n        self._wall_step = wall\n',
+           ['pid_convergence.test'], 'the control step measures dt on the wall clock, not ROS time'),
+]
+
+
+def run(cmd, env=None, cwd=None, timeout=TEST_TIMEOUT, log=None):
+    """Return code of ``cmd``; its output goes to ``log`` (a path) or nowhere."""
+    with open(log or os.devnull, 'w') as out:
+        try:
+            return subprocess.run(cmd, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                  timeout=timeout).returncode
+        except subprocess.TimeoutExpired:
+            out.write('\n[mutants] timed out after %d s\n' % timeout)
+            return -1
+
+
+def checkout_files():
+    listed = subprocess.run(['git', 'ls-files', '-z', '--cached', '--others', '--exclude-standard'], cwd=ROOT,
+                            check=True, stdout=subprocess.PIPE).stdout.decode()
+    return [p for p in listed.split('\0') if p and os.path.isfile(os.path.join(ROOT, p))]
+
+
+def make_scratch(env):
+    """A fresh copy of the checkout's files in SCRATCH, built into SCRATCH/.ws."""
+    if os.path.isdir(SCRATCH):
+        for entry in os.listdir(SCRATCH):   # keep .ws: catkin_make only redoes what changed
+            if entry != '.ws':
+                path = os.path.join(SCRATCH, entry)
+                shutil.rmtree(path) if os.path.isdir(path) and not os.path.islink(path) else os.remove(path)
+    for rel in checkout_files():
+        target = os.path.join(SCRATCH, rel)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copy2(os.path.join(ROOT, rel), target)
+    log = os.path.join(os.path.dirname(SCRATCH), 'build.log')
+    if run(['bash', os.path.join(SCRATCH, 'tools', 'build.sh')], env=env, log=log) != 0:
+        sys.exit('mutants: the scratch workspace did not build (log: %s)' % log)
+
+
+def run_tests(tests, env, log_dir, label):
+    """Runs ``tests`` in order, stopping at the first failure. Returns (failed test or None, tests run)."""
+    ran = []
+    for test in tests:
+        ran.append(test)
+        log = os.path.join(log_dir, '%s.%s.log' % (label, os.path.basename(test)))
+        if test.endswith('.test'):
+            rc = run(['bash', os.path.join(SCRATCH, 'tools', 'run_tests.sh'), test], env=env, log=log)
+        else:
+            rc = run([os.path.join(SCRATCH, 'tools', 'env.sh'), 'python', '-m', 'pytest', '-x', '-q',
+                      '-p', 'no:cacheprovider', os.path.join(SCRATCH, test)], env=env, cwd=SCRATCH, log=log)
+            if rc == 5:
+                sys.exit('mutants: %s collected no tests (log: %s)' % (test, log))
+        if rc != 0:
+            return test, ran
+    return None, ran
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('names', nargs='*', help='mutants to run (default: all)')
+    parser.add_argument('--list', action='store_true', help='list the mutants and exit')
+    parser.add_argument('--no-baseline', action='store_true', help='skip the unmutated run of the tests')
+    args = parser.parse_args(argv)
+    known = {m.name: m for m in MUTANTS}
+    unknown = [n for n in args.names if n not in known]
+    if unknown:
+        parser.error('unknown mutants: %s' % ', '.join(unknown))
+    selected = [known[n] for n in args.names] if args.names else MUTANTS
+    if args.list:
+        for m in selected:
+            print('%-40s %-32s %s\n%40s %s' % (m.name, m.path.replace(SRC, ''), m.why, '', ', '.join(m.tests)))
+        return 0
+
+    env = dict(os.environ, WS=os.path.join(SCRATCH, '.ws'), VENV=os.environ.get('VENV', os.path.join(ROOT, '.venv')),
+               TEST_OUTPUT=os.path.join(SCRATCH, 'output', 'test'))
+    log_dir = os.path.join(os.path.dirname(SCRATCH), 'logs')
+    print('mutants: scratch copy %s (venv %s)' % (SCRATCH, env['VENV']), flush=True)
+    make_scratch(env)
+    shutil.rmtree(log_dir, ignore_errors=True)
+    os.makedirs(log_dir)
+
+    if not args.no_baseline:
+        tests = []
+        for m in selected:
+            tests += [t for t in m.tests if t not in tests]
+        tests.sort(key=lambda t: t.endswith('.test'))   # unit tests first
+        start = time.monotonic()
+        failed, _ = run_tests(tests, env, log_dir, 'baseline')
+        if failed:
+            sys.exit('mutants: %s fails WITHOUT a mutant: fix it first (log in %s)' % (failed, log_dir))
+        print('baseline: %d test files pass unmutated (%.0f s)' % (len(tests), time.monotonic() - start), flush=True)
+
+    rows = []
+    header = '%-40s %-58s %-9s %7s' % ('mutant', 'tests run', 'result', 'seconds')
+    print(header + '\n' + '-' * len(header), flush=True)
+    for m in selected:
+        path = os.path.join(SCRATCH, m.path)
+        with open(path) as f:
+            original = f.read()
+        start = time.monotonic()
+        count = original.count(m.old)
+        if count != 1:
+            result, ran = 'stale', ['(search text found %d times)' % count]
+        else:
+            try:
+                with open(path, 'w') as f:
+                    f.write(original.replace(m.old, m.new))
+                failed, ran = run_tests(m.tests, env, log_dir, m.name)
+            finally:
+                with open(path, 'w') as f:
+                    f.write(original)
+            result = 'killed' if failed else 'survived'
+        rows.append((m, result))
+        print('%-40s %-58s %-9s %7.1f' % (m.name, ', '.join(os.path.basename(t) for t in ran), result,
+                                          time.monotonic() - start), flush=True)
+    killed = sum(1 for _, result in rows if result == 'killed')
+    for m, result in rows:
+        if result != 'killed':
+            print('%s %s: %s (%s)' % (result.upper(), m.name, m.why, m.path))
+    print('mutants: %d/%d killed' % (killed, len(rows)))
+    return 0 if killed == len(rows) else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
