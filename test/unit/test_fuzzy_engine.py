@@ -26,18 +26,13 @@ with open(SERVO_YAML) as _f:
 
 
 def own_membership(spec, x):
-    """fuzzylite's triangle/trapezoid at x, from the YAML list [shape, vertices...], written out here."""
+    """fuzzylite's triangle/trapezoid at x, from the YAML list [shape, vertices...]: linear interpolation
+    through the vertices (a shoulder, a == b or c == d, is 1 up to its end), 0 outside [a, d]."""
     kind, vertices = spec[0], [float(v) for v in spec[1:]]
     a, b, c, d = (vertices[0], vertices[1], vertices[1], vertices[2]) if kind == 'triangle' else vertices
-    if x < a or x > d:
+    if not a <= x <= d:
         return 0.0
-    if x < b:
-        return (x - a) / (b - a)
-    if x <= c:
-        return 1.0
-    if x < d:
-        return (d - x) / (d - c)
-    return 1.0 if c == d else 0.0
+    return float(np.interp(x, [a, b, c, d], [0.0 if a < b else 1.0, 1.0, 1.0, 0.0 if c < d else 1.0]))
 
 
 def own_evaluation(raw, inputs, out_of_range, output_curves=None):
