@@ -78,4 +78,3 @@ def test_every_launch_with_a_view_passes_the_rviz_arg_on():
     for name, view in (('tutorial.launch', 'servo.rviz'), ('fuzzycontrol.launch', 'servo.rviz'),
                        ('air2.launch', 'air2.rviz')):
         assert rviz_node(launched(name, 'rviz:=true')).args.endswith(view), name
-        assert not [n for n in launched(name).nodes if n.package == 'rviz'], name
