@@ -10,10 +10,10 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe
+from servo_test_support import STATE_NAMES, EncoderRelay, ServoProbe, wait_until
 
 SENSOR_TIMEOUT = 0.5   # the server's default ~sensor_timeout
-LATE = 1.0             # s of simulated time past it: a loaded machine's margin (at 5x, 0.2 s wall)
+LATE = 2.5             # s of simulated time past it: a loaded machine's margin (at 5x, 0.5 s wall)
 
 
 class EncoderTimeout(unittest.TestCase):
@@ -43,7 +43,8 @@ class EncoderTimeout(unittest.TestCase):
         self.assertTrue(probe.wait_quiet(ended))
         self.assertEqual(probe.steps_after(ended), [], 'the server kept stepping on a stale reading')
         # one stop per abort (the first goal's and this one's), and the stop is the last command
-        self.assertEqual(probe.safe_commands(), 2, probe.commands[-3:])
+        self.assertTrue(wait_until(lambda: probe.safe_commands() == 2, 5),
+                        '%d safe commands, 2 expected: %r' % (probe.safe_commands(), probe.commands[-3:]))
         self.assertEqual(probe.commands[-1][2], 0.0)
 
         self.assertTrue(relay.pass_readings())

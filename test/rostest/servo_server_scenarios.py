@@ -39,8 +39,10 @@ def preempt_then_cancel(test, probe):
     test.assertIsNotNone(ended, 'no result message for the cancelled goal')
     test.assertTrue(probe.wait_quiet(ended), 'the topics never went quiet after the cancel')
     test.assertEqual(probe.steps_after(ended), [], 'the server kept stepping after the cancel')
-    test.assertEqual(probe.safe_commands(), 1, 'commands beyond the control steps: one safe command expected, '
-                     'last commands %r' % probe.commands[-3:])
+    # counted once all is in (a command lands before its step's error): exactly the cancel's safe command
+    test.assertTrue(wait_until(lambda: probe.safe_commands() == 1, 5),
+                    '%d commands beyond the control steps, one safe command expected; last commands %r'
+                    % (probe.safe_commands(), probe.commands[-3:]))
     return probe.commands[-1][2]
 
 
