@@ -33,6 +33,9 @@ class TimeJump(unittest.TestCase):
         fresh = actionlib.SimpleActionClient('pid_control', TutorialAction)
         self.assertTrue(wait_until(lambda: fresh.wait_for_server(rospy.Duration(0.1)), 20),
                         'a client started after the jump never sees the server')
+        # readings from before the jump were dropped: a goal sent before the new simulator's first reading
+        # reaches the server is rightly ABORTED "no reading ... yet"
+        self.assertTrue(probe.wait_for_encoder(), 'no reading of the new simulator reached the server')
         second = probe.send(-0.5)
         self.assertTrue(probe.wait_active(second), STATE_NAMES.get(probe.status(second)))
         self.assertTrue(probe.wait_settled_near(-0.5, 0.05, 40), 'the goal after the jump does not converge')

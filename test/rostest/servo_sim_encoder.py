@@ -15,9 +15,9 @@ class EncoderModel(SimTestCase):
     clock = False
 
     def test_1_rate_in_sim_time(self):
-        start = rospy.get_time()
+        start = math.floor(rospy.get_time() / (1.0 / RATE)) / RATE   # on the readings' 20 ms grid
         self.assertTrue(self.probe.wait_stamp(start + 2.0))
-        stamps = [r[1] for r in self.probe.encoder_between(start + 0.51, start + 1.51)]   # off the 20 ms grid
+        stamps = [r[1] for r in self.probe.encoder_between(start + 0.51, start + 1.51)]   # 10 ms off the grid
         self.assertEqual(len(stamps), int(RATE))
         self.assertTrue(all(abs(b - a - 1.0 / RATE) < 1e-6 for a, b in zip(stamps, stamps[1:])))
 
