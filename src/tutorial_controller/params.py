@@ -57,6 +57,12 @@ def non_negative(value):
     return None if value >= 0 else 'must be >= 0'
 
 
+def within(low, high):
+    def check(value):
+        return None if low <= value <= high else 'must be within [%g, %g]' % (low, high)
+    return check
+
+
 def one_of(*choices):
     def check(value):
         return None if value in choices else 'must be one of %s' % ', '.join(map(str, choices))

@@ -6,6 +6,9 @@ Control-law interface (shared with the fuzzy law, called by ``servo_server.Servo
     A goal starts, or the server takes over again (after a ROS time jump). Re-arms the time step so
     the next ``update`` starts fresh; the integral carries over, as in the chapter, whose
     ``Initialize`` runs once in the constructor and never between goals.
+``law.restart()`` (optional)
+    A simulator restart (ROS time jumped back): the integral and the last error start from zero, as
+    at construction; the chapter's carry-over across ordinary goals stays.
 ``law.update(setpoint, measurement, dt) -> command``
     One control step, ``dt`` in seconds of ROS time since the previous step. ``dt <= 0`` (the first
     step of a goal, or time that did not advance) neither integrates nor differentiates: the result
@@ -73,6 +76,15 @@ class PidLaw(object):
         """Starts a goal: the next step differentiates from here and the integral carries over."""
         self.last_measurement = measurement
         self.derivative = 0.0
+
+    def restart(self):
+        """A new world (a simulator restart, not an ordinary goal): the chapter's Initialize again, the
+        integral and the last error start from zero; the gains and options stay."""
+        self.err_sum = 0.0
+        self.last_error = 0.0
+        self.last_measurement = None
+        self.derivative = 0.0
+        self.last_error_for_gains = None
 
     def _output(self, error, err_sum, derivative):
         return self.kp * error + self.ki * err_sum + self.kd * derivative

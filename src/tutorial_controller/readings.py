@@ -3,8 +3,16 @@ with? Pure (times are seconds of ROS time, floats), so the freshness rules are t
 
 A reading is unfit when none has come yet, when it came in "after" now because ROS time jumped back
 (a simulator restart: it is the old world's), or when it is older than the sensor timeout.
+
+Falling behind the clock is not silence: while a goal runs, the control loop calls ``stepping(now,
+max_gap)`` at every step it actually runs, and a sensor's silence grows by at most ``max_gap`` per step.
+A controller descheduled for a while (at 10x real time, 50 wall ms are 0.5 s of ROS time) wakes to a
+clock that ran ahead of readings still waiting in its sockets: counted that way, the steps it did not run
+do not count as silence. ``stop_stepping()`` (no goal) goes back to the plain age ``now - arrival``.
+Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
 """
 import threading
+import time
 
 
 class Sensor(object):
@@ -19,15 +27,48 @@ class Readings(object):
     """Thread-safe latest values of ``sensors`` (a list of ``Sensor``): a callback ``put``s, the control
     step asks ``fresh``. The lock is a leaf lock: nothing else is taken while it is held."""
 
-    def __init__(self, sensors):
+    def __init__(self, sensors, wall=time.monotonic):
         self._sensors = list(sensors)
+        self._wall = wall
         self._lock = threading.Lock()
         self._values = {s.key: None for s in self._sensors}
         self._at = {s.key: None for s in self._sensors}
+        self._count = {s.key: 0 for s in self._sensors}
+        self._wall_at = {s.key: None for s in self._sensors}
+        self._silence = None   # while stepping: key -> (count seen, silence s); with self._stepped_at
 
     def put(self, key, value, at):
+        wall = self._wall()
         with self._lock:
             self._values[key], self._at[key] = value, at
+            self._count[key] += 1
+            self._wall_at[key] = wall
+
+    def arrivals(self):
+        """(sensor's ``silent`` name, wall time of its last message or None) for each sensor."""
+        with self._lock:
+            return [(s.silent, self._wall_at[s.key]) for s in self._sensors]
+
+    def stepping(self, now, max_gap):
+        """A control step runs at ``now``: a sensor with a new reading since the last step is as old as
+        that reading; one without grows older by the time since the last step, at most ``max_gap``."""
+        with self._lock:
+            last = self._silence
+            silence = {}
+            for s in self._sensors:
+                key, count, at = s.key, self._count[s.key], self._at[s.key]
+                if at is None:
+                    continue
+                if last is None or key not in last[0] or last[0][key][0] != count:
+                    silence[key] = (count, max(0.0, now - at))
+                else:
+                    gap = min(max(0.0, now - last[1]), max_gap)
+                    silence[key] = (count, last[0][key][1] + gap)
+            self._silence = (silence, now)
+
+    def stop_stepping(self):
+        with self._lock:
+            self._silence = None
 
     def latest(self, key):
         """The last value of ``key`` (or None), however old."""
@@ -41,6 +82,7 @@ class Readings(object):
         between ``now`` and then is not taken for one from before a jump."""
         with self._lock:
             snapshot = [(s, self._values[s.key], self._at[s.key]) for s in self._sensors]
+            silence = self._silence[0] if self._silence is not None else {}
         values = []
         for sensor, value, at in snapshot:
             if at is None:
@@ -50,6 +92,8 @@ class Readings(object):
                 age = 0.0
             if age < 0:
                 return None, 'no %s since ROS time jumped back' % sensor.missing
+            if sensor.key in silence:
+                age = min(age, silence[sensor.key][1])
             if age > timeout:
                 return None, '%s silent for %.3f s (~sensor_timeout %.3f s)' % (sensor.silent, age, timeout)
             values.append(value)
@@ -63,4 +107,5 @@ class Readings(object):
                 if at is not None and at > now:
                     self._values[key] = self._at[key] = None
                     dropped.append(key)
+            self._silence = None
         return dropped

@@ -18,7 +18,8 @@ PACKAGE = 'tutorial_controller'
 
 # pure: no rospy, directly or through the package's own modules
 PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.settle',
-        'tutorial_controller.readings', 'tutorial_controller.joint_state', 'tutorial_controller.sim_clock',
+        'tutorial_controller.readings', 'tutorial_controller.control_timing', 'tutorial_controller.joint_state',
+        'tutorial_controller.sim_clock',
         'tutorial_controller.step_metrics', 'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
         'tutorial_controller.servo.logic', 'tutorial_controller.air2.kinematics',
         'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',

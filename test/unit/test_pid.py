@@ -69,6 +69,18 @@ def saturating_run(mode, steps=300):
     return law
 
 
+def test_a_restart_forgets_the_integral_and_keeps_the_gains():
+    law = PidLaw(kp=1.5, ki=0.1)
+    law.reset(0.0)
+    for _ in range(100):
+        law.update(1.0, 0.0, 0.01)
+    assert law.err_sum > 0.9
+    law.restart()
+    law.reset(0.0)
+    assert law.err_sum == 0.0 and (law.kp, law.ki) == (1.5, 0.1)
+    assert law.update(1.0, 0.0, 0.0) == pytest.approx(1.5)   # the first step: kp * e alone
+
+
 def test_clamp_mode_winds_up_to_the_limit():
     assert saturating_run('clamp').err_sum == pytest.approx(1.0)
 

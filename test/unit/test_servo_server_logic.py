@@ -55,6 +55,17 @@ def test_settle_check_disabled_by_zero_tolerance():
     assert not any(check.settled(0.0, t) for t in range(10))
 
 
+def test_rate_bounds_are_inclusive():
+    for rate in (1.0, 1000.0):
+        assert validate(NODE_PARAMS, {'rate': rate})['rate'] == rate
+
+
+def test_a_huge_goal_prints_short():
+    from tutorial_controller.servo.logic import goal_problem
+    problem = goal_problem(1e308, (-math.pi, math.pi))
+    assert '1e+308' in problem and len(problem) < 100
+
+
 def test_node_defaults_are_the_chapters():
     settings = check_output_limits(validate(NODE_PARAMS, {}))
     assert (settings['kp'], settings['ki'], settings['kd'], settings['rate']) == (1.5, 0.1, 0.0, 100.0)
@@ -65,7 +76,9 @@ def test_node_defaults_are_the_chapters():
 
 
 @pytest.mark.parametrize('raw, words', [
-    ({'rate': 0.0}, 'rate'), ({'rate': -5}, 'rate'), ({'kp': -1.0}, 'kp'), ({'ki': 'x'}, 'ki'),
+    ({'rate': 0.0}, 'rate'), ({'rate': -5}, 'rate'), ({'rate': 0.001}, 'within [1, 1000]'),
+    ({'rate': 5000.0}, 'within [1, 1000]'), ({'liveness_timeout': 0.0}, 'liveness_timeout'),
+    ({'kp': -1.0}, 'kp'), ({'ki': 'x'}, 'ki'),
     ({'kd': float('nan')}, 'kd'), ({'anti_windup': 'none'}, 'anti_windup'),
     ({'derivative_on': 'setpoint'}, 'derivative_on'), ({'command_mode': 'torque'}, 'command_mode'),
     ({'position_limits': [1.0, -1.0]}, 'position_limits'), ({'position_limits': 3}, 'position_limits'),

@@ -26,7 +26,9 @@ readings received before the jump are dropped, so a new goal waits for fresh one
 new clock are taken (``ros.restartable_action_server``).
 
 :ROS Parameters:
-    ``~rate`` (float, 100.0): control rate, Hz (ROS time).
+    ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
+    ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or any of odom, imu,
+    joint_states makes no progress for that long.
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
     sent at once); 0: every control step. Feedback at 100 Hz doubled the server's CPU for no reader.
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
@@ -78,7 +80,7 @@ from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
 from tutorial_controller.joint_state import JointStateError, JointStateReader
 from tutorial_controller.readings import Readings, Sensor
 from tutorial_controller.resources import package_file
-from tutorial_controller.ros.control_server import WARN_PERIOD, ControlServer
+from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.node import bad_parameter, read_private
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.settle import SettleCheck
@@ -111,8 +113,7 @@ def _is_gains(value):
     return None
 
 
-SERVER_PARAMS = [
-    P.Param('rate', 100.0, float, P.positive, 'control rate, Hz'),
+SERVER_PARAMS = CONTROL_PARAMS + [
     P.Param('feedback_rate', 20.0, float, P.non_negative, 'action feedback per s; 0: every step'),
     P.Param('sensor_timeout', 0.5, float, P.positive, 's of sensor silence that aborts a goal'),
     P.Param('linear_threshold', 0.002, float, P.positive, 'm/s'),
@@ -166,7 +167,7 @@ class Air2ControlServer(ControlServer):
             raise P.ParamError(str(error))
         ControlServer.__init__(self, ACTION_NAME, MotionControlAction, settings['rate'], Readings(
             [Sensor(key, '%s received' % rospy.resolve_name(key), rospy.resolve_name(key))
-             for key in ('odom', 'imu', 'joint_states')]))
+             for key in ('odom', 'imu', 'joint_states')]), settings['liveness_timeout'])
         self._settings = settings
         self._last_feedback = None     # (ROS time s, mode, phase) of the last feedback sent
         self._settle = SettleCheck(1.0 if settings['goal_tolerance'] > 0 else 0.0, settings['settle_time'])
@@ -188,7 +189,7 @@ class Air2ControlServer(ControlServer):
         return '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % self._settings['rate']
 
     def describe(self, goal):
-        return '(%.4f, %.4f, %.4f)' % (goal.x_dot, goal.y_dot, goal.theta_dot)
+        return '(%.6g, %.6g, %.6g)' % (goal.x_dot, goal.y_dot, goal.theta_dot)
 
     # --- sensors (their own threads; only leaf locks) ---------------------------------------------
     def _on_odometry(self, msg):

@@ -36,7 +36,16 @@ def air2_launch_real_time_factor():
     return dict(air2_control_bench.launch_rtf(0.0), **air2_control_bench.launch_rtf(5.0))
 
 
+def server_cpu_against_floor():
+    """Issue 13: CPU of a bare rospy /clock node (the floor), the stock execute-callback server,
+    TutorialServer and FuzzyServer side by side on one 1 kHz clock, no goal then a goal held; ratios
+    to the floor measured in the same window, against the targets."""
+    from tutorial_controller.lab import cpu_bench
+    return cpu_bench.run()
+
+
 BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
+    ('server_cpu_against_floor', server_cpu_against_floor),
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),
     ('air2_control_tick', air2_control_tick),
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),

@@ -1,34 +1,131 @@
-"""The control thread of the action servers: idle while no goal runs, a fixed rate of ROS time while one does.
+"""The control thread of the action servers: woken when ROS time reaches the next step, not on every tick.
 
-``run_control_loop`` sleeps on a condition while ``active()`` is false (no CPU, no Rate ticking), starts a
-fresh ``rospy.Rate`` when a goal arrives (the goal callback has already sent that period's command), calls
-``step()`` under ``lock`` once per period, and hands a ROS time jump back (a simulator restart; rospy's
-Rate raises on it) to ``time_jumped(now)`` instead of dying. It returns at shutdown.
+``StepClock`` is the control thread's alarm clock. ``wait(due_ns, wall_timeout)`` returns once ROS time
+has reached ``due_ns`` (None: no step due), once ``wall_timeout`` wall seconds have passed (the liveness
+check must run when ROS time stops), or once ``wake()`` is called (a goal came, shutdown).
+
+- On simulated time it listens to /clock itself (a second subscriber on rospy's own /clock connection,
+  so the messages are read once) and notifies the control thread only when a message reaches the step.
+  It also sets the connection socket's receive low-water mark (``SO_RCVLOWAT``) to the bytes of the
+  messages still to come before the next step (at most one control period of them): the kernel then wakes
+  rospy's receive thread once per step instead of once per message, and rospy deserializes only the last
+  message of each batch (its queue size is 1). Without a goal the mark is one control period of messages,
+  so a goal arriving never waits longer than one period for its second step. Lacking the internals
+  (``rospy_internals``), it says so once and reads every message, still waking the control thread only
+  when a step is due.
+- The clock's own evidence of a restart: a message more than ``BACKWARDS_TOLERANCE_NS`` older than the
+  latest seen is a jump back (``take_jump``). Goal stamps from other clients are no evidence.
+- On wall time (no /use_sim_time) it waits on a condition with the time left to the step as timeout.
+
+``run_control_loop(lock, clock, plan, tick)`` runs until ``plan`` says stop: ``plan()`` (under ``lock``)
+returns ``(due_ns, wall_timeout, stop)``; after each wait, ``tick()`` runs under ``lock``.
 """
+import threading
+import time
+
 import rospy
 
+from tutorial_controller.control_timing import ClockPeriod, messages_until
+from tutorial_controller.ros import rospy_internals
 
-def run_control_loop(lock, wake, rate_hz, active, shutting_down, step, time_jumped):
-    """``wake``: a ``threading.Condition`` on ``lock``, notified when a goal starts or at shutdown;
-    ``active()``, ``shutting_down()``: read under ``lock``; ``step()``: one control step, under ``lock``."""
-    rate = None
+BACKWARDS_TOLERANCE_NS = 5000000   # 5 ms: one publisher's /clock never goes back; a restart goes back to 0
+CLOCK_MESSAGE_BYTES = 12           # a serialized rosgraph_msgs/Clock: 4-byte length + secs + nsecs
+
+
+def _ns(t):
+    return t.secs * 1000000000 + t.nsecs
+
+
+class StepClock(object):
+    def __init__(self, period_ns, use_sim_time=None):
+        self.period_ns = int(period_ns)
+        if use_sim_time is None:
+            use_sim_time = bool(rospy.get_param('/use_sim_time', False))
+        self.use_sim_time = use_sim_time
+        self._cond = threading.Condition()
+        self._due = None
+        self._woken = False
+        self._latest = None
+        self._jump = None          # rospy.Time of a jump back not yet taken
+        self._batching = True      # the low-water mark is usable
+        self._mark = None          # messages per wake-up last set
+        self._clock_period = ClockPeriod(CLOCK_MESSAGE_BYTES)
+        self._sub = None
+        if use_sim_time:
+            from rosgraph_msgs.msg import Clock
+            self._sub = rospy.Subscriber('/clock', Clock, self._on_clock, queue_size=1, tcp_nodelay=True)
+
+    # --- the receive thread of /clock --------------------------------------------------------------
+    def _on_clock(self, msg):
+        now = _ns(msg.clock)
+        with self._cond:
+            if self._latest is not None and now < self._latest - BACKWARDS_TOLERANCE_NS:
+                self._jump = msg.clock
+                self._cond.notify_all()
+            self._latest = now
+            if self._batching:
+                self._set_mark(now)
+            if self._due is not None and now >= self._due:
+                self._cond.notify_all()
+
+    def _set_mark(self, now):
+        """Called with ``_cond`` held: the next wake-up of the receive thread at the next step."""
+        try:
+            if now is not None:
+                self._clock_period.observe(now, rospy_internals.bytes_received(self._sub))
+            clock_period = self._clock_period.period_ns
+            most = max(1, self.period_ns // clock_period) if clock_period else 1
+            mark = messages_until(self._due, now if now is not None else self._latest, clock_period, most)
+            if mark != self._mark:
+                rospy_internals.set_receive_low_water(self._sub, mark * CLOCK_MESSAGE_BYTES)
+                self._mark = mark
+        except rospy_internals.InternalsMissing as error:
+            self._batching = False
+            rospy_internals.report_missing(error)
+
+    # --- the control thread ------------------------------------------------------------------------
+    def wait(self, due_ns, wall_timeout):
+        deadline = None if wall_timeout is None else time.monotonic() + wall_timeout
+        with self._cond:
+            self._due = due_ns
+            if self._batching and self._sub is not None and self._latest is not None:
+                self._set_mark(None)
+            while not self._woken and self._jump is None:
+                now = _ns(rospy.get_rostime())
+                if due_ns is not None and now >= due_ns:
+                    break
+                timeout = None if deadline is None else deadline - time.monotonic()
+                if not self.use_sim_time and due_ns is not None:
+                    to_step = (due_ns - now) / 1e9
+                    timeout = to_step if timeout is None else min(timeout, to_step)
+                if timeout is not None and timeout <= 0:
+                    break
+                self._cond.wait(timeout)
+            self._woken = False
+
+    def wake(self):
+        with self._cond:
+            self._woken = True
+            self._cond.notify_all()
+
+    def take_jump(self):
+        """The time ROS time jumped back to (rospy.Time), once, or None."""
+        with self._cond:
+            jump, self._jump = self._jump, None
+            return jump
+
+    def forget_latest(self):
+        """After a jump was handled from elsewhere (the control step saw the clock go back)."""
+        with self._cond:
+            self._latest = None
+
+
+def run_control_loop(lock, clock, plan, tick):
     while not rospy.is_shutdown():
         with lock:
-            while not active() and not shutting_down():
-                wake.wait()
-                rate = None
-            if shutting_down():
-                return
-            if rate is None:
-                rate = rospy.Rate(rate_hz)
-        try:
-            rate.sleep()
-        except rospy.ROSTimeMovedBackwardsException:
-            time_jumped(rospy.get_rostime())
-            rate = None
-            continue
-        except rospy.ROSInterruptException:
+            due_ns, wall_timeout, stop = plan()
+        if stop:
             return
+        clock.wait(due_ns, wall_timeout)
         with lock:
-            if active() and not shutting_down():
-                step()
+            tick()

@@ -26,19 +26,66 @@ Every goal ends in a terminal state with a reason text. Every end but a preempti
 actuator safe. Callbacks run under ``self.lock`` (actionlib's own, which it holds around the goal and
 preempt callbacks, so the control thread taking it keeps one lock order); sensor callbacks only ``put``
 into ``self.readings`` (a leaf lock).
+
+The control thread (``control_loop``) is woken when ROS time reaches the next step of the goal's grid
+(``control_timing.StepSchedule``), not on every /clock message, and at least every ``LIVENESS_POLL_S``
+wall seconds while a goal runs: **liveness on the wall clock**. If ROS time or any sensor (the readings'
+arrival, on the wall clock) makes no progress for ``~liveness_timeout`` wall seconds, the goal ends
+ABORTED with that reason and the safe command goes out. A paused simulation is not a fault until then.
+
+A **restart** is this node's own clock going back (``control_loop.StepClock``: more than
+``BACKWARDS_TOLERANCE_NS``), never a goal's stamp; it is handled before the next goal is looked at.
+
+**Goal floods**: the first step of a goal runs in the goal callback only if no goal callback ran one
+within the last control period (else the control thread runs it at the next step of the grid, within
+one period), log lines of goal ends are aggregated (at most one per ``LOG_PERIOD_S`` wall s per kind,
+with the count of the ones left out) and actionlib's status messages are bounded
+(``restartable_action_server``).
+
+Params every server reads (``CONTROL_PARAMS``, documented in each node): ``~rate`` within
+[``RATE_MIN``, ``RATE_MAX``] Hz and ``~liveness_timeout`` (wall s).
 """
 import threading
+import time
 
 import rospy
 
+from tutorial_controller.control_timing import Liveness, StepSchedule
+from tutorial_controller.params import Param, positive, within
 from tutorial_controller.ros import rospy_internals
-from tutorial_controller.ros.control_loop import run_control_loop
+from tutorial_controller.ros.control_loop import BACKWARDS_TOLERANCE_NS, StepClock, run_control_loop
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, make_synchronous
 from tutorial_controller.ros.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
 
 WARN_PERIOD = 5.0   # s between repeated warnings about bad sensor messages (rospy's throttle: ROS time)
+RATE_MIN, RATE_MAX = 1.0, 1000.0   # Hz: below, one step a second is no control; above, rospy cannot keep up
+LIVENESS_POLL_S = 0.1   # wall s between liveness checks while a goal runs and ROS time stands still
+IDLE_POLL_S = 1.0       # wall s between looks at the clock without a goal (a jump back wakes it at once)
+LOG_PERIOD_S = 1.0      # wall s: at most one log line per kind of goal end (a line costs milliseconds)
+
+CONTROL_PARAMS = [
+    Param('rate', 100.0, float, within(RATE_MIN, RATE_MAX), 'control rate, Hz (ROS time)'),
+    Param('liveness_timeout', 2.0, float, positive, 'wall s without ROS time or sensor progress that abort a goal'),
+]
 
 _VERBS = {'succeed': 'succeeded', 'abort': 'aborted', 'preempt': 'preempted'}
+
+
+class LogBudget(object):
+    """At most one line per ``period`` wall s for each kind; the lines left out are counted into the next."""
+
+    def __init__(self, period=LOG_PERIOD_S, wall=time.monotonic):
+        self.period, self._wall = period, wall
+        self._last, self._left_out = {}, {}
+
+    def take(self, kind):
+        """(True, lines left out since the last one) when a line may go out now, else (False, None)."""
+        now = self._wall()
+        if now - self._last.get(kind, -self.period) >= self.period:
+            self._last[kind] = now
+            return True, self._left_out.pop(kind, 0)
+        self._left_out[kind] = self._left_out.get(kind, 0) + 1
+        return False, None
 
 
 class ControlServer(object):
@@ -46,21 +93,29 @@ class ControlServer(object):
 
     failure_text = 'control law failed'
 
-    def __init__(self, action_name, action_class, rate, readings):
+    def __init__(self, action_name, action_class, rate, readings, liveness_timeout=CONTROL_PARAMS[1].default):
         self.action_name = action_name
         self.readings = readings
         self._rate = rate
+        self._period_ns = int(round(1e9 / rate))
+        self._schedule = StepSchedule(self._period_ns)
+        self._liveness_timeout = liveness_timeout
+        self._liveness = Liveness(liveness_timeout)
+        self._liveness_poll = min(LIVENESS_POLL_S, liveness_timeout / 4.0)
+        self._log_budget = LogBudget()
         spec = action_class()
         self._result_class = type(spec.action_result.result)
         self.feedback_class = type(spec.action_feedback.feedback)
         self._server = RestartableSimpleActionServer(action_name, action_class, auto_start=False)
-        self._server.on_time_jump = self._time_jumped
+        self._server.before_goal = self._take_jump
         self._server.register_goal_callback(self._on_goal)
         self._server.register_preempt_callback(self._on_preempt)
         self.lock = rospy_internals.action_lock(self._server)
-        self._wake = threading.Condition(self.lock)
+        self._clock = StepClock(self._period_ns)
         self.goal = None               # the active goal, None when idle
         self._last_step = None         # ROS time of the last control step
+        self._first_step_ns = None     # ROS time (ns) of the last first step run in a goal callback
+        self._begin_pending = False    # the goal's first step waits for the next step of the grid
         self._shutting_down = False
         self._thread = threading.Thread(target=self._control_loop, name='%s_loop' % action_name)
         self._thread.daemon = True
@@ -106,7 +161,7 @@ class ControlServer(object):
             self._shutting_down = True
             if self.goal is not None:
                 self.finish('abort', 'server shutting down')
-            self._wake.notify_all()
+        self._clock.wake()
 
     def publish_feedback(self, feedback):
         self._server.publish_feedback(feedback)
@@ -138,6 +193,27 @@ class ControlServer(object):
             self.finish('abort', problem)
             return
         now = rospy.get_rostime()
+        now_ns = now.to_nsec()
+        if replaced is None:   # from idle: plain sensor ages, liveness from now
+            self.readings.stop_stepping()
+            self._liveness = Liveness(self._liveness_timeout)
+            self._liveness.observe(time.monotonic(), now_ns)
+        if replaced is not None and self._first_step_ns is not None and self._schedule.due_ns is not None \
+                and 0 <= now_ns - self._first_step_ns < self._period_ns:
+            self._begin_pending = True   # a flood: the next step of the grid starts it, within one period
+        else:
+            self._first_step_ns = now_ns
+            self._start_goal(now)
+        self._clock.wake()
+        # logged after the new goal's first command: a log line takes milliseconds
+        if replaced is not None:
+            self._log('preempt', rospy.loginfo, 'goal %s preempted by a new goal %s' % (
+                self.describe(replaced), self.describe(goal)))
+
+    def _start_goal(self, now):
+        """The goal's first step, at ``now``; the grid of its steps starts there."""
+        self._begin_pending = False
+        self.readings.stepping(now.to_sec(), 2e-9 * self._period_ns)
         measurement, problem = self.measure(now)
         if problem:
             self.finish('abort', problem)
@@ -145,11 +221,14 @@ class ControlServer(object):
         self.begin(measurement)
         self._last_step = now
         self._checked_step(now, measurement, 0.0)
-        self._wake.notify_all()
-        # logged after the new goal's first command: a log line takes milliseconds
-        if replaced is not None:
-            rospy.loginfo('%s: goal %s preempted by a new goal %s', rospy.get_name(), self.describe(replaced),
-                          self.describe(goal))
+        if self.goal is not None:
+            self._schedule.start(now.to_nsec())
+
+    def _log(self, kind, log_line, text):
+        go, left_out = self._log_budget.take(kind)
+        if go:
+            more = ' (and %d more like it in the last %g s)' % (left_out, LOG_PERIOD_S) if left_out else ''
+            log_line('%s: %s%s', rospy.get_name(), text, more)
 
     def finish(self, how, reason, safe=True, log=True):
         """Ends the active goal ('succeed', 'abort', 'preempt') with a reason; ``safe``: the safe command
@@ -163,11 +242,12 @@ class ControlServer(object):
         else:
             self._server.set_preempted(result, reason)
         goal, self.goal = self.goal, None
+        self._begin_pending = False
         if safe:
             self.safe_stop()
         if log:
-            log_line = rospy.logerr if how == 'abort' else rospy.loginfo
-            log_line('%s: goal %s %s: %s', rospy.get_name(), self.describe(goal), _VERBS[how], reason)
+            self._log(how, rospy.logerr if how == 'abort' else rospy.loginfo,
+                      'goal %s %s: %s' % (self.describe(goal), _VERBS[how], reason))
 
     # --- control ----------------------------------------------------------------------------------
     def _checked_step(self, now, measurement, dt):
@@ -179,11 +259,14 @@ class ControlServer(object):
         if outcome is not None and self.goal is not None:
             self.finish(*outcome)
 
-    def _control_step(self):
-        now = rospy.get_rostime()
-        if now < self._last_step:
+    def _control_step(self, now):
+        if self._last_step is not None and now.to_nsec() < self._last_step.to_nsec() - BACKWARDS_TOLERANCE_NS:
             self._time_jumped(now)
             return
+        if self._begin_pending:
+            self._start_goal(now)
+            return
+        self.readings.stepping(now.to_sec(), 2e-9 * self._period_ns)
         measurement, problem = self.measure(now)
         if problem:
             self.finish('abort', problem)
@@ -191,6 +274,14 @@ class ControlServer(object):
         dt = (now - self._last_step).to_sec()
         self._last_step = now
         self._checked_step(now, measurement, dt)
+        if self.goal is not None:
+            self._schedule.advance(now.to_nsec())
+
+    def _take_jump(self):
+        """A jump back that the clock has seen and nobody handled yet is handled now (before a goal)."""
+        jump = self._clock.take_jump()
+        if jump is not None:
+            self._time_jumped(rospy.get_rostime())
 
     def _time_jumped(self, now):
         """ROS time moved backwards (a simulator restart): the world the goal was started in is gone.
@@ -200,6 +291,7 @@ class ControlServer(object):
         stamped before the jump are forgotten so that new ones are taken.
         """
         with self.lock:
+            self._clock.take_jump()   # this one
             rospy.logwarn('%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
             self.readings.drop_after(now.to_sec())
             if self.goal is not None:
@@ -209,8 +301,34 @@ class ControlServer(object):
             self.restart(now)
             self._server.forget_pre_jump_goals(now)
             self._last_step = now
+            self._first_step_ns = None
+            self._schedule.stop()
+
+    # --- the control thread -----------------------------------------------------------------------
+    def _plan(self):
+        """(next step's ROS time in ns or None, wall timeout, stop): read under the lock."""
+        if self._shutting_down:
+            return None, None, True
+        if self.goal is None:
+            return None, IDLE_POLL_S, False
+        return self._schedule.due_ns, self._liveness_poll, False
+
+    def _tick(self):
+        if self._shutting_down:
+            return
+        self._take_jump()
+        self._server.flush_status()
+        if self.goal is None:
+            return
+        now = rospy.get_rostime()
+        wall = time.monotonic()
+        self._liveness.observe(wall, now.to_nsec())
+        problem = self._liveness.problem(wall, self.readings.arrivals())
+        if problem:
+            self.finish('abort', problem)
+            return
+        if self._schedule.is_due(now.to_nsec()):
+            self._control_step(now)
 
     def _control_loop(self):
-        run_control_loop(self.lock, self._wake, self._rate,
-                         active=lambda: self.goal is not None, shutting_down=lambda: self._shutting_down,
-                         step=self._control_step, time_jumped=self._time_jumped)
+        run_control_loop(self.lock, self._clock, self._plan, self._tick)

@@ -1,16 +1,33 @@
-"""A SimpleActionServer that survives a simulator restart (ROS time jumping back).
+"""A SimpleActionServer that survives a simulator restart (ROS time jumping back) and a goal flood.
 
 Three things break in stock actionlib when /clock starts again from 0: SimpleActionServer drops every new
 goal stamped before its last goal (all of them, after the jump); the status timer dies on
 ROSTimeMovedBackwardsException, so new clients never see the server; and a "cancel all before t" from
-before the jump would cancel the new goals too. ``RestartableSimpleActionServer`` hands a jump to its
-owner (``on_time_jump``), keeps the status going, and ``forget_pre_jump_goals`` lets the owner clear the
-old goals once it has ended the active one.
+before the jump would cancel the new goals too. ``RestartableSimpleActionServer`` keeps the status going,
+calls its owner's ``before_goal()`` (under the action server's lock) before it looks at a goal, so that
+a jump the owner's clock has seen is handled first, and ``forget_pre_jump_goals`` lets the owner clear
+the old goals once it has ended the active one.
+
+What is evidence of a restart: only this node's own clock going back (``control_loop.StepClock``). A goal
+stamp is the sending client's clock, which may run a tick ahead of or behind this node's; goals from
+several clients whose stamps are out of order are handled as actionlib defines: a goal stamped before the
+current (or next) goal is canceled on arrival ("canceled because another goal was received"), whatever
+order they arrive in.
+
+Under a goal flood actionlib's status publishing is the cost (see ``rospy_internals.bound_status``):
+finished goals stay ``STATUS_LIST_TIMEOUT`` s in the status list, and a status message goes out at most
+every ``STATUS_COALESCE_S`` wall seconds at goal transitions (``CoalescedStatus``; ``flush()`` sends one
+that was held back; the 5 Hz status timer does too).
 """
+import time
+
 import actionlib
 import rospy
 
 from tutorial_controller.ros import rospy_internals
+
+STATUS_LIST_TIMEOUT = 1.0   # s of ROS time a finished goal stays in the status list (actionlib: 5 s)
+STATUS_COALESCE_S = 0.005   # wall s between two status messages sent at goal transitions
 
 
 def time_jump_reason(now):
@@ -18,30 +35,43 @@ def time_jump_reason(now):
     return 'ROS time jumped back to %.3f s (simulator restart?): goal ended' % now.to_sec()
 
 
-class RestartableSimpleActionServer(actionlib.SimpleActionServer):
-    """SimpleActionServer that notices a ROS time jump back when a goal arrives.
+class CoalescedStatus(object):
+    """Stands for actionlib's ``publish_status``: sends at once unless one went out less than
+    ``interval`` wall s ago; then the next call, or ``flush()``, sends it."""
 
-    ``on_time_jump(now)`` (set by the owner) is called, under the action server's lock, before the goal is
-    looked at: it ends the active goal and calls ``forget_pre_jump_goals(now)``. Only a goal older than the
-    last one, which is also ahead of this node's clock, is taken for a jump: a client whose /clock runs a
-    tick ahead of this node's stamps goals slightly in this node's future, and that is a goal switch, not
-    a restart.
-    """
-    on_time_jump = None
+    def __init__(self, publish, interval=STATUS_COALESCE_S, wall=time.monotonic):
+        self._publish, self._interval, self._wall = publish, interval, wall
+        self._last = None
+        self.pending = False
+
+    def __call__(self):
+        now = self._wall()
+        if self._last is not None and now - self._last < self._interval:
+            self.pending = True
+            return
+        self._last, self.pending = now, False
+        self._publish()
+
+    def flush(self):
+        if self.pending:
+            self()
+
+
+class RestartableSimpleActionServer(actionlib.SimpleActionServer):
+    """See the module docstring."""
+    before_goal = None
+    status = None   # the CoalescedStatus once started
 
     def internal_goal_callback(self, goal):   # overrides actionlib's (rospy_internals.REQUIRED)
-        now = rospy.get_rostime()
-        if self.on_time_jump:
-            try:
-                last_stamp = rospy_internals.current_goal_stamp(self)
-            except rospy_internals.InternalsMissing as error:
-                rospy_internals.report_missing(error)
-                last_stamp = None
-            if last_stamp is not None and goal.get_goal_id().stamp < last_stamp and last_stamp > now:
-                self.on_time_jump(now)
+        if self.before_goal:
+            self.before_goal()
         actionlib.SimpleActionServer.internal_goal_callback(self, goal)
 
     def start(self):
+        try:
+            rospy_internals.bound_status(self, rospy.Duration.from_sec(STATUS_LIST_TIMEOUT), self._coalesce)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
         actionlib.SimpleActionServer.start(self)
         # actionlib's status timer dies on ROSTimeMovedBackwardsException; without status messages new
         # clients never see the server. Replace it with one that resets instead.
@@ -49,6 +79,14 @@ class RestartableSimpleActionServer(actionlib.SimpleActionServer):
             rospy_internals.replace_status_timer(self)
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
+
+    def _coalesce(self, publish):
+        self.status = CoalescedStatus(publish)
+        return self.status
+
+    def flush_status(self):
+        if self.status is not None:
+            self.status.flush()
 
     def forget_pre_jump_goals(self, now):
         """After a jump back to ``now`` (the active goal already ended): the goals stamped before it no

@@ -7,6 +7,7 @@ At run time a function here either does its job or raises ``InternalsMissing`` n
 caller logs that error once (``report_missing``) and runs on without the feature, never silently.
 """
 import inspect
+import re
 
 ROSPY_CHECKED = '1.15.15'
 ACTIONLIB_CHECKED = '1.14.0'
@@ -19,18 +20,22 @@ REQUIRED = [
     ('rospy.topics', '_PublisherImpl', 'set_queue_size', 'attr', "synchronous actionlib feedback"),
     ('rospy.topics', '_PublisherImpl', 'add_subscriber_listener', 'attr', "synchronous actionlib feedback"),
     ('rospy.impl.tcpros_base', 'TCPROSTransport', 'socket', 'source', 'stall guard (per-connection socket options)'),
+    ('rospy.impl.transport', 'Transport', 'stat_bytes', 'source', 'one wake-up per control step on /clock'),
     ('rospy.impl.simtime', None, '_clock_sub', 'source', "a simulator's clock take-over"),
     ('rospy.rostime', None, '_set_rostime', 'attr', "a simulator's clock take-over"),
     ('actionlib.action_server', 'ActionServer', 'status_timer', 'source', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'status_frequency', 'source', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'publish_status_async', 'attr', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'last_cancel', 'source', 'goals after a time jump'),
+    ('actionlib.action_server', 'ActionServer', 'publish_status', 'attr', 'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_list_timeout', 'source',
+     'status messages bounded under a goal flood'),
     ('actionlib.action_server', 'ActionServer', 'lock', 'source', 'one lock order with the action callbacks'),
     ('actionlib.action_server', 'ActionServer', 'feedback_pub', 'source', 'synchronous actionlib feedback'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'current_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'next_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'internal_goal_callback', 'attr',
-     'time-jump detection on goal arrival'),
+     'a time jump handled before the goal that follows it'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'action_server', 'source',
      'one lock order with the action callbacks'),
 ]
@@ -69,7 +74,7 @@ def missing_attributes():
                 present = hasattr(owner, attribute)
             else:
                 source = inspect.getsource(owner)
-                present = ('self.%s =' % attribute in source) or ('%s =' % attribute in source)
+                present = re.search(r'\b%s\s*=' % re.escape(attribute), source) is not None
         except (ImportError, AttributeError, OSError, TypeError):
             present = False
         if not present:
@@ -105,6 +110,28 @@ def make_queue_synchronous(publisher, listener, feature):
 
 
 # --- clock ------------------------------------------------------------------------------------------
+_WAKE_FEATURE = 'one wake-up per control step on /clock'
+
+
+def bytes_received(subscriber):
+    """Bytes rospy's connections of ``subscriber`` have received (``TCPROSTransport.stat_bytes``)."""
+    try:
+        return sum(conn.stat_bytes for conn in list(subscriber.impl.connections))
+    except AttributeError as error:
+        raise InternalsMissing(_WAKE_FEATURE, error)
+
+
+def set_receive_low_water(subscriber, size):
+    """``SO_RCVLOWAT`` of the sockets of ``subscriber``'s connections: the kernel wakes rospy's receive
+    thread once ``size`` bytes wait, not at every message."""
+    import socket
+    for sock in connection_sockets(publisher_impl(subscriber, _WAKE_FEATURE), _WAKE_FEATURE):
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))
+        except OSError:   # a connection closing under us; a new one starts at 1 byte
+            pass
+
+
 def take_over_clock():
     """For the node that publishes /clock: stop receiving its own clock (rospy's ``simtime._clock_sub``)
     and return rospy's ``rostime._set_rostime`` to set this node's ROS time directly."""
@@ -152,13 +179,17 @@ def replace_status_timer(simple_server):
         raise InternalsMissing('action status across a time jump', error)
 
 
-def current_goal_stamp(simple_server):
-    """The stamp of the goal SimpleActionServer holds as current, or None when it holds none."""
+def bound_status(simple_server, status_list_timeout, coalesce):
+    """actionlib publishes the whole status list at every goal transition (three per preempted goal) and
+    keeps each finished goal in it for ``status_list_timeout`` (5 s by default): under 200 goals/s that is
+    600 messages a second of 1000 statuses each. Here the list keeps finished goals ``status_list_timeout``
+    s (a rospy.Duration) and ``coalesce(publish)`` replaces the per-transition publish (it gets actionlib's)."""
     try:
-        current = simple_server.current_goal
+        inner = simple_server.action_server
+        inner.status_list_timeout = status_list_timeout
+        inner.publish_status = coalesce(type(inner).publish_status.__get__(inner))
     except AttributeError as error:
-        raise InternalsMissing('time-jump detection on goal arrival', error)
-    return current.get_goal_id().stamp if current.get_goal() else None
+        raise InternalsMissing('status messages bounded under a goal flood', error)
 
 
 def clear_goal_handles(simple_server):

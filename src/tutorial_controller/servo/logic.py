@@ -13,7 +13,7 @@ def goal_problem(setpoint, position_limits):
         return 'goal position %r is not a finite number' % setpoint
     low, high = position_limits
     if not low <= setpoint <= high:
-        return 'goal position %.4f rad is outside ~position_limits [%.4f, %.4f]' % (setpoint, low, high)
+        return 'goal position %.6g rad is outside ~position_limits [%.6g, %.6g]' % (setpoint, low, high)
     return None
 
 

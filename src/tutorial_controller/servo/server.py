@@ -21,7 +21,9 @@ safe (``~command_mode`` velocity: 0; position: hold the measured angle). A ROS t
 restart) ends the active goal (ABORTED) and the server takes new goals on the new clock.
 
 :ROS Parameters:
-    ``~rate`` (float, 100.0): control rate, Hz (ROS time).
+    ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
+    ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or the encoder makes
+    no progress for that long (a dead simulator stops /clock: ROS time timeouts never fire).
     ``~joint_name`` (str, 'servo_joint'): joint to read in the JointState.
     ``~command_mode`` (str, 'velocity'): what /motor/servo means to the servo: 'velocity' (rad/s)
     or 'position' (rad); decides the safe command.
@@ -47,14 +49,13 @@ from std_msgs.msg import Float64
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
 from tutorial_controller.readings import Readings, Sensor
-from tutorial_controller.ros.control_server import WARN_PERIOD, ControlServer
+from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.servo.logic import COMMAND_MODES, goal_problem, safe_command
 from tutorial_controller.settle import SettleCheck
 
 ENCODER_TOPIC = '/sensor/encoder/servo'
-SERVO_PARAMS = [
-    Param('rate', 100.0, float, positive, 'control rate (Hz)'),
+SERVO_PARAMS = CONTROL_PARAMS + [
     Param('joint_name', 'servo_joint', str, lambda v: None if v else 'must not be empty'),
     Param('command_mode', 'velocity', str, one_of(*COMMAND_MODES)),
     Param('position_limits', [-math.pi, math.pi], list, ordered_pair),
@@ -70,7 +71,8 @@ class ServoActionServer(ControlServer):
     def __init__(self, action_name, action_class, law, settings):
         joint = settings['joint_name']
         ControlServer.__init__(self, action_name, action_class, settings['rate'], Readings(
-            [Sensor('position', 'reading of %s on %s' % (joint, ENCODER_TOPIC), 'encoder')]))
+            [Sensor('position', 'reading of %s on %s' % (joint, ENCODER_TOPIC), 'encoder')]),
+            settings['liveness_timeout'])
         self.law = law
         self._settings = settings
         self._limits = tuple(float(v) for v in settings['position_limits'])
@@ -88,7 +90,7 @@ class ServoActionServer(ControlServer):
         return '%.0f Hz, %s commands' % (self._settings['rate'], self._settings['command_mode'])
 
     def describe(self, goal):
-        return '%.4f' % goal.position
+        return '%.6g' % goal.position
 
     # --- encoder (its own thread; only the readings' leaf lock) -----------------------------------
     def _on_joint_state(self, msg):
@@ -115,7 +117,7 @@ class ServoActionServer(ControlServer):
         setpoint = self.goal.position
         command = self.law.update(setpoint, position, dt)
         if not math.isfinite(command):
-            return 'abort', 'control law returned %r for setpoint %.4f, position %.4f' % (command, setpoint, position)
+            return 'abort', 'control law returned %r for setpoint %.6g, position %.6g' % (command, setpoint, position)
         self._command_pub.publish(Float64(command))
         error = setpoint - position
         self._error_pub.publish(Vector3(setpoint, position, error))
@@ -123,9 +125,15 @@ class ServoActionServer(ControlServer):
         feedback.position = position
         self.publish_feedback(feedback)
         if self._settle.settled(error, now.to_sec()):
-            return 'succeed', 'error within %.4f rad for %.3f s' % (
+            return 'succeed', 'error within %g rad for %g s' % (
                 self._settings['goal_tolerance'], self._settings['settle_time'])
         return None
+
+    def restart(self, now):
+        """A new world (simulator restart): the law forgets the old one's state (the PID its integral)."""
+        restart = getattr(self.law, 'restart', None)
+        if restart is not None:
+            restart()
 
     def safe_stop(self):
         command = safe_command(self._settings['command_mode'], self.readings.latest('position'))

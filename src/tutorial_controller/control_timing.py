@@ -1,0 +1,100 @@
+"""When a controller steps, and when it has lost its world. Pure (no rospy): times are integer nanoseconds
+of ROS time and float seconds of wall time, so the rules are tested without a master.
+
+``StepSchedule(period_ns)``
+    The control steps of one goal on a fixed grid of ROS time: ``start(now)`` after a goal's first step,
+    ``due_ns`` the next step, ``is_due(now)``, ``advance(now)`` after a step (the next grid point after
+    ``now``: a step missed because the controller fell behind is skipped, not run back to back).
+``messages_until(due_ns, now_ns, clock_period_ns, most)``
+    How many more /clock messages until ROS time reaches ``due_ns`` (at least 1, at most ``most``).
+``ClockPeriod``
+    The /clock message period, estimated from the times seen and the bytes received between them.
+``Liveness(timeout_s)``
+    Wall-clock liveness of a running goal: ROS time must move, and every sensor must deliver, at least
+    once every ``timeout_s`` wall seconds; else ``problem`` names what stood still.
+"""
+import math
+
+NS = 1000000000
+
+
+class StepSchedule(object):
+    def __init__(self, period_ns):
+        if not period_ns > 0:
+            raise ValueError('period must be > 0 ns, got %r' % (period_ns,))
+        self.period_ns = int(period_ns)
+        self.due_ns = None   # None: no goal running
+
+    def start(self, now_ns):
+        """A goal's first step ran at ``now_ns``: the next one is a period later."""
+        self.due_ns = int(now_ns) + self.period_ns
+
+    def stop(self):
+        self.due_ns = None
+
+    def is_due(self, now_ns):
+        return self.due_ns is not None and now_ns >= self.due_ns
+
+    def advance(self, now_ns):
+        """A step ran at ``now_ns`` (>= ``due_ns``): the next grid point after it."""
+        missed = (int(now_ns) - self.due_ns) // self.period_ns
+        self.due_ns += (max(missed, 0) + 1) * self.period_ns
+
+
+def messages_until(due_ns, now_ns, clock_period_ns, most):
+    """/clock messages still to come before ROS time reaches ``due_ns`` (1 when unknown or due already)."""
+    if not clock_period_ns:
+        return 1
+    if due_ns is None:
+        return int(most)
+    remaining = due_ns - now_ns
+    if remaining <= 0:
+        return 1
+    return int(max(1, min(most, -(-remaining // clock_period_ns))))
+
+
+class ClockPeriod(object):
+    """The period of /clock messages: the ROS time between two observations over the messages received
+    in between (counted from bytes: a serialized rosgraph_msgs/Clock is ``message_bytes`` on the wire)."""
+
+    def __init__(self, message_bytes=12):
+        self.message_bytes = message_bytes
+        self.period_ns = None
+        self._last = None   # (time ns, bytes received)
+
+    def observe(self, now_ns, bytes_received):
+        last, self._last = self._last, (now_ns, bytes_received)
+        if last is None:
+            return self.period_ns
+        messages = (bytes_received - last[1]) // self.message_bytes
+        elapsed = now_ns - last[0]
+        if messages > 0 and elapsed > 0:
+            self.period_ns = elapsed // messages
+        elif elapsed < 0 or bytes_received < last[1]:   # a jump back, a new connection: learn afresh
+            self.period_ns = None
+        return self.period_ns
+
+
+class Liveness(object):
+    """See the module docstring. ``observe(wall, ros_ns)`` at every look at the clock; ``problem(wall,
+    arrivals)`` with ``arrivals`` a list of (sensor name, wall time of its last message or None)."""
+
+    def __init__(self, timeout_s):
+        if not (timeout_s > 0 and math.isfinite(timeout_s)):
+            raise ValueError('liveness timeout must be finite and > 0, got %r' % (timeout_s,))
+        self.timeout_s = float(timeout_s)
+        self._ros_ns = None
+        self._moved_wall = None
+
+    def observe(self, wall, ros_ns):
+        if self._ros_ns is None or ros_ns != self._ros_ns:
+            self._ros_ns, self._moved_wall = ros_ns, wall
+
+    def problem(self, wall, arrivals):
+        if self._moved_wall is not None and wall - self._moved_wall > self.timeout_s:
+            return 'ROS time stood still at %.3f s for %.2f wall s (~liveness_timeout %g s)' % (
+                self._ros_ns / 1e9, wall - self._moved_wall, self.timeout_s)
+        for name, arrived in arrivals:
+            if arrived is not None and wall - arrived > self.timeout_s:
+                return '%s silent for %.2f wall s (~liveness_timeout %g s)' % (name, wall - arrived, self.timeout_s)
+        return None

@@ -1,0 +1,172 @@
+"""The control thread's pure rules, without a master: the step grid, the /clock batch size, the clock
+period estimate, wall-clock liveness, silence counted over the steps actually run, the log budget and the
+coalesced status."""
+import pytest
+
+from tutorial_controller.control_timing import ClockPeriod, Liveness, StepSchedule, messages_until
+from tutorial_controller.readings import Readings, Sensor
+
+MS = 1000000
+
+
+class FakeWall(object):
+    def __init__(self, now=100.0):
+        self.now = now
+
+    def __call__(self):
+        return self.now
+
+
+# --- StepSchedule ------------------------------------------------------------------------------------
+def test_steps_on_a_grid_from_the_goals_first_step():
+    schedule = StepSchedule(10 * MS)
+    assert schedule.due_ns is None and not schedule.is_due(0)
+    schedule.start(1003 * MS)
+    assert schedule.due_ns == 1013 * MS
+    assert not schedule.is_due(1012 * MS) and schedule.is_due(1013 * MS)
+    schedule.advance(1013 * MS)
+    assert schedule.due_ns == 1023 * MS
+    schedule.advance(1025 * MS)           # a late step keeps the grid
+    assert schedule.due_ns == 1033 * MS
+
+
+def test_steps_missed_while_behind_are_skipped_not_run_back_to_back():
+    schedule = StepSchedule(10 * MS)
+    schedule.start(0)
+    schedule.advance(57 * MS)             # woke 4.7 periods late
+    assert schedule.due_ns == 60 * MS
+    schedule.stop()
+    assert schedule.due_ns is None and not schedule.is_due(10 ** 12)
+
+
+def test_a_schedule_needs_a_period():
+    with pytest.raises(ValueError):
+        StepSchedule(0)
+
+
+# --- messages_until -----------------------------------------------------------------------------------
+def test_messages_until_the_next_step():
+    assert messages_until(1010 * MS, 1000 * MS, 1 * MS, 10) == 10
+    assert messages_until(1010 * MS, 1007 * MS, 1 * MS, 10) == 3
+    assert messages_until(1010 * MS, 1007 * MS + 500000, 1 * MS, 10) == 3   # rounded up: never early
+    assert messages_until(1010 * MS, 1010 * MS, 1 * MS, 10) == 1           # due: the next message
+    assert messages_until(2000 * MS, 1000 * MS, 1 * MS, 10) == 10          # capped at one period
+    assert messages_until(None, 1000 * MS, 1 * MS, 10) == 10               # no goal: one period
+    assert messages_until(1010 * MS, 1000 * MS, None, 10) == 1             # period unknown: every message
+
+
+# --- ClockPeriod ----------------------------------------------------------------------------------------
+def test_clock_period_from_times_and_bytes():
+    period = ClockPeriod(message_bytes=12)
+    assert period.observe(1000 * MS, 100) is None
+    assert period.observe(1010 * MS, 100 + 10 * 12) == 1 * MS     # ten messages in 10 ms
+    assert period.observe(1030 * MS, 100 + 20 * 12) == 2 * MS     # a late batch: still per message
+    assert period.observe(5 * MS, 20) is None                     # a jump back / a new connection
+
+
+# --- Liveness ------------------------------------------------------------------------------------------
+def test_liveness_ros_time_standing_still():
+    liveness = Liveness(2.0)
+    liveness.observe(10.0, 5 * 10 ** 9)
+    assert liveness.problem(11.9, [('encoder', 11.5)]) is None
+    liveness.observe(11.9, 5 * 10 ** 9)   # the same time: no progress
+    problem = liveness.problem(12.1, [('encoder', 11.5)])
+    assert problem.startswith('ROS time stood still at 5.000 s for 2.10 wall s') and '2 s' in problem
+
+
+def test_liveness_a_sensor_silent_on_the_wall_clock():
+    liveness = Liveness(2.0)
+    liveness.observe(10.0, 1)
+    liveness.observe(12.0, 2)   # ROS time moves (the clock is alive), the encoder does not
+    assert liveness.problem(12.0, [('encoder', 9.5)]) == 'encoder silent for 2.50 wall s (~liveness_timeout 2 s)'
+    assert liveness.problem(12.0, [('encoder', 11.0), ('imu', None)]) is None
+
+
+def test_liveness_a_paused_simulation_is_no_fault_until_the_timeout():
+    liveness = Liveness(2.0)
+    liveness.observe(10.0, 7)
+    for wall in (10.5, 11.0, 11.9):
+        liveness.observe(wall, 7)
+        assert liveness.problem(wall, [('encoder', 10.0)]) is None
+
+
+def test_liveness_needs_a_finite_positive_timeout():
+    for bad in (0.0, -1.0, float('inf'), float('nan')):
+        with pytest.raises(ValueError):
+            Liveness(bad)
+
+
+# --- Readings: silence over the steps actually run ------------------------------------------------------
+def encoder_readings(wall=None):
+    return Readings([Sensor('position', 'reading', 'encoder')], wall=wall or FakeWall())
+
+
+def test_falling_behind_the_clock_is_not_silence():
+    readings = encoder_readings()
+    readings.put('position', 0.1, 10.00)
+    readings.stepping(10.00, 0.02)
+    assert readings.fresh(10.00, 0.5) == ([0.1], None)
+    # the controller was descheduled: the clock ran 0.8 s ahead, the reading waits in its socket
+    readings.stepping(10.80, 0.02)
+    assert readings.fresh(10.80, 0.5) == ([0.1], None)
+    readings.put('position', 0.2, 10.80)   # the reading that waited
+    readings.stepping(10.81, 0.02)
+    assert readings.fresh(10.81, 0.5) == ([0.2], None)
+
+
+def test_a_silent_encoder_is_still_found_while_steps_run_on_time():
+    readings = encoder_readings()
+    readings.put('position', 0.1, 10.00)
+    now = 10.00
+    for _ in range(60):   # 0.6 s of steps at 100 Hz, no reading
+        now += 0.01
+        readings.stepping(now, 0.02)
+    values, problem = readings.fresh(now, 0.5)
+    assert values is None and problem.startswith('encoder silent for 0.6')
+
+
+def test_without_steps_the_age_is_plain():
+    readings = encoder_readings()
+    readings.put('position', 0.1, 10.00)
+    readings.stepping(10.0, 0.02)
+    readings.stop_stepping()   # the goal ended; the next one starts from the plain age
+    values, problem = readings.fresh(11.0, 0.5)
+    assert values is None and 'silent for 1.000 s' in problem
+
+
+def test_arrivals_on_the_wall_clock():
+    wall = FakeWall(50.0)
+    readings = encoder_readings(wall)
+    assert readings.arrivals() == [('encoder', None)]
+    readings.put('position', 0.1, 1.0)
+    wall.now = 51.0
+    assert readings.arrivals() == [('encoder', 50.0)]
+
+
+# --- the log budget and the coalesced status (ros/, no master needed) -----------------------------------
+def test_log_budget_one_line_per_period_with_the_count_left_out():
+    from tutorial_controller.ros.control_server import LogBudget
+    wall = FakeWall(0.0)
+    budget = LogBudget(period=1.0, wall=wall)
+    assert budget.take('preempt') == (True, 0)
+    assert budget.take('preempt') == (False, None)
+    assert budget.take('abort') == (True, 0)   # kinds are separate
+    assert budget.take('preempt') == (False, None)
+    wall.now = 1.0
+    assert budget.take('preempt') == (True, 2)
+
+
+def test_coalesced_status_holds_back_and_flushes():
+    from tutorial_controller.ros.restartable_action_server import CoalescedStatus
+    sent, wall = [], FakeWall(0.0)
+    status = CoalescedStatus(lambda: sent.append(wall.now), interval=0.01, wall=wall)
+    status()
+    status()                 # within the interval: held back
+    assert sent == [0.0] and status.pending
+    status.flush()           # still within: stays held
+    assert sent == [0.0]
+    wall.now = 0.02
+    status.flush()
+    assert sent == [0.0, 0.02] and not status.pending
+    status.flush()           # nothing pending: nothing sent
+    assert sent == [0.0, 0.02]
