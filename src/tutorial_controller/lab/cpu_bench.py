@@ -10,7 +10,8 @@ One servo simulator at real time (1 kHz /clock, 100 Hz encoder) and, at the same
 
 Two windows of ``CPU_SECONDS``: no goal, then one goal held by each server. The figures are each process's
 CPU (user + system) over the window as a percentage of a core, the control steps each server published
-in it (a server cheaper because it skipped steps would show here), and the ratios to ``bare_clock``
+per simulated second (a server cheaper because it skipped steps would show here), the simulator's
+achieved real-time factor, and the ratios to ``bare_clock``
 measured in the same window, against the targets of issue 13.
 """
 import sys
@@ -54,14 +55,23 @@ def _children(process):
         return []
 
 
+def _sim_now():
+    import rospy
+    from rosgraph_msgs.msg import Clock
+    return rospy.wait_for_message('/clock', Clock, 30.0).clock.to_sec()
+
+
 def _window(processes, seconds, step_counters):
+    """CPU % of a core of each process, control steps per simulated s of each server, wall s, and the
+    simulator's real-time factor (on a loaded machine it falls below 1: every node then sees fewer clock
+    messages per wall second, the same for all)."""
     counts0 = {name: counter() for name, counter in step_counters.items()}
-    cpu0, start = _cpu(processes), time.perf_counter()
+    sim0, cpu0, start = _sim_now(), _cpu(processes), time.perf_counter()
     time.sleep(seconds)
-    cpu1, wall = _cpu(processes), time.perf_counter() - start
+    cpu1, wall, sim1 = _cpu(processes), time.perf_counter() - start, _sim_now()
     cpu = {name: round(100.0 * (cpu1[name] - cpu0[name]) / wall, 2) for name in processes}
-    steps = {name: round((counter() - counts0[name]) / wall, 1) for name, counter in step_counters.items()}
-    return cpu, steps, wall
+    steps = {name: round((counter() - counts0[name]) / (sim1 - sim0), 1) for name, counter in step_counters.items()}
+    return cpu, steps, wall, round((sim1 - sim0) / wall, 3)
 
 
 def run(seconds=CPU_SECONDS):
@@ -92,11 +102,11 @@ def run(seconds=CPU_SECONDS):
                     raise RuntimeError('no action server %s' % action)
                 clients[name] = (client, getattr(action_msgs, kind + 'Goal'))
             time.sleep(WARM_UP_SECONDS)
-            idle_cpu, idle_steps, idle_wall = _window(processes, seconds, step_counters)
+            idle_cpu, idle_steps, idle_wall, idle_rtf = _window(processes, seconds, step_counters)
             for client, goal_class in clients.values():
                 client.send_goal(goal_class(position=0.5))
             time.sleep(WARM_UP_SECONDS)
-            active_cpu, active_steps, active_wall = _window(processes, seconds, step_counters)
+            active_cpu, active_steps, active_wall, active_rtf = _window(processes, seconds, step_counters)
             states = {name: client.get_state() for name, (client, _) in clients.items()}
             for client, _ in clients.values():
                 client.cancel_all_goals()
@@ -109,8 +119,9 @@ def run(seconds=CPU_SECONDS):
               'pid_active': active_cpu['pid'] / floor_active, 'fuzzy_active': active_cpu['fuzzy'] / floor_active,
               'stock_active': active_cpu['stock'] / floor_active}
     return {'window_seconds': round(min(idle_wall, active_wall), 1),
+            'sim_real_time_factor': {'no_goal': idle_rtf, 'goal_held': active_rtf},
             'cpu_percent_no_goal': idle_cpu, 'cpu_percent_goal_held': active_cpu,
-            'control_steps_per_s_no_goal': idle_steps, 'control_steps_per_s_goal_held': active_steps,
+            'control_steps_per_sim_s_no_goal': idle_steps, 'control_steps_per_sim_s_goal_held': active_steps,
             'goals_still_active_at_end': {name: state == GoalStatus.ACTIVE for name, state in states.items()},
             'ratio_to_bare_clock': {k: round(v, 3) for k, v in ratios.items()},
             'targets': TARGETS, 'targets_met': all(ratios[k] <= v for k, v in TARGETS.items())}

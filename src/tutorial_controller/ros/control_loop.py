@@ -75,7 +75,11 @@ class StepClock(object):
                 self._clock_period.observe(now, rospy_internals.bytes_received(self._sub))
             clock_period = self._clock_period.period_ns
             most = max(1, self.period_ns // clock_period) if clock_period else 1
-            mark = messages_until(self._due, now if now is not None else self._latest, clock_period, most)
+            now = now if now is not None else self._latest
+            due = self._due
+            if due is not None and now >= due:   # this message wakes the step; the mark is for the next one
+                due += (now - due) // self.period_ns * self.period_ns + self.period_ns
+            mark = messages_until(due, now, clock_period, most)
             if mark != self._mark:
                 rospy_internals.set_receive_low_water(self._sub, mark * CLOCK_MESSAGE_BYTES)
                 self._mark = mark

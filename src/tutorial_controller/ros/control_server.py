@@ -115,6 +115,7 @@ class ControlServer(object):
         self.goal = None               # the active goal, None when idle
         self._last_step = None         # ROS time of the last control step
         self._first_step_ns = None     # ROS time (ns) of the last first step run in a goal callback
+        self._status_due_ns = None     # ROS time (ns) of the next action status message
         self._begin_pending = False    # the goal's first step waits for the next step of the grid
         self._shutting_down = False
         self._thread = threading.Thread(target=self._control_loop, name='%s_loop' % action_name)
@@ -303,31 +304,46 @@ class ControlServer(object):
             self._last_step = now
             self._first_step_ns = None
             self._schedule.stop()
+            self._status_due_ns = None
 
     # --- the control thread -----------------------------------------------------------------------
     def _plan(self):
         """(next step's ROS time in ns or None, wall timeout, stop): read under the lock."""
         if self._shutting_down:
             return None, None, True
+        due = self._status_due_ns
         if self.goal is None:
-            return None, IDLE_POLL_S, False
-        return self._schedule.due_ns, self._liveness_poll, False
+            return due, IDLE_POLL_S, False
+        step = self._schedule.due_ns
+        return (step if due is None or (step is not None and step < due) else due), self._liveness_poll, False
+
+    def _status_heartbeat(self, now_ns):
+        """The action status every status period of ROS time (actionlib's timer thread is stopped)."""
+        period = self._server.status_period
+        if period is None:
+            return
+        due = self._status_due_ns
+        if due is None or now_ns >= due or now_ns < due - 2e9 * period:
+            self._server.publish_status_heartbeat()
+            self._status_due_ns = now_ns + int(period * 1e9)
 
     def _tick(self):
         if self._shutting_down:
             return
         self._take_jump()
         self._server.flush_status()
+        now = rospy.get_rostime()
+        now_ns = now.to_nsec()
+        self._status_heartbeat(now_ns)
         if self.goal is None:
             return
-        now = rospy.get_rostime()
         wall = time.monotonic()
-        self._liveness.observe(wall, now.to_nsec())
+        self._liveness.observe(wall, now_ns)
         problem = self._liveness.problem(wall, self.readings.arrivals())
         if problem:
             self.finish('abort', problem)
             return
-        if self._schedule.is_due(now.to_nsec()):
+        if self._schedule.is_due(now_ns):
             self._control_step(now)
 
     def _control_loop(self):

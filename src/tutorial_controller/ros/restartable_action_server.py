@@ -3,7 +3,9 @@
 Three things break in stock actionlib when /clock starts again from 0: SimpleActionServer drops every new
 goal stamped before its last goal (all of them, after the jump); the status timer dies on
 ROSTimeMovedBackwardsException, so new clients never see the server; and a "cancel all before t" from
-before the jump would cancel the new goals too. ``RestartableSimpleActionServer`` keeps the status going,
+before the jump would cancel the new goals too. ``RestartableSimpleActionServer`` stops actionlib's
+status timer (a thread that rospy wakes at every ROS time update) and lets its owner's control thread
+send the status every ``status_period`` s (``publish_status_heartbeat``), across jumps too,
 calls its owner's ``before_goal()`` (under the action server's lock) before it looks at a goal, so that
 a jump the owner's clock has seen is handled first, and ``forget_pre_jump_goals`` lets the owner clear
 the old goals once it has ended the active one.
@@ -60,7 +62,9 @@ class CoalescedStatus(object):
 class RestartableSimpleActionServer(actionlib.SimpleActionServer):
     """See the module docstring."""
     before_goal = None
-    status = None   # the CoalescedStatus once started
+    status = None          # the CoalescedStatus once started
+    status_period = None   # s of ROS time between status messages the owner sends; None: none
+    _heartbeat = None
 
     def internal_goal_callback(self, goal):   # overrides actionlib's (rospy_internals.REQUIRED)
         if self.before_goal:
@@ -73,12 +77,14 @@ class RestartableSimpleActionServer(actionlib.SimpleActionServer):
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
         actionlib.SimpleActionServer.start(self)
-        # actionlib's status timer dies on ROSTimeMovedBackwardsException; without status messages new
-        # clients never see the server. Replace it with one that resets instead.
         try:
-            rospy_internals.replace_status_timer(self)
+            self.status_period, self._heartbeat = rospy_internals.take_status_timer(self)
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
+
+    def publish_status_heartbeat(self):
+        if self._heartbeat is not None:
+            self._heartbeat(None)
 
     def _coalesce(self, publish):
         self.status = CoalescedStatus(publish)

@@ -165,16 +165,17 @@ def feedback_publisher(simple_server):
         raise InternalsMissing('synchronous actionlib feedback', error)
 
 
-def replace_status_timer(simple_server):
-    """actionlib's status timer dies on ROSTimeMovedBackwardsException; this one resets instead."""
-    import rospy
+def take_status_timer(simple_server):
+    """Stops actionlib's status timer (a thread woken by every ROS time update, which dies on
+    ROSTimeMovedBackwardsException) and returns (period s, publish) for the owner's thread to send the
+    status itself; (None, None) when actionlib sends none (status_frequency 0)."""
     try:
         inner = simple_server.action_server
-        if inner.status_timer is None:
-            return
+        if inner.status_timer is None or not inner.status_frequency > 0:
+            return None, None
         inner.status_timer.shutdown()
-        inner.status_timer = rospy.Timer(rospy.Duration(1.0 / inner.status_frequency),
-                                         inner.publish_status_async, reset=True)
+        inner.status_timer = None
+        return 1.0 / inner.status_frequency, inner.publish_status_async
     except AttributeError as error:
         raise InternalsMissing('action status across a time jump', error)
 
