@@ -36,9 +36,10 @@ ABORTED with that reason and the safe command goes out. A paused simulation is n
 A **restart** is this node's own clock going back (``control_loop.StepClock``: more than
 ``BACKWARDS_TOLERANCE_NS``), never a goal's stamp; it is handled before the next goal is looked at.
 
-**Goal floods**: the first step of a goal runs in the goal callback only if no goal callback ran one
-within the last control period (else the control thread runs it at the next step of the grid, within
-one period), log lines of goal ends are aggregated (at most one per ``LOG_PERIOD_S`` wall s per kind,
+**Goal floods**: a goal is taken (the running one preempted, the first step run) in the goal callback
+only if no goal was taken within the last control period; else the next step of the grid, within one
+period, takes the newest goal, and SimpleActionServer cancels those it replaced meanwhile, a step that is due when a goal comes runs before the goal is looked at (the goal threads
+would otherwise hold the lock nearly all the time), log lines of goal ends are aggregated (at most one per ``LOG_PERIOD_S`` wall s per kind,
 with the count of the ones left out) and actionlib's status messages are bounded
 (``restartable_action_server``).
 
@@ -107,7 +108,7 @@ class ControlServer(object):
         self._result_class = type(spec.action_result.result)
         self.feedback_class = type(spec.action_feedback.feedback)
         self._server = RestartableSimpleActionServer(action_name, action_class, auto_start=False)
-        self._server.before_goal = self._take_jump
+        self._server.before_goal = self._before_goal
         self._server.register_goal_callback(self._on_goal)
         self._server.register_preempt_callback(self._on_preempt)
         self.lock = rospy_internals.action_lock(self._server)
@@ -116,7 +117,7 @@ class ControlServer(object):
         self._last_step = None         # ROS time of the last control step
         self._first_step_ns = None     # ROS time (ns) of the last first step run in a goal callback
         self._status_due_ns = None     # ROS time (ns) of the next action status message
-        self._begin_pending = False    # the goal's first step waits for the next step of the grid
+        self._goal_pending = False     # a goal that came in a flood waits for the next step of the grid
         self._shutting_down = False
         self._thread = threading.Thread(target=self._control_loop, name='%s_loop' % action_name)
         self._thread.daemon = True
@@ -154,6 +155,10 @@ class ControlServer(object):
             make_synchronous(rospy_internals.feedback_publisher(self._server), CONTROLLER_STALL_GUARD)
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
+        try:   # a queued result publisher (50) drops results under a goal flood: every end must be heard
+            make_synchronous(rospy_internals.result_publisher(self._server), CONTROLLER_STALL_GUARD)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%s)', rospy.get_name(), self.action_name, self.ready_text())
 
@@ -175,6 +180,17 @@ class ControlServer(object):
             self.finish('preempt', 'canceled by a client')
 
     def _on_goal(self):
+        now = rospy.get_rostime()
+        if self.goal is not None and self._first_step_ns is not None and self._schedule.due_ns is not None \
+                and 0 <= now.to_nsec() - self._first_step_ns < self._period_ns:
+            # a flood: a goal started less than a period ago. The next step of the grid (within one
+            # period) takes the newest goal; SimpleActionServer cancels the ones it replaces meanwhile.
+            self._goal_pending = True
+            return
+        self._take_goal(now)
+
+    def _take_goal(self, now):
+        self._goal_pending = False
         replaced = None
         if self._server.is_active() and self.goal is not None:
             replaced = self.goal
@@ -193,18 +209,13 @@ class ControlServer(object):
         if problem:
             self.finish('abort', problem)
             return
-        now = rospy.get_rostime()
         now_ns = now.to_nsec()
         if replaced is None:   # from idle: plain sensor ages, liveness from now
             self.readings.stop_stepping()
             self._liveness = Liveness(self._liveness_timeout)
             self._liveness.observe(time.monotonic(), now_ns)
-        if replaced is not None and self._first_step_ns is not None and self._schedule.due_ns is not None \
-                and 0 <= now_ns - self._first_step_ns < self._period_ns:
-            self._begin_pending = True   # a flood: the next step of the grid starts it, within one period
-        else:
-            self._first_step_ns = now_ns
-            self._start_goal(now)
+        self._first_step_ns = now_ns
+        self._start_goal(now)
         self._clock.wake()
         # logged after the new goal's first command: a log line takes milliseconds
         if replaced is not None:
@@ -213,7 +224,6 @@ class ControlServer(object):
 
     def _start_goal(self, now):
         """The goal's first step, at ``now``; the grid of its steps starts there."""
-        self._begin_pending = False
         self.readings.stepping(now.to_sec(), 2e-9 * self._period_ns)
         measurement, problem = self.measure(now)
         if problem:
@@ -243,7 +253,6 @@ class ControlServer(object):
         else:
             self._server.set_preempted(result, reason)
         goal, self.goal = self.goal, None
-        self._begin_pending = False
         if safe:
             self.safe_stop()
         if log:
@@ -264,9 +273,11 @@ class ControlServer(object):
         if self._last_step is not None and now.to_nsec() < self._last_step.to_nsec() - BACKWARDS_TOLERANCE_NS:
             self._time_jumped(now)
             return
-        if self._begin_pending:
-            self._start_goal(now)
-            return
+        if self._goal_pending:
+            self._goal_pending = False
+            if self._server.is_new_goal_available():
+                self._take_goal(now)
+                return
         self.readings.stepping(now.to_sec(), 2e-9 * self._period_ns)
         measurement, problem = self.measure(now)
         if problem:
@@ -277,6 +288,14 @@ class ControlServer(object):
         self._checked_step(now, measurement, dt)
         if self.goal is not None:
             self._schedule.advance(now.to_nsec())
+
+    def _before_goal(self):
+        """Under the lock, before actionlib looks at a goal: a pending jump back is handled first, and a
+        step that is due runs here: under a goal flood the goal threads hold the lock nearly all the
+        time, and the control thread (Python's locks are not fair) would wait behind them."""
+        self._take_jump()
+        if self.goal is not None and self._schedule.is_due(rospy.get_rostime().to_nsec()):
+            self._tick()
 
     def _take_jump(self):
         """A jump back that the clock has seen and nobody handled yet is handled now (before a goal)."""

@@ -29,7 +29,7 @@ import rospy
 from tutorial_controller.ros import rospy_internals
 
 STATUS_LIST_TIMEOUT = 1.0   # s of ROS time a finished goal stays in the status list (actionlib: 5 s)
-STATUS_COALESCE_S = 0.005   # wall s between two status messages sent at goal transitions
+STATUS_COALESCE_S = 0.05    # wall s between two status messages sent at goal transitions (actionlib: 0)
 
 
 def time_jump_reason(now):

@@ -30,8 +30,14 @@ REQUIRED = [
     ('actionlib.action_server', 'ActionServer', 'publish_status', 'attr', 'status messages bounded under a goal flood'),
     ('actionlib.action_server', 'ActionServer', 'status_list_timeout', 'source',
      'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_list', 'source', 'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_pub', 'source', 'status messages bounded under a goal flood'),
+    ('actionlib.status_tracker', 'StatusTracker', 'handle_destruction_time', 'source',
+     'status messages bounded under a goal flood'),
+    ('actionlib.status_tracker', 'StatusTracker', 'status', 'source', 'status messages bounded under a goal flood'),
     ('actionlib.action_server', 'ActionServer', 'lock', 'source', 'one lock order with the action callbacks'),
     ('actionlib.action_server', 'ActionServer', 'feedback_pub', 'source', 'synchronous actionlib feedback'),
+    ('actionlib.action_server', 'ActionServer', 'result_pub', 'source', 'synchronous actionlib results'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'current_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'next_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'internal_goal_callback', 'attr',
@@ -165,6 +171,14 @@ def feedback_publisher(simple_server):
         raise InternalsMissing('synchronous actionlib feedback', error)
 
 
+def result_publisher(simple_server):
+    """actionlib's result publisher: queued (50), it drops results under a goal flood."""
+    try:
+        return simple_server.action_server.result_pub
+    except AttributeError as error:
+        raise InternalsMissing('synchronous actionlib results', error)
+
+
 def take_status_timer(simple_server):
     """Stops actionlib's status timer (a thread woken by every ROS time update, which dies on
     ROSTimeMovedBackwardsException) and returns (period s, publish) for the owner's thread to send the
@@ -183,14 +197,48 @@ def take_status_timer(simple_server):
 def bound_status(simple_server, status_list_timeout, coalesce):
     """actionlib publishes the whole status list at every goal transition (three per preempted goal) and
     keeps each finished goal in it for ``status_list_timeout`` (5 s by default): under 200 goals/s that is
-    600 messages a second of 1000 statuses each. Here the list keeps finished goals ``status_list_timeout``
-    s (a rospy.Duration) and ``coalesce(publish)`` replaces the per-transition publish (it gets actionlib's)."""
+    600 messages a second of 1000 statuses each, and its publish does rospy.Time arithmetic per entry and
+    formats a debug line (a YAML dump of the goal id) per entry it removes. Here the list keeps finished
+    goals ``status_list_timeout`` s (a rospy.Duration), the publish is ``lean_publish`` (same message) and
+    ``coalesce(publish)`` stands for it at every transition."""
+    feature = 'status messages bounded under a goal flood'
     try:
         inner = simple_server.action_server
         inner.status_list_timeout = status_list_timeout
-        inner.publish_status = coalesce(type(inner).publish_status.__get__(inner))
+        inner.publish_status = coalesce(_lean_publish(inner, feature))
     except AttributeError as error:
-        raise InternalsMissing('status messages bounded under a goal flood', error)
+        raise InternalsMissing(feature, error)
+
+
+def _lean_publish(inner, feature):
+    """actionlib's ``ActionServer.publish_status``, once through the list: the statuses of the goals whose
+    handles are gone for less than ``status_list_timeout`` (or still held) go out; a finished goal from
+    before a jump back (its handle went "after" now) is dropped too."""
+    import rospy
+    from actionlib_msgs.msg import GoalStatusArray
+    lock = inner.lock
+
+    def publish():
+        with lock:
+            now = rospy.get_rostime()
+            now_ns, keep_ns = now.to_nsec(), inner.status_list_timeout.to_nsec()
+            kept = []
+            try:
+                status_list, status_pub = inner.status_list, inner.status_pub
+                for tracker in status_list:
+                    gone = tracker.handle_destruction_time
+                    gone_ns = gone.secs * 1000000000 + gone.nsecs
+                    if gone_ns and (gone_ns + keep_ns < now_ns or gone_ns > now_ns):
+                        continue
+                    kept.append(tracker)
+                status_list[:] = kept
+                array = GoalStatusArray(status_list=[tracker.status for tracker in kept])
+            except AttributeError as error:
+                raise InternalsMissing(feature, error)
+            array.header.stamp = now
+            if status_pub is not None and not rospy.is_shutdown():
+                status_pub.publish(array)
+    return publish
 
 
 def clear_goal_handles(simple_server):

@@ -1,0 +1,87 @@
+"""What the goal-flood rostests share: a recorder of the server's results and per-step feedback (the
+server's own stamps), the flood's start and end, and the figures judged on them."""
+import threading
+import time
+
+import rospy
+
+from rostest_support import wait_until
+from tutorial_controller.msg import TutorialActionFeedback, TutorialActionGoal, TutorialActionResult
+
+PERIOD = 0.01   # s: the server's 100 Hz
+
+
+class FloodRecorder(object):
+    def __init__(self, action='/pid_control'):
+        self.lock = threading.Lock()
+        self.results = {}    # goal id -> (status, text)
+        self.feedback = []   # (server stamp s, goal id)
+        self.goal_pub = rospy.Publisher(action + '/goal', TutorialActionGoal, queue_size=10)
+        rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)
+        rospy.Subscriber(action + '/feedback', TutorialActionFeedback, self._on_feedback, queue_size=100000)
+
+    def _on_result(self, msg):
+        with self.lock:
+            self.results[msg.status.goal_id.id] = (msg.status.status, msg.status.text)
+
+    def _on_feedback(self, msg):
+        with self.lock:
+            self.feedback.append((msg.header.stamp.to_sec(), msg.status.goal_id.id))
+
+    def send(self, goal_id, position, offset=0.0):
+        """A goal published as any client does, stamped with this node's clock (+ offset); its stamp (s)."""
+        from actionlib_msgs.msg import GoalID
+        stamp = rospy.get_rostime() + rospy.Duration.from_sec(offset)
+        msg = TutorialActionGoal()
+        msg.header.stamp = stamp
+        msg.goal_id = GoalID(stamp=stamp, id=goal_id)
+        msg.goal.position = position
+        self.goal_pub.publish(msg)
+        return stamp.to_sec()
+
+    def run_flood(self, clients, timeout):
+        """Starts the flood clients (``/flood/go``) and waits for each to report; (sent per client, ROS
+        time span of the flood as this node saw it)."""
+        start = rospy.get_rostime().to_sec()
+        rospy.set_param('/flood/go', True)
+        sent = {}
+        wait_until(lambda: all(rospy.has_param('/flood/%s/sent' % c) for c in clients), timeout, poll=0.1)
+        for c in clients:
+            sent[c] = rospy.get_param('/flood/%s/sent' % c, None)
+        return sent, (start, rospy.get_rostime().to_sec())
+
+    def unfinished(self, clients, sent):
+        with self.lock:
+            return ['%s-%d' % (c, n) for c in clients for n in range(sent[c] or 0)
+                    if '%s-%d' % (c, n) not in self.results]
+
+    def step_figures(self, span):
+        """Over the ROS-time span: the steps of the control grid run, as a share of the periods in it,
+        and the largest gap between steps, from the server's stamps on its per-step feedback (a goal's
+        first step, run at its arrival between two grid steps, is not counted as one of them)."""
+        with self.lock:
+            stamps = sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+        grid = stamps[:1]
+        for t in stamps[1:]:
+            if t - grid[-1] >= 0.5 * PERIOD:
+                grid.append(t)
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        return len(grid) / ((span[1] - span[0]) / PERIOD), (max(gaps) if gaps else None), len(stamps)
+
+    def first_feedback(self, goal_id):
+        with self.lock:
+            return next((t for t, g in self.feedback if g == goal_id), None)
+
+
+def server_rss(node):
+    """Resident set size (bytes) of a node's process, asked through its XML-RPC getPid."""
+    import xmlrpc.client
+    import psutil
+    import rosgraph
+    uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
+    code, _, pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
+    return psutil.Process(pid).memory_info().rss
+
+
+def sleep_wall(seconds):
+    time.sleep(seconds)

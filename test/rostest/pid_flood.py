@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""A goal flood cannot starve the control loop (issue 9): three action clients at 50 goals/s each and
+/cmd_pos at 50/s (through TutorialClient), 200 goals/s for 10 s, in real time (rtf 1), a goal running
+before. Judged on the server's own stamps (its per-step action feedback): at least 95 % of the control
+periods during the flood have a step and no gap between steps exceeds two periods; every flood goal ends
+in a terminal state; a goal sent after the flood gets its first step within one period of its stamp; the
+server's RSS comes back to within 2 MB of its level before the flood."""
+import time
+import unittest
+
+import rospy
+import rostest
+from std_msgs.msg import Float64
+
+from flood_support import PERIOD, FloodRecorder, server_rss
+from servo_test_support import ServoProbe, wait_until
+
+CLIENTS = ['flood_a', 'flood_b', 'flood_c']
+FLOOD_S = 10.0
+
+
+class GoalFlood(unittest.TestCase):
+    def test_flood(self):
+        probe = ServoProbe()
+        recorder = FloodRecorder()
+        self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
+        self.assertTrue(wait_until(lambda: probe.cmd_pos.get_num_connections() > 0, 30))
+        recorder.send('before-flood', 0.5)
+        self.assertTrue(wait_until(lambda: recorder.first_feedback('before-flood') is not None, 10))
+        time.sleep(2.0)
+        rss_before = server_rss('/TutorialServer')
+
+        cmd_pos_sent = [0]
+
+        def cmd_pos_storm():
+            start = time.monotonic()
+            while time.monotonic() - start < FLOOD_S and not rospy.is_shutdown():
+                cmd_pos_sent[0] += 1
+                probe.cmd_pos.publish(Float64(0.1 * (1 if cmd_pos_sent[0] % 2 else -1)))
+                time.sleep(max(0.0, start + cmd_pos_sent[0] / 50.0 - time.monotonic()))
+        import threading
+        storm = threading.Thread(target=cmd_pos_storm)
+        storm.start()
+        sent, span = recorder.run_flood(CLIENTS, FLOOD_S + 30)
+        storm.join()
+        self.assertTrue(all(sent.values()), sent)
+        total = sum(sent.values()) + cmd_pos_sent[0]
+        time.sleep(0.5)   # the last flood goals reach the server
+        after_stamp = recorder.send('after-flood', 0.3)   # it ends the flood's last goal, still running
+        self.assertTrue(wait_until(lambda: recorder.first_feedback('after-flood') is not None, 10))
+        takeover = recorder.first_feedback('after-flood') - after_stamp
+        self.assertTrue(wait_until(lambda: not recorder.unfinished(CLIENTS, sent), 30),
+                        'goals without a terminal state: %r' % recorder.unfinished(CLIENTS, sent)[:5])
+        share, max_gap, steps = recorder.step_figures(span)
+        time.sleep(4.0)   # finished goals leave actionlib's status list (1 s of ROS time) and their logs
+        rss_after = server_rss('/TutorialServer')
+        print('flood: %d goals in %.1f s of ROS time (%d flood clients %r, /cmd_pos %d); steps in %.1f %% '
+              'of the periods (%d feedback), largest gap %.1f ms; take-over after %.1f ms; RSS %.2f -> %.2f MB'
+              % (total, span[1] - span[0], len(CLIENTS), sent, cmd_pos_sent[0], 100 * share, steps,
+                 1000 * max_gap, 1000 * takeover, rss_before / 2 ** 20, rss_after / 2 ** 20))
+        self.assertGreaterEqual(share, 0.95)
+        self.assertLessEqual(max_gap, 2 * PERIOD + 0.0015)
+        self.assertLessEqual(takeover, PERIOD + 0.0015)
+        self.assertLessEqual(rss_after - rss_before, 2 * 2 ** 20)
+        probe.cancel_all()
+
+
+if __name__ == '__main__':
+    rospy.init_node('pid_flood_test')
+    rostest.rosrun('tutorial_controller', 'pid_flood', GoalFlood)
