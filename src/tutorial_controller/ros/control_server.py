@@ -151,14 +151,13 @@ class ControlServer(object):
     def start(self):
         rospy.on_shutdown(self._on_shutdown)
         self._server.start()
-        try:   # the feedback goes out every step too: write it in the control thread, guarded
-            make_synchronous(rospy_internals.feedback_publisher(self._server), CONTROLLER_STALL_GUARD)
-        except rospy_internals.InternalsMissing as error:
-            rospy_internals.report_missing(error)
-        try:   # a queued result publisher (50) drops results under a goal flood: every end must be heard
-            make_synchronous(rospy_internals.result_publisher(self._server), CONTROLLER_STALL_GUARD)
-        except rospy_internals.InternalsMissing as error:
-            rospy_internals.report_missing(error)
+        # the feedback goes out every step: written in the control thread, guarded; a queued result
+        # publisher (50) drops results under a goal flood, and every goal's end must be heard
+        for kind in ('feedback', 'result'):
+            try:
+                make_synchronous(rospy_internals.action_publisher(self._server, kind), CONTROLLER_STALL_GUARD)
+            except rospy_internals.InternalsMissing as error:
+                rospy_internals.report_missing(error)
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%s)', rospy.get_name(), self.action_name, self.ready_text())
 

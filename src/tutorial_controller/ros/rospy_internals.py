@@ -164,19 +164,12 @@ def action_lock(simple_server):
         raise InternalsMissing('one lock order with the action callbacks', error)
 
 
-def feedback_publisher(simple_server):
+def action_publisher(simple_server, kind):
+    """actionlib's ``feedback`` or ``result`` publisher (queued, 50: under a goal flood results are lost)."""
     try:
-        return simple_server.action_server.feedback_pub
+        return getattr(simple_server.action_server, kind + '_pub')
     except AttributeError as error:
-        raise InternalsMissing('synchronous actionlib feedback', error)
-
-
-def result_publisher(simple_server):
-    """actionlib's result publisher: queued (50), it drops results under a goal flood."""
-    try:
-        return simple_server.action_server.result_pub
-    except AttributeError as error:
-        raise InternalsMissing('synchronous actionlib results', error)
+        raise InternalsMissing('synchronous actionlib %s' % kind, error)
 
 
 def take_status_timer(simple_server):
