@@ -188,6 +188,16 @@ class ControlServer(object):
             return
         self._take_goal(now)
 
+    def _take_pending(self, now):
+        """Takes the goal that came in a flood, if one waits; True if it did."""
+        if not self._goal_pending:
+            return False
+        self._goal_pending = False
+        if not self._server.is_new_goal_available():
+            return False
+        self._take_goal(now)
+        return True
+
     def _take_goal(self, now):
         self._goal_pending = False
         replaced = None
@@ -272,11 +282,8 @@ class ControlServer(object):
         if self._last_step is not None and now.to_nsec() < self._last_step.to_nsec() - BACKWARDS_TOLERANCE_NS:
             self._time_jumped(now)
             return
-        if self._goal_pending:
-            self._goal_pending = False
-            if self._server.is_new_goal_available():
-                self._take_goal(now)
-                return
+        if self._take_pending(now):
+            return
         self.readings.stepping(now.to_sec(), 2e-9 * self._period_ns)
         measurement, problem = self.measure(now)
         if problem:
@@ -317,6 +324,11 @@ class ControlServer(object):
                 self.finish('abort', time_jump_reason(now))
             else:
                 self.safe_stop()
+            if self._goal_pending and self._server.is_new_goal_available():   # from the old world too
+                self.goal = self._server.accept_new_goal()
+                if self.goal is not None:
+                    self.finish('abort', time_jump_reason(now))
+            self._goal_pending = False
             self.restart(now)
             self._server.forget_pre_jump_goals(now)
             self._last_step = now
@@ -331,7 +343,7 @@ class ControlServer(object):
             return None, None, True
         due = self._status_due_ns
         if self.goal is None:
-            return due, IDLE_POLL_S, False
+            return due, 0.0 if self._goal_pending else IDLE_POLL_S, False
         step = self._schedule.due_ns
         return (step if due is None or (step is not None and step < due) else due), self._liveness_poll, False
 
@@ -354,6 +366,7 @@ class ControlServer(object):
         now_ns = now.to_nsec()
         self._status_heartbeat(now_ns)
         if self.goal is None:
+            self._take_pending(now)   # the goal it was to replace ended first
             return
         wall = time.monotonic()
         self._liveness.observe(wall, now_ns)

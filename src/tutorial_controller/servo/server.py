@@ -125,7 +125,7 @@ class ServoActionServer(ControlServer):
         feedback.position = position
         self.publish_feedback(feedback)
         if self._settle.settled(error, now.to_sec()):
-            return 'succeed', 'error within %g rad for %g s' % (
+            return 'succeed', 'error within %.4f rad for %.3f s' % (
                 self._settings['goal_tolerance'], self._settings['settle_time'])
         return None
 
