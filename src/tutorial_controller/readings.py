@@ -9,6 +9,8 @@ max_gap)`` at every step it actually runs, and a sensor's silence grows by at mo
 A controller descheduled for a while (at 10x real time, 50 wall ms are 0.5 s of ROS time) wakes to a
 clock that ran ahead of readings still waiting in its sockets: counted that way, the steps it did not run
 do not count as silence. ``stop_stepping()`` (no goal) goes back to the plain age ``now - arrival``.
+And a sensor whose next message is already waiting (``watch(key, waiting)``: ``waiting()`` true when the
+socket holds unread bytes) is not silent, however old its last reading: its reader thread is behind.
 Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
 """
 import threading
@@ -36,6 +38,7 @@ class Readings(object):
         self._count = {s.key: 0 for s in self._sensors}
         self._wall_at = {s.key: None for s in self._sensors}
         self._silence = None   # while stepping: key -> (count seen, silence s); with self._stepped_at
+        self._waiting = {}
 
     def put(self, key, value, at):
         wall = self._wall()
@@ -43,6 +46,10 @@ class Readings(object):
             self._values[key], self._at[key] = value, at
             self._count[key] += 1
             self._wall_at[key] = wall
+
+    def watch(self, key, waiting):
+        """``waiting()``: whether a message of ``key`` waits unread (its socket holds bytes)."""
+        self._waiting[key] = waiting
 
     def arrivals(self):
         """(sensor's ``silent`` name, wall time of its last message or None) for each sensor."""
@@ -94,7 +101,7 @@ class Readings(object):
                 return None, 'no %s since ROS time jumped back' % sensor.missing
             if sensor.key in silence:
                 age = min(age, silence[sensor.key][1])
-            if age > timeout:
+            if age > timeout and not (sensor.key in self._waiting and self._waiting[sensor.key]()):
                 return None, '%s silent for %.3f s (~sensor_timeout %.3f s)' % (sensor.silent, age, timeout)
             values.append(value)
         return values, None

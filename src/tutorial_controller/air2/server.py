@@ -181,9 +181,10 @@ class Air2ControlServer(ControlServer):
         # shutdown, can be dropped when rospy closes its connections right after the shutdown hooks.
         self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
         self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
-        rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True)
-        rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True)
-        rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1, tcp_nodelay=True)
+        self.watch('odom', rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True))
+        self.watch('imu', rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True))
+        self.watch('joint_states', rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1,
+                                                    tcp_nodelay=True))
 
     def ready_text(self):
         return '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % self._settings['rate']

@@ -168,6 +168,18 @@ class ControlServer(object):
                 self.finish('abort', 'server shutting down')
         self._clock.wake()
 
+    def watch(self, key, subscriber):
+        """``subscriber`` delivers the readings of ``key``: with unread bytes in its socket the sensor is
+        not silent (its reader thread is only behind: falling behind is not silence)."""
+        def waiting():
+            try:
+                return rospy_internals.bytes_waiting(subscriber) > 0
+            except rospy_internals.InternalsMissing as error:
+                rospy_internals.report_missing(error)
+                return False
+        self.readings.watch(key, waiting)
+        return subscriber
+
     def publish_feedback(self, feedback):
         self._server.publish_feedback(feedback)
 

@@ -127,6 +127,21 @@ def bytes_received(subscriber):
         raise InternalsMissing(_WAKE_FEATURE, error)
 
 
+def bytes_waiting(subscriber):
+    """Bytes received by the kernel on ``subscriber``'s connections that rospy has not read yet."""
+    import fcntl
+    import struct
+    import termios
+    total = 0
+    for sock in connection_sockets(publisher_impl(subscriber, 'silence judged on the socket'),
+                                   'silence judged on the socket'):
+        try:
+            total += struct.unpack('i', fcntl.ioctl(sock.fileno(), termios.FIONREAD, b'\0\0\0\0'))[0]
+        except (OSError, ValueError):   # a connection closing under us
+            pass
+    return total
+
+
 def set_receive_low_water(subscriber, size):
     """``SO_RCVLOWAT`` of the sockets of ``subscriber``'s connections: the kernel wakes rospy's receive
     thread once ``size`` bytes wait, not at every message."""

@@ -83,8 +83,8 @@ class ServoActionServer(ControlServer):
         # subscriber cannot block the control step (run under the action lock): its writes time out.
         self._command_pub = sync_publisher('/motor/servo', Float64, CONTROLLER_STALL_GUARD)
         self._error_pub = sync_publisher('/control/error', Vector3, CONTROLLER_STALL_GUARD)
-        self._sensor_sub = rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state,
-                                            queue_size=1, tcp_nodelay=True)
+        self._sensor_sub = self.watch('position', rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state,
+                                                                   queue_size=1, tcp_nodelay=True))
 
     def ready_text(self):
         return '%.0f Hz, %s commands' % (self._settings['rate'], self._settings['command_mode'])
