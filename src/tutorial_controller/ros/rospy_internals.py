@@ -7,6 +7,7 @@ At run time a function here either does its job or raises ``InternalsMissing`` n
 caller logs that error once (``report_missing``) and runs on without the feature, never silently.
 """
 import inspect
+import re
 
 ROSPY_CHECKED = '1.15.15'
 ACTIONLIB_CHECKED = '1.14.0'
@@ -19,18 +20,28 @@ REQUIRED = [
     ('rospy.topics', '_PublisherImpl', 'set_queue_size', 'attr', "synchronous actionlib feedback"),
     ('rospy.topics', '_PublisherImpl', 'add_subscriber_listener', 'attr', "synchronous actionlib feedback"),
     ('rospy.impl.tcpros_base', 'TCPROSTransport', 'socket', 'source', 'stall guard (per-connection socket options)'),
+    ('rospy.impl.transport', 'Transport', 'stat_bytes', 'source', 'one wake-up per control step on /clock'),
     ('rospy.impl.simtime', None, '_clock_sub', 'source', "a simulator's clock take-over"),
     ('rospy.rostime', None, '_set_rostime', 'attr', "a simulator's clock take-over"),
     ('actionlib.action_server', 'ActionServer', 'status_timer', 'source', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'status_frequency', 'source', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'publish_status_async', 'attr', 'action status across a time jump'),
     ('actionlib.action_server', 'ActionServer', 'last_cancel', 'source', 'goals after a time jump'),
+    ('actionlib.action_server', 'ActionServer', 'publish_status', 'attr', 'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_list_timeout', 'source',
+     'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_list', 'source', 'status messages bounded under a goal flood'),
+    ('actionlib.action_server', 'ActionServer', 'status_pub', 'source', 'status messages bounded under a goal flood'),
+    ('actionlib.status_tracker', 'StatusTracker', 'handle_destruction_time', 'source',
+     'status messages bounded under a goal flood'),
+    ('actionlib.status_tracker', 'StatusTracker', 'status', 'source', 'status messages bounded under a goal flood'),
     ('actionlib.action_server', 'ActionServer', 'lock', 'source', 'one lock order with the action callbacks'),
     ('actionlib.action_server', 'ActionServer', 'feedback_pub', 'source', 'synchronous actionlib feedback'),
+    ('actionlib.action_server', 'ActionServer', 'result_pub', 'source', 'synchronous actionlib results'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'current_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'next_goal', 'source', 'goals after a time jump'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'internal_goal_callback', 'attr',
-     'time-jump detection on goal arrival'),
+     'a time jump handled before the goal that follows it'),
     ('actionlib.simple_action_server', 'SimpleActionServer', 'action_server', 'source',
      'one lock order with the action callbacks'),
     ('actionlib.simple_action_client', 'SimpleActionClient', 'action_client', 'source',
@@ -75,7 +86,7 @@ def missing_attributes():
                 present = hasattr(owner, attribute)
             else:
                 source = inspect.getsource(owner)
-                present = ('self.%s =' % attribute in source) or ('%s =' % attribute in source)
+                present = re.search(r'\b%s\s*=' % re.escape(attribute), source) is not None
         except (ImportError, AttributeError, OSError, TypeError):
             present = False
         if not present:
@@ -111,6 +122,43 @@ def make_queue_synchronous(publisher, listener, feature):
 
 
 # --- clock ------------------------------------------------------------------------------------------
+_WAKE_FEATURE = 'one wake-up per control step on /clock'
+
+
+def bytes_received(subscriber):
+    """Bytes rospy's connections of ``subscriber`` have received (``TCPROSTransport.stat_bytes``)."""
+    try:
+        return sum(conn.stat_bytes for conn in list(subscriber.impl.connections))
+    except AttributeError as error:
+        raise InternalsMissing(_WAKE_FEATURE, error)
+
+
+def bytes_waiting(subscriber):
+    """Bytes received by the kernel on ``subscriber``'s connections that rospy has not read yet."""
+    import fcntl
+    import struct
+    import termios
+    total = 0
+    for sock in connection_sockets(publisher_impl(subscriber, 'silence judged on the socket'),
+                                   'silence judged on the socket'):
+        try:
+            total += struct.unpack('i', fcntl.ioctl(sock.fileno(), termios.FIONREAD, b'\0\0\0\0'))[0]
+        except (OSError, ValueError):   # a connection closing under us
+            pass
+    return total
+
+
+def set_receive_low_water(subscriber, size):
+    """``SO_RCVLOWAT`` of the sockets of ``subscriber``'s connections: the kernel wakes rospy's receive
+    thread once ``size`` bytes wait, not at every message."""
+    import socket
+    for sock in connection_sockets(publisher_impl(subscriber, _WAKE_FEATURE), _WAKE_FEATURE):
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))
+        except OSError:   # a connection closing under us; a new one starts at 1 byte
+            pass
+
+
 def take_over_clock():
     """For the node that publishes /clock: stop receiving its own clock (rospy's ``simtime._clock_sub``)
     and return rospy's ``rostime._set_rostime`` to set this node's ROS time directly."""
@@ -137,34 +185,74 @@ def action_lock(simple_server):
         raise InternalsMissing('one lock order with the action callbacks', error)
 
 
-def feedback_publisher(simple_server):
+def action_publisher(simple_server, kind):
+    """actionlib's ``feedback`` or ``result`` publisher (queued, 50: under a goal flood results are lost)."""
     try:
-        return simple_server.action_server.feedback_pub
+        return getattr(simple_server.action_server, kind + '_pub')
     except AttributeError as error:
-        raise InternalsMissing('synchronous actionlib feedback', error)
+        raise InternalsMissing('synchronous actionlib %s' % kind, error)
 
 
-def replace_status_timer(simple_server):
-    """actionlib's status timer dies on ROSTimeMovedBackwardsException; this one resets instead."""
-    import rospy
+def take_status_timer(simple_server):
+    """Stops actionlib's status timer (a thread woken by every ROS time update, which dies on
+    ROSTimeMovedBackwardsException) and returns (period s, publish) for the owner's thread to send the
+    status itself; (None, None) when actionlib sends none (status_frequency 0)."""
     try:
         inner = simple_server.action_server
-        if inner.status_timer is None:
-            return
+        if inner.status_timer is None or not inner.status_frequency > 0:
+            return None, None
         inner.status_timer.shutdown()
-        inner.status_timer = rospy.Timer(rospy.Duration(1.0 / inner.status_frequency),
-                                         inner.publish_status_async, reset=True)
+        inner.status_timer = None
+        return 1.0 / inner.status_frequency, inner.publish_status_async
     except AttributeError as error:
         raise InternalsMissing('action status across a time jump', error)
 
 
-def current_goal_stamp(simple_server):
-    """The stamp of the goal SimpleActionServer holds as current, or None when it holds none."""
+def bound_status(simple_server, status_list_timeout, coalesce):
+    """actionlib publishes the whole status list at every goal transition (three per preempted goal) and
+    keeps each finished goal in it for ``status_list_timeout`` (5 s by default): under 200 goals/s that is
+    600 messages a second of 1000 statuses each, and its publish does rospy.Time arithmetic per entry and
+    formats a debug line (a YAML dump of the goal id) per entry it removes. Here the list keeps finished
+    goals ``status_list_timeout`` s (a rospy.Duration), the publish is ``lean_publish`` (same message) and
+    ``coalesce(publish)`` stands for it at every transition."""
+    feature = 'status messages bounded under a goal flood'
     try:
-        current = simple_server.current_goal
+        inner = simple_server.action_server
+        inner.status_list_timeout = status_list_timeout
+        inner.publish_status = coalesce(_lean_publish(inner, feature))
     except AttributeError as error:
-        raise InternalsMissing('time-jump detection on goal arrival', error)
-    return current.get_goal_id().stamp if current.get_goal() else None
+        raise InternalsMissing(feature, error)
+
+
+def _lean_publish(inner, feature):
+    """actionlib's ``ActionServer.publish_status``, once through the list: the statuses of the goals whose
+    handles are gone for less than ``status_list_timeout`` (or still held) go out; a finished goal from
+    before a jump back (its handle went "after" now) is dropped too."""
+    import rospy
+    from actionlib_msgs.msg import GoalStatusArray
+    lock = inner.lock
+
+    def publish():
+        with lock:
+            now = rospy.get_rostime()
+            now_ns, keep_ns = now.to_nsec(), inner.status_list_timeout.to_nsec()
+            kept = []
+            try:
+                status_list, status_pub = inner.status_list, inner.status_pub
+                for tracker in status_list:
+                    gone = tracker.handle_destruction_time
+                    gone_ns = gone.secs * 1000000000 + gone.nsecs
+                    if gone_ns and (gone_ns + keep_ns < now_ns or gone_ns > now_ns):
+                        continue
+                    kept.append(tracker)
+                status_list[:] = kept
+                array = GoalStatusArray(status_list=[tracker.status for tracker in kept])
+            except AttributeError as error:
+                raise InternalsMissing(feature, error)
+            array.header.stamp = now
+            if status_pub is not None and not rospy.is_shutdown():
+                status_pub.publish(array)
+    return publish
 
 
 def clear_goal_handles(simple_server):
