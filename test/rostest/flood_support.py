@@ -1,7 +1,6 @@
 """What the goal-flood rostests share: a recorder of the server's results and per-step feedback (the
 server's own stamps), the flood's start and end, and the figures judged on them."""
 import threading
-import time
 
 import rospy
 
@@ -81,7 +80,3 @@ def server_rss(node):
     uri = rosgraph.Master(rospy.get_name()).lookupNode(node)
     code, _, pid = xmlrpc.client.ServerProxy(uri).getPid(rospy.get_name())
     return psutil.Process(pid).memory_info().rss
-
-
-def sleep_wall(seconds):
-    time.sleep(seconds)

@@ -3,6 +3,7 @@
 (0.5 s of ROS time, 50 ms of wall time), goals through /cmd_pos every simulated second for 200 simulated
 seconds: none is ABORTED (before, 13 of 720 were: "encoder silent" while the encoder was fine). The
 simulator's achieved real-time factor is printed."""
+import time
 import unittest
 
 import rospy
@@ -24,9 +25,7 @@ class HighRtf(unittest.TestCase):
                          lambda m: results.append((m.status.status, m.status.text)), queue_size=1000)
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
         self.assertTrue(wait_until(lambda: probe.cmd_pos.get_num_connections() > 0, 30))
-        start_sim, start_wall = rospy.get_rostime().to_sec(), rospy.get_time()
-        import time
-        wall0 = time.monotonic()
+        start_sim, wall0 = rospy.get_rostime().to_sec(), time.monotonic()
         for n in range(GOALS):
             probe.cmd_pos.publish(Float64(0.5 if n % 2 else -0.5))
             due = start_sim + (n + 1) * 1.0
