@@ -17,7 +17,7 @@ measured in the same window, against the targets of issue 13.
 import sys
 import time
 
-from tutorial_controller.lab.processes import Running, start_launch, start_process, wait_until
+from tutorial_controller.lab.processes import Running, start_launch, start_process
 
 CPU_SECONDS = 30.0
 WARM_UP_SECONDS = 5.0
