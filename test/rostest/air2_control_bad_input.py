@@ -103,7 +103,8 @@ class BadInput(unittest.TestCase):
         self.assertEqual(status, GoalStatus.ABORTED, '%s (%s)' % (STATE_NAMES.get(status), text))
         self.assertIn('imu_relay silent', text)
         aborted = rospy.get_rostime().to_sec()
-        self.assertLess(aborted - unplugged, 1.5)
+        timeout = rospy.get_param('/air2/air2_server/sensor_timeout')
+        self.assertLess(aborted - unplugged, timeout + 1.0)
         self.assertTrue(self.probe.hold(1.5))
         for _, steering, wheels in self.probe.between('joints', aborted + 1.0, aborted + 1.5):
             self.assertLess(max(abs(w) for w in wheels), 0.3, wheels)

@@ -161,8 +161,11 @@ class ServoPage(unittest.TestCase):
         self.assertTrue(wait_until(lambda: self.events.result(active) is not None, 90))
         status, text = self.events.result(active)
         self.assertEqual(status, GoalStatus.ABORTED, text)
-        self.assertIn('ROS time jumped back', text)
-        wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', 'ROS time jumped back'], timeout_ms=90000)
+        # the server's reason: the jump back, or, when the respawn takes longer than ~liveness_timeout
+        # (2 wall s; seen under load), ROS time standing still; the page must show the one it gave
+        reason = next((r for r in ('ROS time jumped back', 'ROS time stood still') if r in text), None)
+        self.assertIsNotNone(reason, text)
+        wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', reason], timeout_ms=90000)
         # the page goes on with the new simulation
         time.sleep(1.0)
         self.send('0.3')
