@@ -162,10 +162,9 @@ class ServoPage(unittest.TestCase):
         status, text = self.events.result(active)
         self.assertEqual(status, GoalStatus.ABORTED, text)
         # the server's reason: the jump back, or, when the respawn takes longer than ~liveness_timeout
-        # (2 wall s; seen under load), ROS time standing still; the page must show the one it gave
-        reason = next((r for r in ('ROS time jumped back', 'ROS time stood still') if r in text), None)
-        self.assertIsNotNone(reason, text)
-        wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', reason], timeout_ms=90000)
+        # (2 wall s; seen under load), ROS time or the encoder making no progress; the page shows what it gave
+        self.assertTrue('ROS time jumped back' in text or '~liveness_timeout' in text, text)
+        wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', text], timeout_ms=90000)
         # the page goes on with the new simulation
         time.sleep(1.0)
         self.send('0.3')
