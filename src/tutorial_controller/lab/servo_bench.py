@@ -10,6 +10,7 @@ import threading
 import time
 
 from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
+from tutorial_controller.ros import rospy_internals
 from tutorial_controller.lab.processes import Running, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
@@ -136,8 +137,13 @@ def goal_switch_latency_stock():
 
 
 def feedback_stamp(msg):
-    """header.stamp (s) of a serialised action feedback: the server's clock when it sent the step's feedback."""
-    secs, nsecs = struct.unpack_from('<II', msg._buff, 4)   # after header.seq
+    """header.stamp (s) of an action feedback, the server's clock when it sent the step's feedback: read
+    raw from a rospy.AnyMsg; a process that also subscribes the topic typed (an action client) gets the
+    typed message on every subscription of the topic, so that is read too."""
+    header = getattr(msg, 'header', None)
+    if header is not None:
+        return header.stamp.to_sec()
+    secs, nsecs = struct.unpack_from('<II', rospy_internals.raw_bytes(msg), 4)   # after header.seq
     return secs + 1e-9 * nsecs
 
 
