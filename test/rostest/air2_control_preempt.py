@@ -71,13 +71,14 @@ class PreemptMidSteering(unittest.TestCase):
         self.assertAlmostEqual(mean[1], 0.035, delta=0.05 * 0.035, msg='y_dot %r' % (mean,))
 
         # A cancel preempts and stops the wheels.
+        cancel_sent = rospy.get_rostime().to_sec()   # the server cannot stop the wheels before this
         diagonal.cancel()
         status, text, ok = probe.wait_terminal(diagonal)
         self.assertEqual(status, GoalStatus.PREEMPTED, STATE_NAMES.get(status))
         self.assertIn('canceled', text)
-        cancelled = rospy.get_rostime().to_sec()
+        cancelled = rospy.get_rostime().to_sec()   # when this test heard of it: late under load
         self.assertTrue(probe.hold(1.5))
-        commands = probe.between('wheel_commands', cancelled - 0.05, cancelled + 1.5)
+        commands = probe.between('wheel_commands', cancel_sent, cancelled + 1.5)
         self.assertEqual({i for _, i, value in commands if value == 0.0}, {0, 1, 2, 3}, commands[:8])
         # a control step already under way when the cancel came may publish once; nothing after that
         late_commands = [c for c in commands if c[0] > cancelled + 0.05]
