@@ -10,6 +10,8 @@ These bounds are weaker than issue 9's targets (95 %, two periods, one period, 2
 2-core machine under a load average of 7-16 did not meet (50-66 % of the steps, gaps of 150-180 ms,
 take-over 16-81 ms, RSS +3.9-5.3 MB; before the flood work: 19 % of the steps, gaps of 0.3 s, take-over
 1.7 s, results lost). The figures are printed on every run; the closing note of issue 9 has them."""
+import os
+import sys
 import time
 import unittest
 
@@ -17,8 +19,9 @@ import rospy
 import rostest
 from std_msgs.msg import Float64
 
-from flood_support import FloodRecorder, server_rss
-from servo_test_support import ServoProbe, wait_until
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'rostest'))
+from flood_support import FloodRecorder, server_rss  # noqa: E402  (the rostest helpers)
+from servo_test_support import ServoProbe, wait_until  # noqa: E402
 
 CLIENTS = ['flood_a', 'flood_b', 'flood_c']
 FLOOD_S = 10.0
