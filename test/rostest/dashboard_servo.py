@@ -124,6 +124,10 @@ class ServoPage(unittest.TestCase):
             self.send(text)
             wait_for(page, "(says) => document.getElementById('message').textContent.includes(says) && "
                            "document.getElementById('message').className === 'error'", says)
+        # the page's limiter counts every request, refused ones too: at most 5 a second (validation.RateLimit);
+        # a fast machine (or a loaded one that bunches the clicks) sends the four above and the two below
+        # within one second, and the sixth then says 'at most 5 a second' instead
+        time.sleep(1.1)
         page.fill('#kp', 'abc')
         page.click('button[data-gain=kp]')
         wait_for(page, "() => document.getElementById('message').textContent.includes(\"kp: 'abc' is not a number\")")
