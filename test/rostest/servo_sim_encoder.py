@@ -15,9 +15,11 @@ class EncoderModel(SimTestCase):
     clock = False
 
     def test_1_rate_in_sim_time(self):
-        start = math.floor(rospy.get_time() / (1.0 / RATE)) / RATE   # on the readings' 20 ms grid
+        start = rospy.get_time()
         self.assertTrue(self.probe.wait_stamp(start + 2.0))
-        stamps = [r[1] for r in self.probe.encoder_between(start + 0.51, start + 1.51)]   # 10 ms off the grid
+        # a window of one second that starts on a reading and ends half a period before the 51st
+        first = self.probe.encoder_between(start + 0.5, start + 2.0)[0][1]
+        stamps = [r[1] for r in self.probe.encoder_between(first, first + 1.0 - 0.5 / RATE)]
         # every reading on the 1/RATE grid, and the window holds RATE of them; under both cores' load the
         # probe has missed one (49, a 40 ms gap), so up to two missed are allowed: a wrong rate still fails
         # (on the grid but 100 or 25 a second, or off the grid)
