@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Runs the whole suite: the unit tests (pytest, no master), then every test/rostest/*.test with rostest
-# (each starts its own master). Ends with one line 'summary: N passed, N failed'.
-# Options: --unit-only, --rostest-only, or names of .test files to run only those.
+# Runs the whole suite: the unit tests (pytest, no master) and every test/rostest/*.test with rostest
+# (each starts its own master on a free port, so they run side by side), TEST_JOBS at a time (default 3:
+# a rostest mostly waits on simulated time, so three keep two cores busy). Longest first (by its
+# time-limit), so the last to finish are short. Ends with one line 'summary: N passed, N failed'.
+# Options: --unit-only, --rostest-only, or names of .test files to run only those. TEST_JOBS=1: one by one.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${TEST_OUTPUT:-$root/output/test}
+jobs=${TEST_JOBS:-3}
 mkdir -p "$out"
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
 run_unit=1; run_ros=1; only=()
 for a in "$@"; do
   case "$a" in
@@ -14,42 +18,82 @@ for a in "$@"; do
     *) only+=("$a") ;;
   esac
 done
-passed=0; failed=0; failures=()
+[ ${#only[@]} -gt 0 ] && run_unit=0
 
-if [ $run_unit -eq 1 ] && [ ${#only[@]} -eq 0 ]; then
-  echo "=== unit and install-space tests (pytest, no master)"
-  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install_space" --junitxml="$out/unit.xml" 2>&1 \
-    | tee "$out/unit.log"
-  read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
-  passed=$((passed + p)); failed=$((failed + f))
-  [ "$f" -eq 0 ] && [ "$p" -gt 0 ] || failures+=("unit tests")
-fi
+# One job writes '<passed> <failed> <seconds>' to $out/<name>.counts; its output goes to $out/<name>.log.
+unit_job() {
+  local start=$(date +%s)
+  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install_space" \
+    --junitxml="$out/unit.xml" > "$out/unit.log" 2>&1
+  local rc=$? p=0 f=1
+  [ -f "$out/unit.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
+  [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
+  echo "$p $f $(( $(date +%s) - start ))" > "$out/unit.counts"
+}
 
-if [ $run_ros -eq 1 ]; then
-  if [ ${#only[@]} -gt 0 ]; then tests=("${only[@]}"); else
-    mapfile -t tests < <(cd "$root/test/rostest" && ls -1 *.test 2>/dev/null); fi
-  for t in "${tests[@]}"; do
-    name=$(basename "$t" .test)
-    echo "=== rostest $name"
-    start=$(date +%s)
-    results="$out/rostest/tutorial_controller"
-    rm -f "$results/rostest-test_rostest_$name.xml"
-    for tn in $(grep -o 'test-name="[^"]*"' "$root/test/rostest/$name.test" | cut -d'"' -f2); do
-      rm -f "$results/rosunit-$tn.xml"
-    done
-    "$root/tools/env.sh" rostest --results-base-dir="$out/rostest" tutorial_controller "$name.test" \
-      > "$out/$name.log" 2>&1
-    rc=$?
-    read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" --rostest "$root/test/rostest/$name.test" "$results")
-    [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
-    passed=$((passed + p)); failed=$((failed + f))
-    echo "    $p passed, $f failed in $(( $(date +%s) - start )) s (log: $out/$name.log)"
-    if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then
-      failures+=("rostest $name"); tail -n 40 "$out/$name.log"
-    fi
+rostest_job() {
+  local name=$1 start=$(date +%s) results="$out/rostest/tutorial_controller"
+  rm -f "$results/rostest-test_rostest_$name.xml"
+  for tn in $(grep -o 'test-name="[^"]*"' "$root/test/rostest/$name.test" | cut -d'"' -f2); do
+    rm -f "$results/rosunit-$tn.xml"
   done
-fi
+  "$root/tools/env.sh" rostest --results-base-dir="$out/rostest" tutorial_controller "$name.test" \
+    > "$out/$name.log" 2>&1
+  local rc=$? p f
+  read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" --rostest "$root/test/rostest/$name.test" "$results")
+  [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
+  echo "$p $f $(( $(date +%s) - start ))" > "$out/$name.counts"
+}
 
+names=()
+[ $run_unit -eq 1 ] && names+=(unit)
+if [ $run_ros -eq 1 ]; then
+  if [ ${#only[@]} -gt 0 ]; then
+    for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
+  else
+    # longest first: the time-limit each scenario declares
+    mapfile -t -O ${#names[@]} names < <(cd "$root/test/rostest" && for t in *.test; do
+      limit=$(grep -o 'time-limit="[0-9.]*"' "$t" | head -1 | cut -d'"' -f2)
+      echo "${limit:-60} ${t%.test}"; done | sort -k1,1nr -k2,2 | cut -d' ' -f2)
+  fi
+fi
+for name in "${names[@]}"; do
+  if [ "$name" != unit ] && [ ! -f "$root/test/rostest/$name.test" ]; then
+    echo "no such rostest: test/rostest/$name.test" >&2; exit 2
+  fi
+done
+
+declare -A running=()   # pid -> name
+report() {   # one finished job: its line, and the tail of its log if it failed
+  local name=$1 p=0 f=1 s='?'
+  [ -f "$out/$name.counts" ] && read -r p f s < "$out/$name.counts"
+  local what="rostest $name"; [ "$name" = unit ] && what="unit and install-space tests (pytest, no master)"
+  echo "=== $what: $p passed, $f failed in $s s (log: $out/$name.log)"
+  if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
+}
+wait_one() {
+  local pid
+  wait -n -p pid "${!running[@]}"
+  report "${running[$pid]}"
+  unset "running[$pid]"
+}
+suite_start=$(date +%s)
+echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
+for name in "${names[@]}"; do
+  rm -f "$out/$name.counts"
+  while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
+  if [ "$name" = unit ]; then unit_job & else rostest_job "$name" & fi
+  running[$!]=$name
+done
+while [ ${#running[@]} -gt 0 ]; do wait_one; done
+
+passed=0; failed=0; failures=()
+for name in "${names[@]}"; do
+  p=0; f=1
+  [ -f "$out/$name.counts" ] && read -r p f _ < "$out/$name.counts"
+  passed=$((passed + p)); failed=$((failed + f))
+  if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then failures+=("$name"); fi
+done
 [ ${#failures[@]} -gt 0 ] && printf 'FAILED: %s\n' "${failures[@]}"
-echo "summary: $passed passed, $failed failed"
+echo "summary: $passed passed, $failed failed in $(( $(date +%s) - suite_start )) s"
 [ ${#failures[@]} -eq 0 ] && [ $passed -gt 0 ]

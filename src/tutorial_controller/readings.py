@@ -58,7 +58,14 @@ class Readings(object):
 
     def stepping(self, now, max_gap):
         """A control step runs at ``now``: a sensor with a new reading since the last step is as old as
-        that reading; one without grows older by the time since the last step, at most ``max_gap``."""
+        that reading, but no older than one step (``max_gap``); one without grows older by the time since
+        the last step, at most ``max_gap``.
+
+        Why a new reading is capped too: a process descheduled as a whole wakes to a clock thread, a
+        reader thread and the control thread racing. The reader may hand over a reading that waited
+        while ROS time still read the old value, then the clock jumps: ``now - at`` is then the time the
+        process did not run, not silence (seen under load at 5x: "silent for 0.524 s" for a reading
+        taken that very step)."""
         with self._lock:
             last = self._silence
             silence = {}
@@ -66,8 +73,11 @@ class Readings(object):
                 key, count, at = s.key, self._count[s.key], self._at[s.key]
                 if at is None:
                     continue
-                if last is None or key not in last[0] or last[0][key][0] != count:
-                    silence[key] = (count, max(0.0, now - at))
+                age = max(0.0, now - at)
+                if last is None:
+                    silence[key] = (count, age)
+                elif key not in last[0] or last[0][key][0] != count:
+                    silence[key] = (count, min(age, max_gap))
                 else:
                     gap = min(max(0.0, now - last[1]), max_gap)
                     silence[key] = (count, last[0][key][1] + gap)

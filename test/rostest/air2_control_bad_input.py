@@ -36,9 +36,9 @@ class BadInput(unittest.TestCase):
     def setUpClass(cls):
         cls.relay = ImuRelay()
         cls.probe = Air2ControlProbe()
-        cls.goals = []
-        rospy.Subscriber('air2_control/goal', MotionControlActionGoal, lambda m: cls.goals.append(m.goal),
-                         queue_size=100)
+        cls.goals = []   # (stamp, goal) of every goal the server was sent, by anyone
+        rospy.Subscriber('air2_control/goal', MotionControlActionGoal,
+                         lambda m: cls.goals.append((m.goal_id.stamp, m.goal)), queue_size=100)
         assert cls.probe.wait_ready(), 'no server or no sensors'
 
     def expect_abort(self, goal, words):
@@ -86,12 +86,16 @@ class BadInput(unittest.TestCase):
         pub.publish(good)
         self.assertTrue(wait_until(lambda: len(self.goals) > before, 10), 'the client sent no goal')
         self.assertTrue(self.probe.hold(1.0))
-        sent = self.goals[before:]
+        sent = [goal for _, goal in self.goals[before:]]
         self.assertEqual(len(sent), 1, sent)
         self.assertEqual((sent[0].x_dot, sent[0].y_dot, sent[0].theta_dot), (0.0, 0.03, 0.05))
         stop = Twist()
         pub.publish(stop)     # a zero Twist: stop mode
         self.assertTrue(wait_until(lambda: len(self.goals) > before + 1, 10))
+        # actionlib drops a goal stamped before the current one: the next test's goal, stamped by this
+        # process's clock, must come after the client's (clocks of two processes differ by a few ms)
+        last_stamp = self.goals[-1][0]
+        self.assertTrue(wait_until(lambda: rospy.get_rostime() > last_stamp, 10))
 
     def test_3_silent_imu_aborts_and_stops_the_wheels(self):
         handle = self.probe.send(0.0, 0.0, 0.1)

@@ -8,6 +8,7 @@ timing, not the comparison. The step also meets the chapter's figures (overshoot
 import copy
 import unittest
 
+import actionlib
 import rospy
 import rostest
 
@@ -53,8 +54,12 @@ class FllServer(unittest.TestCase):
             command_count = len(probe.commands)
         handle = probe.send(SETPOINT)
         self.assertTrue(probe.wait_active(handle), 'goal not active')
-        self.assertTrue(wait_until(lambda: len([e for e in probe.errors if e[2] == SETPOINT]) >= RUN_S * 100, 120),
-                        'the server did not run %g simulated s of control' % RUN_S)
+        wait_until(lambda: len([e for e in probe.errors if e[2] == SETPOINT]) >= RUN_S * 100
+                   or handle.get_comm_state() == actionlib.CommState.DONE, 60)
+        self.assertNotEqual(handle.get_comm_state(), actionlib.CommState.DONE,
+                            'the goal ended early: %s' % handle.get_goal_status_text())
+        self.assertGreaterEqual(len([e for e in probe.errors if e[2] == SETPOINT]), RUN_S * 100,
+                                'the server did not run %g simulated s of control' % RUN_S)
         probe.cancel_all()
         probe.wait_terminal(handle)
         with probe.lock:

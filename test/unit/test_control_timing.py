@@ -114,6 +114,24 @@ def test_falling_behind_the_clock_is_not_silence():
     assert readings.fresh(10.81, 0.5) == ([0.2], None)
 
 
+def test_a_reading_handed_over_before_the_clock_caught_up_is_not_silence():
+    # the whole process was descheduled 0.5 s of ROS time: on waking the reader hands over a reading
+    # that waited while ROS time still read 10.00, then the clock thread jumps to 10.52
+    readings = encoder_readings()
+    readings.put('position', 0.1, 10.00)
+    readings.stepping(10.00, 0.02)
+    readings.put('position', 0.2, 10.00)
+    readings.stepping(10.52, 0.02)
+    assert readings.fresh(10.52, 0.5) == ([0.2], None)
+    # and silence after it still grows step by step to the timeout
+    now = 10.52
+    for _ in range(50):
+        now += 0.01
+        readings.stepping(now, 0.02)
+    values, problem = readings.fresh(now, 0.5)
+    assert values is None and problem.startswith('encoder silent for 0.5')
+
+
 def test_a_silent_encoder_is_still_found_while_steps_run_on_time():
     readings = encoder_readings()
     readings.put('position', 0.1, 10.00)

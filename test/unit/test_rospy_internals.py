@@ -29,3 +29,29 @@ def test_missing_internals_name_the_feature():
         assert 'the stall guard is off' in str(error) and error.feature == 'the stall guard'
     else:
         raise AssertionError('no InternalsMissing')
+
+
+def test_rospy_reads_again_when_a_batched_read_times_out_empty():
+    # set_receive_batch relies on it: recv_buff takes EAGAIN (SO_RCVTIMEO expired, no byte) as "nothing
+    # yet", and keeps what a timed-out read returns. A real TCP connection on loopback, as rospy's.
+    import io
+    import socket
+    import struct
+    from rospy.impl.tcpros_base import recv_buff
+    listener = socket.socket()
+    listener.bind(('127.0.0.1', 0))
+    listener.listen(1)
+    writer = socket.create_connection(listener.getsockname())
+    reader, _ = listener.accept()
+    listener.close()
+    try:
+        reader.setsockopt(socket.SOL_SOCKET, socket.SO_RCVTIMEO, struct.pack('ll', 0, 20000))
+        reader.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, 100)
+        buffer = io.BytesIO()
+        assert recv_buff(reader, buffer, 65536) == 0            # 20 ms, nothing: no error, nothing read
+        writer.sendall(b'x' * 28)
+        assert recv_buff(reader, buffer, 65536) == 28           # fewer than 100 bytes, handed over after 20 ms
+        assert buffer.getvalue() == b'x' * 28
+    finally:
+        reader.close()
+        writer.close()

@@ -63,3 +63,59 @@ class FrameBuffer(object):
         """``{'t': [...], field: [...]}`` of samples, the form the page's charts take."""
         names = ('t',) + self.fields
         return {name: [sample[k] for sample in samples] for k, name in enumerate(names)}
+
+
+class BatchTimes(object):
+    """Times for the samples of a topic read in batches, one sample per publisher step, none stamped.
+
+    The node has the kernel wake its reader only once several messages wait (``SO_RCVLOWAT``; see
+    ``rospy_internals.set_receive_batch``), and rospy then hands them over one after the other within
+    microseconds. Their arrival time is that of the batch, so the batch's samples are labelled back from
+    it at the publisher's ``period``: the last at the arrival, each earlier one a period before the next
+    (exact while the publisher keeps its rate; a sample that waited for the read timeout is labelled up to
+    that timeout late). Labels never go back past the previous batch's: a batch that does not fit after
+    it is spread evenly over the time since. An arrival before the previous batch (ROS time jumped back)
+    starts afresh.
+
+    ``add(arrival, values, wall)`` from the reader thread returns the samples ``(t,) + values`` of the
+    batch it closed (the one before, if ``values`` starts a new one); ``flush(wall)`` from the web
+    server's loop closes a batch that nothing joined for ``gap`` wall s.
+    """
+
+    def __init__(self, period, gap=0.002):
+        if not period > 0:
+            raise ValueError('period must be positive')
+        self.period, self.gap = float(period), float(gap)
+        self._lock = threading.Lock()
+        self._open = []            # values of the batch being read
+        self._arrival = None       # its arrival (ROS time, s)
+        self._wall = None          # wall time of its last sample
+        self._last_t = None        # label of the last sample handed out
+
+    def add(self, arrival, values, wall):
+        with self._lock:
+            closed = []
+            if self._open and (wall - self._wall > self.gap or arrival < self._arrival):
+                closed = self._close()
+            if not self._open:
+                self._arrival = arrival
+            self._open.append(tuple(values))
+            self._wall = wall
+            return closed
+
+    def flush(self, wall):
+        with self._lock:
+            if self._open and wall - self._wall > self.gap:
+                return self._close()
+            return []
+
+    def _close(self):
+        batch, arrival, self._open = self._open, self._arrival, []
+        n = len(batch)
+        times = [arrival - (n - 1 - i) * self.period for i in range(n)]
+        last = self._last_t
+        if last is not None and last <= arrival and times[0] <= last:
+            step = (arrival - last) / n
+            times = [last + (i + 1) * step for i in range(n)]
+        self._last_t = arrival
+        return [(t,) + values for t, values in zip(times, batch)]

@@ -22,8 +22,9 @@ beyond that.
     (anyone who reaches it can drive the robot).
     ``~window`` (float, 20.0): s of the servo plot shown (ROS time).
 :Subscribed topics (servo):
-    ``/control/error`` (geometry_msgs/Vector3, read raw) while a page is open; ``<action>/goal``, ``<action>/result``,
-    ``<action>/status``.
+    ``/control/error`` (geometry_msgs/Vector3, read raw, in batches: samples timed back from their batch's
+    arrival at the server's ``~rate``, ``frames.BatchTimes``) while a page is open; ``<action>/goal``,
+    ``<action>/result``, ``<action>/status``.
 :Subscribed topics (air2):
     ``ground_truth/odom`` (nav_msgs/Odometry) and ``air2_control/feedback`` while a page is open;
     ``air2_control/goal``, ``air2_control/result``, ``air2_control/status``.
@@ -33,13 +34,14 @@ import signal
 import struct
 import sys
 import threading
+import time
 
 import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 
 from tutorial_controller.dashboard import validation
-from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, FrameBuffer
+from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, BatchTimes, FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog, StepRecord, UnrolledPath, json_figures
 from tutorial_controller.params import Param, ParamError, one_of, positive
 from tutorial_controller.ros import rospy_internals
@@ -48,7 +50,13 @@ from tutorial_controller.resources import package_file
 
 STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
 VECTOR3 = struct.Struct('<3d')
+VECTOR3_MESSAGE_BYTES = 4 + VECTOR3.size   # on the wire: a 4-byte length, then the three float64s
 METRICS_EVERY = 30          # frames between two step-metric updates (1 a second: a few ms each)
+# /control/error is read in batches: rospy's reader woken once 4 messages wait (at 100 Hz, 25 times a
+# second instead of 100: measured 4.0-4.2 % of a core with one page against 2.3-2.5 %), or 40 ms after it
+# started waiting, so that the last samples of a goal are not held back
+ERROR_BATCH_MESSAGES = 4
+ERROR_BATCH_TIMEOUT = 0.04
 
 
 def port_number(value):
@@ -81,6 +89,10 @@ class Lazy(object):
         for sub in self._subs:
             sub.unregister()
         self._subs = []
+
+    def subscriber(self, topic):
+        """The subscriber of ``topic`` while held, else None."""
+        return next((sub for sub, spec in zip(self._subs, self._specs) if spec[0] == topic), None)
 
 
 class ActionSide(object):
@@ -148,22 +160,45 @@ class ServoSide(object):
         self.action = ActionSide(action, action_class, lambda goal: goal.position)
         self.samples = FrameBuffer(('setpoint', 'position', 'error'))
         self.step = StepRecord()
+        # one /control/error per control step of the server: its rate times the samples of a batch
+        rate = float(rospy.get_param(server + '/rate', 100.0))
+        self.batch_times = BatchTimes(1.0 / rate if rate > 0 else 0.01)
         # read raw: three float64s, unpacked here rather than through a genpy message at 100 Hz
-        self.lazy = Lazy(self.action.lazy + [('/control/error', rospy.AnyMsg, self._on_error, 50)])
+        self._error_sub = ('/control/error', rospy.AnyMsg, self._on_error, 50)
+        self.lazy = Lazy(self.action.lazy + [self._error_sub])
         self.gains = Gains(server) if settings['controller'] == 'pid' else None
         self.config = {'page': 'servo', 'controller': settings['controller'], 'action': self.action.name,
                        'server': rospy.resolve_name(server), 'limits': self.limits, 'window': settings['window'],
                        'gains': self.gains is not None}
 
     def _on_error(self, msg):
-        t = rospy.get_rostime().to_sec()   # Vector3 has no stamp: when it came, in ROS time
+        # Vector3 has no stamp: when its batch came, in ROS time (the clock is read without building a
+        # rospy.Time where ROS time is the wall clock)
+        t = time.time() if rospy.rostime.is_wallclock() else rospy.get_rostime().to_sec()
         try:
-            setpoint, position, error = VECTOR3.unpack(rospy_internals.raw_bytes(msg))   # Vector3: x, y, z
+            values = VECTOR3.unpack(rospy_internals.raw_bytes(msg))   # Vector3: setpoint, position, error
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
             return
-        self.samples.add((t, setpoint, position, error))
-        self.step.add(t, setpoint, position)
+        self._keep(self.batch_times.add(t, values, time.monotonic()))
+
+    def _keep(self, samples):
+        for sample in samples:
+            self.samples.add(sample)
+            self.step.add(sample[0], sample[1], sample[2])
+
+    def before_frame(self, frame_count):
+        """On the web server's loop before each frame: the batch that is complete, and (at the first
+        frame, then once a second: a reconnection makes a new socket) the batched reads."""
+        self._keep(self.batch_times.flush(time.monotonic()))
+        if frame_count % int(FRAME_RATE_HZ) == 1:
+            sub = self.lazy.subscriber(self._error_sub[0])
+            if sub is not None:
+                try:
+                    rospy_internals.set_receive_batch(sub, ERROR_BATCH_MESSAGES * VECTOR3_MESSAGE_BYTES,
+                                                      ERROR_BATCH_TIMEOUT)
+                except rospy_internals.InternalsMissing as error:
+                    rospy_internals.report_missing(error)
 
     def goal(self, request):
         position = validation.setpoint(request.get('setpoint'), self.limits)
@@ -347,6 +382,8 @@ class Dashboard(object):
     def _frame(self):
         side = self.side
         self._frame_count += 1
+        if isinstance(side, ServoSide):
+            side.before_frame(self._frame_count)
         samples, restarted = side.samples.take()
         if restarted:
             self.broadcast({'type': 'reset', 'why': 'ROS time jumped back (simulator restarted)'})

@@ -159,6 +159,25 @@ def set_receive_low_water(subscriber, size):
             pass
 
 
+def set_receive_batch(subscriber, size, timeout):
+    """Batched reads on ``subscriber``'s connections: the kernel wakes rospy's receive thread once
+    ``size`` bytes wait (``SO_RCVLOWAT``) or ``timeout`` s after it started waiting (``SO_RCVTIMEO``), so
+    that fewer bytes are not held back for long: after the timeout ``recv`` returns what is there, or
+    fails with EAGAIN when nothing is, which rospy's ``recv_buff`` takes as "nothing yet" and reads again
+    (``test_rospy_internals`` checks that)."""
+    import socket
+    import struct
+    feature = 'batched reads of a fast topic'
+    seconds = int(timeout)
+    timeval = struct.pack('ll', seconds, int((timeout - seconds) * 1e6))
+    for sock in connection_sockets(publisher_impl(subscriber, feature), feature):
+        try:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVTIMEO, timeval)
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))
+        except OSError:   # a connection closing under us
+            pass
+
+
 def take_over_clock():
     """For the node that publishes /clock: stop receiving its own clock (rospy's ``simtime._clock_sub``)
     and return rospy's ``rostime._set_rostime`` to set this node's ROS time directly."""
