@@ -20,7 +20,14 @@ for a in "$@"; do
 done
 [ ${#only[@]} -gt 0 ] && run_unit=0
 
-# One job writes '<passed> <failed> <seconds>' to $out/<name>.counts; its output goes to $out/<name>.log.
+# One job (a subshell) writes '<passed> <failed> <seconds> <CPU seconds>' to $out/<name>.counts, the CPU
+# being its processes' user + system time (rostest reaps its nodes, so theirs is included); its output
+# goes to $out/<name>.log.
+cpu_seconds() {   # $1: `times` output (this job's shell, then its children): their user + system s
+  tail -n 1 "$1" | /usr/bin/python3 -c '
+import re, sys
+print("%.1f" % sum(float(m) * 60 + float(s) for m, s in re.findall(r"(\d+)m([\d.]+)s", sys.stdin.read())))'
+}
 unit_job() {
   local start=$(date +%s)
   "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install_space" \
@@ -28,7 +35,8 @@ unit_job() {
   local rc=$? p=0 f=1
   [ -f "$out/unit.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
   [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
-  echo "$p $f $(( $(date +%s) - start ))" > "$out/unit.counts"
+  times > "$out/unit.times"   # the builtin, in this job's own shell (a $(...) would fork and count nothing)
+  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/unit.times")" > "$out/unit.counts"
 }
 
 rostest_job() {
@@ -42,7 +50,8 @@ rostest_job() {
   local rc=$? p f
   read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" --rostest "$root/test/rostest/$name.test" "$results")
   [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
-  echo "$p $f $(( $(date +%s) - start ))" > "$out/$name.counts"
+  times > "$out/$name.times"
+  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/$name.times")" > "$out/$name.counts"
 }
 
 names=()
@@ -65,10 +74,10 @@ done
 
 declare -A running=()   # pid -> name
 report() {   # one finished job: its line, and the tail of its log if it failed
-  local name=$1 p=0 f=1 s='?'
-  [ -f "$out/$name.counts" ] && read -r p f s < "$out/$name.counts"
+  local name=$1 p=0 f=1 s='?' c='?'
+  [ -f "$out/$name.counts" ] && read -r p f s c < "$out/$name.counts"
   local what="rostest $name"; [ "$name" = unit ] && what="unit and install-space tests (pytest, no master)"
-  echo "=== $what: $p passed, $f failed in $s s (log: $out/$name.log)"
+  echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
 wait_one() {

@@ -41,6 +41,19 @@ def test_a_100hz_topic_comes_through_whole():
     assert [v for _, v in sent] == [float(k) for k in range(100)]
 
 
+def test_a_100hz_topic_read_in_batches_of_4_comes_through_whole():
+    # the node's /control/error: 25 batches a second against 30 frames; a frame late by a few ms (the web
+    # server's loop was busy) gets two batches
+    buffer = FrameBuffer(('value',))
+    sent = []
+    for k in range(100):
+        buffer.add((k / 100.0, float(k)))
+        if k % 8 == 7:
+            sent += buffer.take()[0]
+    sent += buffer.take()[0]
+    assert [v for _, v in sent] == [float(k) for k in range(100)]
+
+
 def test_time_jump_back_restarts_the_history():
     buffer = FrameBuffer(('value',))
     for t in (10.0, 10.1, 10.2):

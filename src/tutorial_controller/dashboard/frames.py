@@ -9,7 +9,8 @@ import collections
 import threading
 
 FRAME_RATE_HZ = 30.0
-POINTS_PER_FRAME = 4        # 120 points a second: 100 Hz comes through whole, 1 kHz thinned
+POINTS_PER_FRAME = 8        # 240 points a second: 100 Hz comes through whole (also read in batches of
+                            # 4, two of which may fall in one frame), 1 kHz thinned
 PENDING_MAX = 10000         # samples kept between two frames if the web server falls behind
 
 

@@ -54,7 +54,8 @@ VECTOR3_MESSAGE_BYTES = 4 + VECTOR3.size   # on the wire: a 4-byte length, then 
 METRICS_EVERY = 30          # frames between two step-metric updates (1 a second: a few ms each)
 # /control/error is read in batches: rospy's reader woken once 4 messages wait (at 100 Hz, 25 times a
 # second instead of 100: measured 4.0-4.2 % of a core with one page against 2.3-2.5 %), or 40 ms after it
-# started waiting, so that the last samples of a goal are not held back
+# started waiting, so that the last samples of a goal are not held back. Batches of 8 cost about the
+# same (2.4-2.6 %) and would leave the page 12 updates a second.
 ERROR_BATCH_MESSAGES = 4
 ERROR_BATCH_TIMEOUT = 0.04
 
