@@ -92,14 +92,17 @@ class Readings(object):
         with self._lock:
             return self._values[key]
 
-    def fresh(self, now, timeout, clock_now=None):
+    def fresh(self, now, timeout, clock=None):
         """(values in sensor order, None), or (None, why they are not fit to control with).
 
-        ``clock_now``: the clock read again after the readings were taken, so that a reading that came in
-        between ``now`` and then is not taken for one from before a jump."""
+        ``clock``: a function giving ROS time now, called after the readings were taken, so that a
+        reading that came in between ``now`` and then is not taken for one from before a jump. (Read
+        before them, a reading could come in, stamped later, between the two: seen under load as "no
+        reading since ROS time jumped back" with no jump.)"""
         with self._lock:
             snapshot = [(s, self._values[s.key], self._at[s.key]) for s in self._sensors]
             silence = self._silence[0] if self._silence is not None else {}
+        clock_now = clock() if clock is not None else None
         values = []
         for sensor, value, at in snapshot:
             if at is None:

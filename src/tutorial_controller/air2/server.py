@@ -235,7 +235,7 @@ class Air2ControlServer(ControlServer):
 
     def measure(self, now):
         values, problem = self.readings.fresh(now.to_sec(), self._settings['sensor_timeout'],
-                                              clock_now=rospy.get_rostime().to_sec())
+                                              clock=lambda: rospy.get_rostime().to_sec())
         if problem:
             return None, problem
         odometry, imu, (steering, rates, wheels) = values

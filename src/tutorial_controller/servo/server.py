@@ -106,7 +106,7 @@ class ServoActionServer(ControlServer):
 
     def measure(self, now):
         values, problem = self.readings.fresh(now.to_sec(), self._settings['sensor_timeout'],
-                                              clock_now=rospy.get_rostime().to_sec())
+                                              clock=lambda: rospy.get_rostime().to_sec())
         return (None, problem) if problem else (values[0], None)
 
     def begin(self, position):
