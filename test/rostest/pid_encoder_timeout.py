@@ -36,8 +36,9 @@ class EncoderTimeout(unittest.TestCase):
         self.assertFalse(ok)
         silence = re.search(r'encoder silent for ([0-9.]+) s', text)
         self.assertIsNotNone(silence, text)
-        # never before ~sensor_timeout; after it, within a margin for a stalled server
-        self.assertGreater(float(silence.group(1)), SENSOR_TIMEOUT)
+        # never before ~sensor_timeout; after it, within a margin for a stalled server (the server aborts
+        # on silence > the timeout and prints it to the millisecond: 0.5002 s reads "0.500")
+        self.assertGreaterEqual(float(silence.group(1)), SENSOR_TIMEOUT)
         self.assertLess(float(silence.group(1)), SENSOR_TIMEOUT + LATE)
         ended = probe.ended_at(handle)
         self.assertTrue(probe.wait_quiet(ended))
