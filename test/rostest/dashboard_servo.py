@@ -20,7 +20,7 @@ from geometry_msgs.msg import Vector3
 
 from dashboard_support import GOAL_STATE, Browser, dashboard_url, screenshot, wait_for
 from rostest_support import wait_until
-from servo_test_support import ServoProbe
+from servo_test_support import LogWatch, ServoProbe
 from tutorial_controller.msg import TutorialActionGoal, TutorialActionResult
 
 
@@ -64,6 +64,7 @@ class ServoPage(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.events = ServerEvents()
+        cls.log = LogWatch()
         cls.url = dashboard_url()
         cls.browser = Browser()
         cls.page = cls.browser.page(cls.url)
@@ -161,6 +162,7 @@ class ServoPage(unittest.TestCase):
     def test_6_simulator_restart_shows_the_abort_reason(self):
         page = self.page
         active = self.events.goal_ids(-0.5)[-1]
+        self.assertTrue(self.log.wait_connected('/TutorialServer'))
         rosnode.kill_nodes(['/servo_sim'])   # tutorial.launch sim_respawn:=true starts it again, its clock from 0
         self.assertTrue(wait_until(lambda: self.events.result(active) is not None, 90))
         status, text = self.events.result(active)
@@ -169,8 +171,12 @@ class ServoPage(unittest.TestCase):
         # (2 wall s; seen under load), ROS time or the encoder making no progress; the page shows what it gave
         self.assertTrue('ROS time jumped back' in text or '~liveness_timeout' in text, text)
         wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', text], timeout_ms=90000)
-        # the page goes on with the new simulation
-        time.sleep(1.0)
+        # the page goes on with the new simulation, once the server has it: its clock's jump handled (a
+        # respawn can take longer than the liveness abort: a goal before it is rightly aborted) and its
+        # readings heard
+        self.assertTrue(self.log.wait_said('/TutorialServer', 'ROS time moved backwards', 90),
+                        'the server never saw the new simulation')
+        self.assertTrue(ServoProbe().wait_for_encoder(60), 'the server never heard the new encoder')
         self.send('0.3')
         self.assertTrue(wait_until(lambda: self.events.goal_ids(0.3), 60))
         wait_for(page, GOAL_STATE, ['0.300', 'ACTIVE', ''])
