@@ -110,6 +110,21 @@ MUTANTS = [
            'math.atan2(vy, vx), speed, None if current_steering is None else current[i])',
            'math.atan2(-vy, vx), speed, None if current_steering is None else current[i])',
            ['test/unit/test_air2_kinematics.py'], 'the inverse kinematics steer the mirrored way'),
+    Mutant('reading-age-uncapped', SRC + 'readings.py',
+           'silence[key] = (count, min(age, max_gap))',
+           'silence[key] = (count, age)',
+           ['test/unit/test_control_timing.py'], 'a process that was not scheduled counts its pause as silence'),
+    Mutant('clock-read-before-readings', SRC + 'readings.py',
+           "            silence = self._silence[0] if self._silence is not None else {}\n"
+           "        clock_now = clock() if clock is not None else None\n",
+           "            silence = self._silence[0] if self._silence is not None else {}\n"
+           "        clock_now = clock() if clock is not None else None\n"
+           "        snapshot = [(s, self._values[s.key], self._at[s.key]) for s in self._sensors]\n",
+           ['test/unit/test_readings.py'], 'the readings taken after the clock: a fresh one looks pre-jump'),
+    Mutant('dashboard-batch-not-timed-back', SRC + 'dashboard/frames.py',
+           'times = [arrival - (n - 1 - i) * self.period for i in range(n)]',
+           'times = [arrival] * n',
+           ['test/unit/test_dashboard_frames.py'], "a batch's samples all get its arrival time"),
     Mutant('sensor-timeout-ignored', SRC + 'readings.py',
            'if age > timeout and not (',
            'if False and not (',
