@@ -3,8 +3,6 @@
 (0.5 s of ROS time, 50 ms of wall time), goals through /cmd_pos every simulated second for 200 simulated
 seconds: none is ABORTED (before, 13 of 720 were: "encoder silent" while the encoder was fine). The
 simulator's achieved real-time factor is printed."""
-import os
-import sys
 import time
 import unittest
 
@@ -13,8 +11,7 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from std_msgs.msg import Float64
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'rostest'))
-from servo_test_support import ServoProbe, wait_until  # noqa: E402  (the rostest helpers)
+from servo_test_support import ServoProbe, wait_until
 from tutorial_controller.msg import TutorialActionResult
 
 GOALS = 200
