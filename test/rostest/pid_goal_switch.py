@@ -48,7 +48,7 @@ class GoalSwitch(unittest.TestCase):
         self.assertEqual(len(preempted), SWITCHES - 1, results)
         with probe.lock:
             first_step = {}
-            for goal, stamp in probe.steps:
+            for goal, stamp, _ in probe.steps:
                 first_step.setdefault(goal, stamp)
             ends = dict(probe.results)
         goals = sorted(first_step, key=first_step.get)

@@ -7,7 +7,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from servo_test_support import STATE_NAMES, ServoProbe, wait_until
+from servo_test_support import STATE_NAMES, ServoProbe, goal_id, wait_until
 
 
 class Settle(unittest.TestCase):
@@ -24,10 +24,13 @@ class Settle(unittest.TestCase):
         with probe.lock:
             last_error = probe.errors[-1]
         self.assertLessEqual(abs(last_error[4]), 0.02)
-        # settled for 0.3 s of simulated time: the last 0.3 s of errors are all within the tolerance
+        # settled for 0.3 s of simulated time: the steps of the server's last 0.3 s, by its own stamps (its
+        # per-step feedback; the times this test hears /control/error bunch up under load), all within it
+        ended = probe.ended_at(handle)
         with probe.lock:
-            tail = [e for e in probe.errors if e[0] >= last_error[0] - 0.29]
-        self.assertTrue(all(abs(e[4]) <= 0.02 for e in tail), tail)
+            tail = [s for s in probe.steps if s[0] == goal_id(handle) and s[1] >= ended - 0.29]
+        self.assertGreaterEqual(len(tail), 10, tail)
+        self.assertTrue(all(abs(0.8 - s[2]) <= 0.02 for s in tail), tail)
 
 
 if __name__ == '__main__':

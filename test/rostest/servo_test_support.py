@@ -27,7 +27,7 @@ class ServoProbe(ActionProbe):
         self.goal_class = goal_class
         self.errors = []     # (ros time s, wall s, setpoint, feedback, error)
         self.commands = []   # (ros time s, wall s, command)
-        self.steps = []      # (goal id, server's ROS time s): the feedback every control step publishes
+        self.steps = []      # (goal id, server's ROS time s, position): the feedback every control step publishes
         self.results = {}    # goal id -> (status, text, server's ROS time s of the terminal status)
         self.cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
         # unbounded queues: the counts below must not lose a message while this process is starved
@@ -51,7 +51,7 @@ class ServoProbe(ActionProbe):
 
     def _on_feedback(self, msg):
         with self.lock:
-            self.steps.append((msg.status.goal_id.id, msg.header.stamp.to_sec()))
+            self.steps.append((msg.status.goal_id.id, msg.header.stamp.to_sec(), msg.feedback.position))
 
     def _on_result(self, msg):
         with self.lock:
