@@ -148,15 +148,21 @@ def bytes_waiting(subscriber):
     return total
 
 
+def _set_receive_options(subscriber, feature, options):
+    """``options`` ((level, name, value), ...) on the sockets of ``subscriber``'s connections."""
+    for sock in connection_sockets(publisher_impl(subscriber, feature), feature):
+        try:
+            for level, name, value in options:
+                sock.setsockopt(level, name, value)
+        except OSError:   # a connection closing under us; a new one starts with the defaults
+            pass
+
+
 def set_receive_low_water(subscriber, size):
     """``SO_RCVLOWAT`` of the sockets of ``subscriber``'s connections: the kernel wakes rospy's receive
     thread once ``size`` bytes wait, not at every message."""
     import socket
-    for sock in connection_sockets(publisher_impl(subscriber, _WAKE_FEATURE), _WAKE_FEATURE):
-        try:
-            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))
-        except OSError:   # a connection closing under us; a new one starts at 1 byte
-            pass
+    _set_receive_options(subscriber, _WAKE_FEATURE, [(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))])
 
 
 def set_receive_batch(subscriber, size, timeout):
@@ -167,15 +173,11 @@ def set_receive_batch(subscriber, size, timeout):
     (``test_rospy_internals`` checks that)."""
     import socket
     import struct
-    feature = 'batched reads of a fast topic'
     seconds = int(timeout)
     timeval = struct.pack('ll', seconds, int((timeout - seconds) * 1e6))
-    for sock in connection_sockets(publisher_impl(subscriber, feature), feature):
-        try:
-            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVTIMEO, timeval)
-            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))
-        except OSError:   # a connection closing under us
-            pass
+    _set_receive_options(subscriber, 'batched reads of a fast topic',
+                         [(socket.SOL_SOCKET, socket.SO_RCVTIMEO, timeval),
+                          (socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))])
 
 
 def take_over_clock():
