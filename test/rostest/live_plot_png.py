@@ -33,10 +33,18 @@ class LivePlotPng(unittest.TestCase):
             self.assertTrue(os.path.getsize(png) > 10000, png)
         counts = {label: int(n) for label, n in re.findall(r'(/control/error/[xyz]) (\d+)', result.stdout)}
         self.assertEqual(sorted(counts), FIELDS, result.stdout)
+        start, end = (float(t) for t in re.search(r'over ROS time ([\d.]+) to ([\d.]+) s', result.stdout).groups())
+        self.assertAlmostEqual(end - start, DURATION, places=3)
+        # judged against the steps the server stamped in that span (each publishes one /control/error),
+        # not against 100 Hz: under load the server skips the steps it is a period late for (114 of 300
+        # seen in CI). live_plot times a sample on arrival, a little after the server's stamp, so its span
+        # is shifted against the server's by the delivery lag; 0.75 leaves 0.75 s of the 3 s for that.
+        served = len([s for s in probe.steps if start <= s[1] <= end])
+        print('live_plot recorded %r; the server stamped %d steps in its span' % (counts, served))
+        self.assertGreaterEqual(served, 30, 'the server ran %d steps in %.3f-%.3f s' % (served, start, end))
         for label, n in counts.items():
-            # at least half the 100 Hz steps: under both cores' load the server skips the steps it is a
-            # period late for (198 of 300 seen), which is the server's rate, not live_plot's recording
-            self.assertGreaterEqual(n, 0.5 * 100 * DURATION, result.stdout)
+            self.assertGreaterEqual(n, 0.75 * served, '%s; the server stamped %d steps in that span'
+                                    % (result.stdout, served))
 
     def test_an_unknown_topic_is_refused(self):
         result = subprocess.run(['rosrun', 'tutorial_controller', 'live_plot', '--png', '/dev/null',

@@ -94,7 +94,9 @@ def test_real_pacing_against_the_real_clock():
     for _ in range(500):
         clock.tick()
     elapsed = time.monotonic() - start
-    assert 0.1 <= elapsed < 0.2          # 0.5 s simulated at 5x = 0.1 s
+    # 0.5 s simulated at 5x = 0.1 s. Pacing may only be late (the machine's load), never early; the upper
+    # bound tells 5x from 1x (0.5 s) with room for a busy machine (0.2015 s seen in CI)
+    assert 0.1 <= elapsed < 0.35
 
 
 def test_bad_arguments():

@@ -109,7 +109,7 @@ def draw(axes, series_list, start=None, end=None):
 
 def record_png(fields, path, duration):
     """Records ``duration`` s of ROS time from the first tick of the clock, stops listening, writes the
-    plot to ``path``; returns the samples per field in that span."""
+    plot to ``path``; returns the samples per field in that span, and the span (start, end) in ROS time s."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -128,7 +128,8 @@ def record_png(fields, path, duration):
     draw(axes, fields.series, start, end)
     figure.tight_layout()
     figure.savefig(path, dpi=100)
-    return [len([t for t, _ in s.snapshot() if start is not None and start <= t <= end]) for s in fields.series]
+    counts = [len([t for t, _ in s.snapshot() if start is not None and start <= t <= end]) for s in fields.series]
+    return counts, start, end
 
 
 def show_window(fields, window):
@@ -171,9 +172,10 @@ def main(argv=None):
     except ValueError as error:
         parser.error(str(error))
     if args.png:
-        counts = record_png(fields, args.png, args.duration)
-        print('live_plot: %s written (%s samples)' % (
-            args.png, ', '.join('%s %d' % (s.label, n) for s, n in zip(fields.series, counts))))
+        counts, start, end = record_png(fields, args.png, args.duration)
+        span = ' over ROS time %.3f to %.3f s' % (start, end) if start is not None else ''
+        print('live_plot: %s written (%s samples%s)' % (
+            args.png, ', '.join('%s %d' % (s.label, n) for s, n in zip(fields.series, counts)), span))
     else:
         show_window(fields, args.window)
         fields.close()
