@@ -7,6 +7,7 @@
   <arg name="use_sim_time" default="true" doc="run on the simulator's /clock"/>
   <arg name="gui" default="false" doc="open the PyBullet GUI"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0: as fast as possible"/>
+  <arg name="clock_rate" default="1000.0" doc="/clock messages per simulated s; every node on sim time reads each one (the control runs at 100 Hz: 200 keeps every step and costs the other nodes less)"/>
   <arg name="record" default="false" doc="record a rosbag of the servo topics"/>
   <arg name="bag" default="$(env HOME)/.ros/tutorial_fuzzy.bag" doc="rosbag file when record is true"/>
   <arg name="definition" default="$(find tutorial_controller)/config/fuzzy/servo.yaml" doc="fuzzy definition: YAML, or an .fll file saved by QtFuzzyLite"/>
@@ -28,6 +29,7 @@
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="clock_rate" value="$(arg clock_rate)"/>
     <arg name="command_timeout" value="$(arg command_timeout)"/>
     <arg name="respawn" value="$(arg sim_respawn)"/>
     <arg name="output" value="$(arg output)"/>

@@ -15,7 +15,8 @@ for entry in "$root"/* "$root"/.ci; do
 done
 cd "$ws"
 # catkin runs under Debian's interpreter, never a pyenv one that may be first on PATH; the nodes get the venv's.
-PATH=/usr/bin:/bin:$PATH catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+# BUILD_TARGET (e.g. install) is passed on to catkin_make.
+PATH=/usr/bin:/bin:$PATH catkin_make ${BUILD_TARGET:+"$BUILD_TARGET"} -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DNODE_PYTHON_EXECUTABLE="$venv/bin/python3" -DCMAKE_BUILD_TYPE=Release \
   > "$ws/build.log" 2>&1 || { tail -n 60 "$ws/build.log"; echo "build: catkin_make failed (log: $ws/build.log)"; exit 1; }
 echo "build: workspace ready at $ws"

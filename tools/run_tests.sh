@@ -28,15 +28,16 @@ cpu_seconds() {   # $1: `times` output (this job's shell, then its children): th
 import re, sys
 print("%.1f" % sum(float(m) * 60 + float(s) for m, s in re.findall(r"(\d+)m([\d.]+)s", sys.stdin.read())))'
 }
-unit_job() {
-  local start=$(date +%s)
-  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/unit" "$root/test/install_space" \
-    --junitxml="$out/unit.xml" > "$out/unit.log" 2>&1
+pytest_job() {   # $1: unit (test/unit) or install (test/install_space: a second catkin build)
+  local name=$1 start=$(date +%s) dir=unit
+  [ "$name" = install ] && dir=install_space
+  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+    --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   local rc=$? p=0 f=1
-  [ -f "$out/unit.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/unit.xml")
+  [ -f "$out/$name.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/$name.xml")
   [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
-  times > "$out/unit.times"   # the builtin, in this job's own shell (a $(...) would fork and count nothing)
-  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/unit.times")" > "$out/unit.counts"
+  times > "$out/$name.times"   # the builtin, in this job's own shell (a $(...) would fork and count nothing)
+  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/$name.times")" > "$out/$name.counts"
 }
 
 rostest_job() {
@@ -55,7 +56,7 @@ rostest_job() {
 }
 
 names=()
-[ $run_unit -eq 1 ] && names+=(unit)
+[ $run_unit -eq 1 ] && names+=(unit install)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
@@ -67,7 +68,7 @@ if [ $run_ros -eq 1 ]; then
   fi
 fi
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ ! -f "$root/test/rostest/$name.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -76,7 +77,9 @@ declare -A running=()   # pid -> name
 report() {   # one finished job: its line, and the tail of its log if it failed
   local name=$1 p=0 f=1 s='?' c='?'
   [ -f "$out/$name.counts" ] && read -r p f s c < "$out/$name.counts"
-  local what="rostest $name"; [ "$name" = unit ] && what="unit and install-space tests (pytest, no master)"
+  local what="rostest $name"
+  [ "$name" = unit ] && what="unit tests (pytest, no master)"
+  [ "$name" = install ] && what="install-space tests (pytest, no master)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -91,7 +94,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  if [ "$name" = unit ]; then unit_job & else rostest_job "$name" & fi
+  case "$name" in unit|install) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done

@@ -1,4 +1,4 @@
-"""`catkin_make install` gives a working install space (no master needed; about 30 s: a second build).
+"""`catkin_make install` gives a working install space (no master needed; about 20 s: a second build).
 
 From the install space the package must find its files under share/ (not beside sources that are not
 there), its installed nodes must run the node interpreter (the venv), and the files its nodes open by
@@ -33,11 +33,9 @@ print(resources.output_dir('demo'))
 @pytest.fixture(scope='module')
 def install_space(tmp_path_factory):
     ws = tmp_path_factory.mktemp('ws')
-    env = dict(os.environ, WS=str(ws))
-    subprocess.run(['bash', os.path.join(ROOT, 'tools', 'build.sh')], env=env, check=True,
-                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    result = subprocess.run('PATH=/usr/bin:/bin:$PATH catkin_make install -DPYTHON_EXECUTABLE=/usr/bin/python3',
-                            shell=True, cwd=str(ws), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    env = dict(os.environ, WS=str(ws), BUILD_TARGET='install')   # the build's own flags, one build
+    result = subprocess.run(['bash', os.path.join(ROOT, 'tools', 'build.sh')], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert result.returncode == 0, result.stdout[-3000:]
     return ws / 'install'
 

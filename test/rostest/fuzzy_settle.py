@@ -7,7 +7,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
-from servo_test_support import STATE_NAMES, ServoProbe
+from servo_test_support import STATE_NAMES, ServoProbe, goal_id
 from tutorial_controller.msg import FuzzyControlAction, FuzzyControlGoal
 
 
@@ -24,8 +24,15 @@ class Settle(unittest.TestCase):
         with probe.lock:
             samples = [s for s in probe.errors if s[2] == 0.8]
         self.assertLessEqual(abs(samples[-1][4]), 0.01)
-        inside = [s[0] for s in samples if abs(s[4]) <= 0.01]
-        self.assertGreaterEqual(samples[-1][0] - inside[0], 0.5 - 0.02, 'succeeded before settle_time')
+        # judged on the server's own steps (their feedback stamps and positions), not on when this test
+        # heard /control/error (those times bunch up under load): the steps since the last one outside the
+        # tolerance span settle_time, less one control period
+        ended = probe.ended_at(handle)
+        with probe.lock:
+            steps = [s for s in probe.steps if s[0] == goal_id(handle)]
+        outside = [s[1] for s in steps if abs(0.8 - s[2]) > 0.01]
+        self.assertTrue(outside, 'the goal started settled: %r' % steps[:3])
+        self.assertGreaterEqual(ended - max(outside), 0.5 - 0.01, 'succeeded before settle_time')
         self.assertGreater(samples[-1][0] - start, 1.0, 'a 0.8 rad step cannot settle that fast')
 
 

@@ -41,8 +41,10 @@ class Reconfigure(unittest.TestCase):
         with probe.lock:
             old_error = [e for e in probe.errors if e[2] == 1.0][-1]
             new_error = next(e for e in probe.errors if e[1] >= started and e[2] == 0.0)
-            # the new goal's first command is the one that jumps (the integral does not move at once)
-            after = [c[2] for c in probe.commands if c[1] >= started - 0.05]
+            # the new goal's first command is the one that jumps (the integral does not move at once); from
+            # the last command heard before the goal was sent (an old goal's, however sparse the steps)
+            first = max(i for i, c in enumerate(probe.commands) if c[1] < started)
+            after = [c[2] for c in probe.commands[first:]]
             jump = next(i for i in range(1, len(after)) if abs(after[i] - after[i - 1]) > 1.0)
             old_command, new_command = after[jump - 1], after[jump]
         kp = (new_command - old_command) / (new_error[4] - old_error[4])

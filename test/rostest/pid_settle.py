@@ -29,7 +29,10 @@ class Settle(unittest.TestCase):
         ended = probe.ended_at(handle)
         with probe.lock:
             tail = [s for s in probe.steps if s[0] == goal_id(handle) and s[1] >= ended - 0.29]
-        self.assertGreaterEqual(len(tail), 10, tail)
+        # under load the server skips the steps it is a period late for (7 of 29 seen, gaps of 0.12 s): the
+        # tail needs enough of them to cover the span, not every one
+        self.assertGreaterEqual(len(tail), 3, tail)
+        self.assertLessEqual(tail[0][1], ended - 0.15, tail)
         self.assertTrue(all(abs(0.8 - s[2]) <= 0.02 for s in tail), tail)
 
 
