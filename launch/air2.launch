@@ -13,6 +13,7 @@
   <arg name="client" default="true" doc="start the cmd_vel client"/>
   <arg name="goal_tolerance" default="0.0" doc="fraction of the set-point; > 0: goals succeed once settled"/>
   <arg name="sensor_timeout" default="0.5" doc="s of sensor silence that aborts a goal (sim time)"/>
+  <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
@@ -43,6 +44,7 @@
       <rosparam command="load" file="$(find tutorial_controller)/config/air2_control.yaml"/>
       <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
       <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
+      <param name="realtime_priority" value="$(arg realtime_priority)"/>
       <remap from="imu" to="$(arg imu_topic)"/>
     </node>
     <node if="$(arg client)" pkg="tutorial_controller" type="air2_client" name="air2_client"

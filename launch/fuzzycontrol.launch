@@ -15,6 +15,7 @@
   <arg name="rate" default="100.0" doc="control rate of FuzzyServer, Hz"/>
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
+  <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn FuzzyServer when it dies"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
@@ -45,6 +46,7 @@
     <param name="rate" value="$(arg rate)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
+    <param name="realtime_priority" value="$(arg realtime_priority)"/>
   </node>
   <node pkg="tutorial_controller" type="FuzzyClient" name="FuzzyClient" output="$(arg output)"/>
 

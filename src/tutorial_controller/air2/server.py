@@ -29,6 +29,10 @@ new clock are taken (``ros.restartable_action_server``).
     ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or any of odom, imu,
     joint_states makes no progress for that long.
+    ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority
+    (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
+    loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
+    scheduling; 0: normal scheduling.
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
     sent at once); 0: every control step. Feedback at 100 Hz doubled the server's CPU for no reader.
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
@@ -167,7 +171,7 @@ class Air2ControlServer(ControlServer):
             raise P.ParamError(str(error))
         ControlServer.__init__(self, ACTION_NAME, MotionControlAction, settings['rate'], Readings(
             [Sensor(key, '%s received' % rospy.resolve_name(key), rospy.resolve_name(key))
-             for key in ('odom', 'imu', 'joint_states')]), settings['liveness_timeout'])
+             for key in ('odom', 'imu', 'joint_states')]), settings['liveness_timeout'], settings['realtime_priority'])
         self._settings = settings
         self._last_feedback = None     # (ROS time s, mode, phase) of the last feedback sent
         self._settle = SettleCheck(1.0 if settings['goal_tolerance'] > 0 else 0.0, settings['settle_time'])

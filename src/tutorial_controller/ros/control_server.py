@@ -44,7 +44,9 @@ with the count of the ones left out) and actionlib's status messages are bounded
 (``restartable_action_server``).
 
 Params every server reads (``CONTROL_PARAMS``, documented in each node): ``~rate`` within
-[``RATE_MIN``, ``RATE_MAX``] Hz and ``~liveness_timeout`` (wall s).
+[``RATE_MIN``, ``RATE_MAX``] Hz, ``~liveness_timeout`` (wall s) and ``~realtime_priority`` (0: normal
+scheduling; 1-99: every thread of the server on ``SCHED_RR``, see ``realtime``; without the right to it
+the server says so once and runs normally scheduled).
 """
 import threading
 import time
@@ -53,6 +55,7 @@ import rospy
 
 from tutorial_controller.control_timing import Liveness, StepSchedule
 from tutorial_controller.params import Param, positive, within
+from tutorial_controller.realtime import PRIORITY_MAX, policy_of, use_round_robin
 from tutorial_controller.ros import rospy_internals
 from tutorial_controller.ros.control_loop import BACKWARDS_TOLERANCE_NS, StepClock, run_control_loop
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, make_synchronous
@@ -67,6 +70,9 @@ LOG_PERIOD_S = 1.0      # wall s: at most one log line per kind of goal end (a l
 CONTROL_PARAMS = [
     Param('rate', 100.0, float, within(RATE_MIN, RATE_MAX), 'control rate, Hz (ROS time)'),
     Param('liveness_timeout', 2.0, float, positive, 'wall s without ROS time or sensor progress that abort a goal'),
+    Param('realtime_priority', 0, int, within(0, PRIORITY_MAX),
+          "SCHED_RR priority of the server's threads (1-99; needs CAP_SYS_NICE or an rtprio limit); "
+          '0: normal scheduling'),
 ]
 
 _VERBS = {'succeed': 'succeeded', 'abort': 'aborted', 'preempt': 'preempted'}
@@ -94,13 +100,15 @@ class ControlServer(object):
 
     failure_text = 'control law failed'
 
-    def __init__(self, action_name, action_class, rate, readings, liveness_timeout=CONTROL_PARAMS[1].default):
+    def __init__(self, action_name, action_class, rate, readings, liveness_timeout=CONTROL_PARAMS[1].default,
+                 realtime_priority=0):
         self.action_name = action_name
         self.readings = readings
         self._rate = rate
         self._period_ns = int(round(1e9 / rate))
         self._schedule = StepSchedule(self._period_ns)
         self._liveness_timeout = liveness_timeout
+        self._realtime_priority = realtime_priority
         self._liveness = Liveness(liveness_timeout)
         self._liveness_poll = min(LIVENESS_POLL_S, liveness_timeout / 4.0)
         self._log_budget = LogBudget()
@@ -158,6 +166,8 @@ class ControlServer(object):
                 make_synchronous(rospy_internals.action_publisher(self._server, kind), CONTROLLER_STALL_GUARD)
             except rospy_internals.InternalsMissing as error:
                 rospy_internals.report_missing(error)
+        if self._realtime_priority:
+            self._use_realtime()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%s)', rospy.get_name(), self.action_name, self.ready_text())
 
@@ -182,6 +192,17 @@ class ControlServer(object):
 
     def publish_feedback(self, feedback):
         self._server.publish_feedback(feedback)
+
+    def _use_realtime(self):
+        """Every thread so far on SCHED_RR (the control thread, started next, inherits it)."""
+        try:
+            count = use_round_robin(self._realtime_priority)
+        except OSError as error:
+            rospy.logwarn('%s: ~realtime_priority %d not applied (%s: needs CAP_SYS_NICE or an rtprio limit); '
+                          'normal scheduling', rospy.get_name(), self._realtime_priority, error.strerror)
+            return
+        policy, priority = policy_of()
+        rospy.loginfo('%s: %d threads on %s priority %d', rospy.get_name(), count, policy, priority)
 
     # --- goals (actionlib calls these with self.lock held) ----------------------------------------
     def _on_preempt(self):

@@ -73,6 +73,16 @@ def _exit_after(deadline, signum):
     os._exit(1)
 
 
+def freeze_set_up():
+    """After a node's set-up: one full collection, then the objects that survive it (the imports: rospy,
+    genpy, numpy, the message classes; about 70 thousand) leave the cyclic collector's view
+    (``gc.freeze``). They are never garbage, and a full collection that walks them holds the GIL, so
+    every thread of the node stops: 206 ms in the PID server during a goal flood, 7 ms with them frozen."""
+    import gc
+    gc.collect()
+    gc.freeze()
+
+
 def run_node(node_name, make, argv=None):
     """A node's whole ``main()``: init, ``make()`` (reads the params and builds the node; a ValueError,
     ParamError included, is a parameter it cannot run with: ``bad_parameter``), then spin until shutdown."""
@@ -82,5 +92,6 @@ def run_node(node_name, make, argv=None):
         node = make()
     except ValueError as error:
         bad_parameter(error)
+    freeze_set_up()
     rospy.spin()
     return node

@@ -47,7 +47,7 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     import pybullet
     import rospy
     from tutorial_controller import params
-    from tutorial_controller.ros.node import bad_parameter, init_node, read_private
+    from tutorial_controller.ros.node import bad_parameter, freeze_set_up, init_node, read_private
     init_node(node_name, argv=argv if argv is not None else sys.argv)
     try:
         cfg = read_private(param_specs)
@@ -58,6 +58,7 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
         sim = sim_class(cfg, use_sim_time)
     except (ValueError, RuntimeError) as e:
         bad_parameter(e)
+    freeze_set_up()
     try:
         sim.run()
     except rospy.ROSInterruptException:

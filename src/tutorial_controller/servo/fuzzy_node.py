@@ -13,7 +13,7 @@ definition file (config/fuzzy/servo.yaml by default; a QtFuzzyLite ``.fll`` work
     original) or 'clamp' (the input is clamped to the range: scikit-fuzzy).
     ``~gain`` (float, the definition's law.gain: 1/90): ``u += out * gain``.
     ``~output_min`` / ``~output_max`` (float, the definition's law.limits: -pi / pi): clamp of ``u``.
-    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~joint_name``, ``~command_mode``
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~joint_name``, ``~command_mode``
     (default 'position' here), ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
 Topics: see ``servo.server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).

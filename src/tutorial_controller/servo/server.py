@@ -24,6 +24,10 @@ restart) ends the active goal (ABORTED) and the server takes new goals on the ne
     ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or the encoder makes
     no progress for that long (a dead simulator stops /clock: ROS time timeouts never fire).
+    ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority
+    (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
+    loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
+    scheduling; 0: normal scheduling.
     ``~joint_name`` (str, 'servo_joint'): joint to read in the JointState.
     ``~command_mode`` (str, 'velocity'): what /motor/servo means to the servo: 'velocity' (rad/s)
     or 'position' (rad); decides the safe command.
@@ -72,7 +76,7 @@ class ServoActionServer(ControlServer):
         joint = settings['joint_name']
         ControlServer.__init__(self, action_name, action_class, settings['rate'], Readings(
             [Sensor('position', 'reading of %s on %s' % (joint, ENCODER_TOPIC), 'encoder')]),
-            settings['liveness_timeout'])
+            settings['liveness_timeout'], settings['realtime_priority'])
         self.law = law
         self._settings = settings
         self._limits = tuple(float(v) for v in settings['position_limits'])

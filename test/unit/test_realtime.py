@@ -1,0 +1,86 @@
+"""realtime.use_round_robin on a real child process (no master): every thread on SCHED_RR where the
+process has the right to it, else refused with nothing left switched."""
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tutorial_controller.realtime import use_round_robin
+
+CHILD = r'''
+import json, os, threading
+from tutorial_controller.realtime import policy_of, use_round_robin
+stop = threading.Event()
+workers = [threading.Thread(target=stop.wait) for _ in range(3)]
+for w in workers:
+    w.start()
+try:
+    outcome = {'switched': use_round_robin(7)}
+except OSError as error:
+    outcome = {'refused': error.errno}
+later = []
+t = threading.Thread(target=lambda: later.append(policy_of()))
+t.start(); t.join()
+outcome['threads'] = [policy_of(int(tid)) for tid in os.listdir('/proc/self/task')]
+outcome['started_later'] = later[0]
+stop.set()
+print(json.dumps(outcome))
+'''
+
+
+def may_use_realtime():
+    """CAP_SYS_NICE in the effective set, or an rtprio limit of at least 7."""
+    with open('/proc/self/status') as f:
+        caps = int(next(line for line in f if line.startswith('CapEff:')).split()[1], 16)
+    import resource
+    soft, _ = resource.getrlimit(resource.RLIMIT_RTPRIO)
+    return bool(caps & (1 << 23)) or soft == resource.RLIM_INFINITY or soft >= 7
+
+
+def run_child(prefix=()):
+    result = subprocess.run(list(prefix) + [sys.executable, '-c', CHILD], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, timeout=30, env=dict(os.environ))
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def test_every_thread_or_none():
+    outcome = run_child()
+    if may_use_realtime():
+        assert outcome.get('switched') == 4, outcome          # the main thread and the three workers
+        assert all(p == ['SCHED_RR', 7] for p in outcome['threads']), outcome
+        assert outcome['started_later'] == ['SCHED_RR', 7]    # inherited from its creator
+    else:
+        assert outcome.get('refused') == 1, outcome            # EPERM
+        assert all(p == ['SCHED_OTHER', 0] for p in outcome['threads']), outcome
+
+
+def test_priority_out_of_range():
+    for bad in (0, 100, -1):
+        with pytest.raises(ValueError):
+            use_round_robin(bad)
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason='dropping to an unprivileged user needs root')
+def test_refused_without_the_right_and_nothing_left_switched():
+    # as nobody, with every capability dropped and the default rtprio limit of 0
+    outcome = run_child(['setpriv', '--reuid=65534', '--regid=65534', '--clear-groups', '--inh-caps=-all',
+                         '--bounding-set=-all'])
+    assert outcome.get('refused') == 1, outcome
+    assert all(p == ['SCHED_OTHER', 0] for p in outcome['threads']), outcome
+    assert outcome['started_later'] == ['SCHED_OTHER', 0]
+
+
+def test_freeze_set_up_takes_the_imports_out_of_the_collectors_view():
+    child = ('import gc, rospy, actionlib, numpy\n'
+             'from tutorial_controller.ros.node import freeze_set_up\n'
+             'assert gc.get_freeze_count() == 0\n'
+             'freeze_set_up()\n'
+             'print(gc.get_freeze_count(), sum(gc.get_count()))\n')
+    result = subprocess.run([sys.executable, '-c', child], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    frozen, tracked = (int(n) for n in result.stdout.split())
+    assert frozen > 20000 and tracked < 100, result.stdout   # rospy + numpy: tens of thousands of objects
