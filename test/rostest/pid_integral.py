@@ -10,7 +10,7 @@ import unittest
 import rospy
 import rostest
 
-from servo_test_support import ServoProbe, wait_until
+from servo_test_support import ServoProbe, goal_id, wait_until
 
 SETPOINT = 1.0
 HOLD_S = 10.0      # simulated s
@@ -25,11 +25,18 @@ class Integral(unittest.TestCase):
         start = rospy.get_rostime().to_sec()
         handle = probe.send(SETPOINT)
         self.assertTrue(probe.wait_active(handle))
-        self.assertTrue(wait_until(lambda: rospy.get_rostime().to_sec() >= start + HOLD_S, 30), 'sim time stalled')
+        # judged on the server's own steps (its per-step feedback: stamp and position), not on when this
+        # test heard /control/error: under load those arrivals bunch up and lag (44 of the 200 seen)
+        key = goal_id(handle)
+
+        def held():
+            with probe.lock:
+                return any(s[0] == key and s[1] >= start + HOLD_S for s in probe.steps)
+        self.assertTrue(wait_until(held, 30), 'the server did not step to %g s of the hold' % HOLD_S)
         with probe.lock:
-            tail = [e for e in probe.errors if e[0] >= start + HOLD_S - TAIL_S and e[2] == SETPOINT]
-        self.assertGreater(len(tail), 50, 'too few error samples in the last %g s: %d' % (TAIL_S, len(tail)))
-        worst = max(abs(e[4]) for e in tail)
+            tail = [s for s in probe.steps if s[0] == key and start + HOLD_S - TAIL_S <= s[1] <= start + HOLD_S]
+        self.assertGreater(len(tail), 50, 'too few control steps in the last %g s: %d' % (TAIL_S, len(tail)))
+        worst = max(abs(SETPOINT - s[2]) for s in tail)
         self.assertLessEqual(worst, BAND, 'error up to %.4f rad in the last %g s of the hold' % (worst, TAIL_S))
         probe.cancel_all()
 

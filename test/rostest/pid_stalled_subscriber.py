@@ -21,7 +21,7 @@ from tutorial_controller.msg import TutorialActionFeedback
 
 SETPOINTS = (1.0, -0.5)
 TOLERANCE = 0.03       # rad
-MAX_GAP = 2.0          # s of ROS time between /control/error messages (a 50 ms send timeout is 0.25 s at 5x)
+MAX_GAP = 2.0          # s of ROS time between two control steps (a 50 ms send timeout is 0.25 s at 5x)
 PATIENCE = 60.0        # wall s for the sockets to fill and the server to drop them
 
 
@@ -49,11 +49,13 @@ class StalledSubscribers(unittest.TestCase):
         # and after the drops the loop runs on
         handle = probe.send(0.3)
         self.assertTrue(probe.wait_settled_near(0.3, TOLERANCE, 30), 'no goal settles after the drops')
+        # the gaps between the server's own step stamps (its per-step feedback to this healthy probe), not
+        # between this test's arrivals, which lag and bunch up under load
         with probe.lock:
-            times = [e[0] for e in probe.errors if e[0] >= start]
+            times = sorted(s[1] for s in probe.steps if s[1] >= start)
         gaps = [b - a for a, b in zip(times, times[1:])]
         print('stalled subscribers dropped within %.1f s of ROS time (%d goals settled meanwhile); '
-              'longest /control/error gap %.3f s' % (dropped_at - start, goals, max(gaps)))
+              'longest gap between control steps %.3f s' % (dropped_at - start, goals, max(gaps)))
         self.assertLessEqual(max(gaps), MAX_GAP)
         probe.cancel_all()
 
