@@ -6,10 +6,11 @@ in a terminal state; during the flood at least MIN_STEP_SHARE of the control per
 gap between steps exceeds MAX_GAP; a goal sent after the flood gets its first step within MAX_TAKEOVER of
 its stamp; the server's RSS comes back to within MAX_RSS_GROWTH of its level before the flood.
 
-These bounds are weaker than issue 9's targets (95 %, two periods, one period, 2 MB), which this shared
-2-core machine under a load average of 7-16 did not meet (50-66 % of the steps, gaps of 150-180 ms,
-take-over 16-81 ms, RSS +3.9-5.3 MB; before the flood work: 19 % of the steps, gaps of 0.3 s, take-over
-1.7 s, results lost). The figures are printed on every run; the closing note of issue 9 has them."""
+These bounds are weaker than issue 9's targets (95 %, two periods, one period, 2 MB). With the server on
+SCHED_RR (the .test sets realtime_priority 10) 8 of 11 runs kept >= 95 % of the steps, 5 of 11 had no gap
+over 20 ms, RSS grew 2.6-3.7 MB; normally scheduled: 55-85 % of the steps, gaps of 40-120 ms (before the
+flood work: 19 % of the steps, gaps of 0.3 s, take-over 1.7 s, results lost). test/open/README.md has the
+rest; the figures are printed on every run."""
 import os
 import sys
 import time
