@@ -7,11 +7,13 @@ import sys
 
 import pytest
 
+from tutorial_controller import realtime
 from tutorial_controller.realtime import use_round_robin
 
-CHILD = r'''
+# The child carries the module's own source: run as nobody (below) it may not read the checkout or the venv.
+REALTIME_SOURCE = open(realtime.__file__).read()
+CHILD = REALTIME_SOURCE + r'''
 import json, os, threading
-from tutorial_controller.realtime import policy_of, use_round_robin
 stop = threading.Event()
 workers = [threading.Thread(target=stop.wait) for _ in range(3)]
 for w in workers:
@@ -39,9 +41,9 @@ def may_use_realtime():
     return bool(caps & (1 << 23)) or soft == resource.RLIM_INFINITY or soft >= 7
 
 
-def run_child(prefix=()):
-    result = subprocess.run(list(prefix) + [sys.executable, '-c', CHILD], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, timeout=30, env=dict(os.environ))
+def run_child(prefix=(), python=sys.executable):
+    result = subprocess.run(list(prefix) + [python, '-c', CHILD], stdout=subprocess.PIPE, cwd='/',
+                            stderr=subprocess.PIPE, text=True, timeout=30, env={'PATH': '/usr/bin:/bin'})
     assert result.returncode == 0, result.stderr
     return json.loads(result.stdout)
 
@@ -67,7 +69,7 @@ def test_priority_out_of_range():
 def test_refused_without_the_right_and_nothing_left_switched():
     # as nobody, with every capability dropped and the default rtprio limit of 0
     outcome = run_child(['setpriv', '--reuid=65534', '--regid=65534', '--clear-groups', '--inh-caps=-all',
-                         '--bounding-set=-all'])
+                         '--bounding-set=-all'], python='/usr/bin/python3')
     assert outcome.get('refused') == 1, outcome
     assert all(p == ['SCHED_OTHER', 0] for p in outcome['threads']), outcome
     assert outcome['started_later'] == ['SCHED_OTHER', 0]
