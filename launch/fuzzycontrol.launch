@@ -19,6 +19,7 @@
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn FuzzyServer when it dies"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
+  <arg name="client" default="true" doc="start FuzzyClient (/cmd_pos -> goals)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
@@ -48,7 +49,7 @@
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="realtime_priority" value="$(arg realtime_priority)"/>
   </node>
-  <node pkg="tutorial_controller" type="FuzzyClient" name="FuzzyClient" output="$(arg output)"/>
+  <node if="$(arg client)" pkg="tutorial_controller" type="FuzzyClient" name="FuzzyClient" output="$(arg output)"/>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record_fuzzy"
         args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /fuzzy_control/goal /fuzzy_control/result /fuzzy_control/feedback /fuzzy_control/status"/>

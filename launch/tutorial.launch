@@ -16,6 +16,7 @@
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn TutorialServer when it dies"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
+  <arg name="client" default="true" doc="start TutorialClient (/cmd_pos -> goals)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
@@ -42,7 +43,7 @@
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="realtime_priority" value="$(arg realtime_priority)"/>
   </node>
-  <node pkg="tutorial_controller" type="TutorialClient" name="TutorialClient" output="$(arg output)"/>
+  <node if="$(arg client)" pkg="tutorial_controller" type="TutorialClient" name="TutorialClient" output="$(arg output)"/>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record_tutorial"
         args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /pid_control/goal /pid_control/result /pid_control/feedback /pid_control/status"/>
