@@ -150,7 +150,9 @@ class EncoderRelay(object):
         self.mode = 'off'
         self.last_sent = None   # ROS time s of the last valid reading passed on
         self.last_any = None    # ... of the last message of any kind
-        self._pub = rospy.Publisher('/sensor/encoder/servo', JointState, queue_size=10)
+        self._bad = 0           # which malformed kind 'mixed' sends next
+        # 100: a reading and its malformed companion must not push each other out of the queue
+        self._pub = rospy.Publisher('/sensor/encoder/servo', JointState, queue_size=100)
         rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
 
     def pass_readings(self, seconds=READY_S, timeout=30.0):
@@ -169,10 +171,16 @@ class EncoderRelay(object):
 
     def _on_reading(self, msg):
         mode = self.mode
-        if mode in ('malformed', 'mixed'):
-            for bad in self.malformed(msg):
-                bad.header.stamp = msg.header.stamp
-                self._pub.publish(bad)
+        if mode == 'malformed':   # every kind, in place of the reading
+            bad_ones = self.malformed(msg)
+        elif mode == 'mixed':     # one kind per reading, in turn: six messages a reading were more than a
+            bad_ones = [self.malformed(msg)[self._bad % 5]]   # loaded 5x run of this relay could pass on
+            self._bad += 1
+        else:
+            bad_ones = []
+        for bad in bad_ones:
+            bad.header.stamp = msg.header.stamp
+            self._pub.publish(bad)
         if mode in ('pass', 'mixed'):
             self._pub.publish(msg)
             self.last_sent = rospy.get_rostime().to_sec()
