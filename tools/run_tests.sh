@@ -56,7 +56,7 @@ rostest_job() {
 }
 
 names=()
-[ $run_unit -eq 1 ] && names+=(unit install)
+[ $run_unit -eq 1 ] && names+=(unit)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
@@ -67,6 +67,8 @@ if [ $run_ros -eq 1 ]; then
       echo "${limit:-60} ${t%.test}"; done | sort -k1,1nr -k2,2 | cut -d' ' -f2)
   fi
 fi
+# the install-space build last: beside pid_high_rtf (10x real time) its burst of processes was one too many
+[ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
   if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2

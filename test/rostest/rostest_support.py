@@ -109,7 +109,14 @@ class ActionProbe(object):
             return None
 
     def wait_active(self, handle, timeout=10.0):
-        return wait_until(lambda: self.status(handle) == GoalStatus.ACTIVE, timeout)
+        """True once the goal is ACTIVE; False at once if it ended first (its end printed: the server
+        logs at most one goal end of a kind a second), or after ``timeout`` wall s."""
+        wait_until(lambda: self.status(handle) == GoalStatus.ACTIVE
+                   or handle.get_comm_state() == actionlib.CommState.DONE, timeout)
+        status = self.status(handle)
+        if status != GoalStatus.ACTIVE:
+            print('goal not active: %s: %s' % (STATE_NAMES.get(status), handle.get_goal_status_text()))
+        return status == GoalStatus.ACTIVE
 
     def wait_terminal(self, handle, timeout=10.0):
         """(status, status text, result.ok or None) once the goal is done or after ``timeout`` wall s."""
