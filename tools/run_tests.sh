@@ -67,7 +67,7 @@ if [ $run_ros -eq 1 ]; then
       echo "${limit:-60} ${t%.test}"; done | sort -k1,1nr -k2,2 | cut -d' ' -f2)
   fi
 fi
-# the install-space build last: beside pid_high_rtf (10x real time) its burst of processes was one too many
+# the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
   if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
