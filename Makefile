@@ -47,4 +47,3 @@ multimachine: build
 # Requirements not met reliably yet (test/open/README.md): not part of `make test`.
 open-tests: build
 	@tools/env.sh rostest tutorial_controller pid_flood.test
-	@tools/env.sh rostest tutorial_controller pid_high_rtf.test

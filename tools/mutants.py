@@ -147,6 +147,10 @@ MUTANTS = [
            '        import time\n        wall = time.monotonic()\n'
            '        dt = wall - getattr(self, "_wall_step", wall)\n        self._wall_step = wall\n',
            ['pid_convergence.test'], 'the control step measures dt on the wall clock, not ROS time'),
+    Mutant('reader-behind-socket-only', SRC + 'ros/rospy_internals.py',
+           '                if mark is not None and conn.stat_bytes > mark:\n',
+           '                if False:\n',
+           ['rospy_reader_behind.test'], 'a reading read off the socket but not yet handed over counts as silence'),
 ]
 
 

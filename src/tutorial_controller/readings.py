@@ -9,8 +9,9 @@ max_gap)`` at every step it actually runs, and a sensor's silence grows by at mo
 A controller descheduled for a while (at 10x real time, 50 wall ms are 0.5 s of ROS time) wakes to a
 clock that ran ahead of readings still waiting in its sockets: counted that way, the steps it did not run
 do not count as silence. ``stop_stepping()`` (no goal) goes back to the plain age ``now - arrival``.
-And a sensor whose next message is already waiting (``watch(key, waiting)``: ``waiting()`` true when the
-socket holds unread bytes) is not silent, however old its last reading: its reader thread is behind.
+And a sensor whose next message is already on its way (``watch(key, waiting)``: ``waiting()`` true while
+its reader holds a message not handed over yet, in the socket or read off it) is not silent, however old
+its last reading: its reader thread is behind.
 Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
 """
 import threading

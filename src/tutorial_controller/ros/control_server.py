@@ -179,11 +179,18 @@ class ControlServer(object):
         self._clock.wake()
 
     def watch(self, key, subscriber):
-        """``subscriber`` delivers the readings of ``key``: with unread bytes in its socket the sensor is
-        not silent (its reader thread is only behind: falling behind is not silence)."""
+        """``subscriber`` delivers the readings of ``key``: while its reader thread holds an unread message
+        (in the socket, or read but not yet handed over: ``rospy_internals.ReaderBehind``) the sensor is
+        not silent. Its reader is only behind, and falling behind is not silence."""
+        try:
+            reader = rospy_internals.ReaderBehind(subscriber)
+        except rospy_internals.InternalsMissing as error:
+            rospy_internals.report_missing(error)
+            return subscriber
+
         def waiting():
             try:
-                return rospy_internals.bytes_waiting(subscriber) > 0
+                return reader.behind()
             except rospy_internals.InternalsMissing as error:
                 rospy_internals.report_missing(error)
                 return False

@@ -21,6 +21,7 @@ REQUIRED = [
     ('rospy.topics', '_PublisherImpl', 'add_subscriber_listener', 'attr', "synchronous actionlib feedback"),
     ('rospy.impl.tcpros_base', 'TCPROSTransport', 'socket', 'source', 'stall guard (per-connection socket options)'),
     ('rospy.impl.transport', 'Transport', 'stat_bytes', 'source', 'one wake-up per control step on /clock'),
+    ('rospy.topics', '_SubscriberImpl', 'add_callback', 'attr', 'a sensor reading in flight is not silence'),
     ('rospy.impl.simtime', None, '_clock_sub', 'source', "a simulator's clock take-over"),
     ('rospy.rostime', None, '_set_rostime', 'attr', "a simulator's clock take-over"),
     ('actionlib.action_server', 'ActionServer', 'status_timer', 'source', 'action status across a time jump'),
@@ -131,6 +132,51 @@ def bytes_received(subscriber):
         return sum(conn.stat_bytes for conn in list(subscriber.impl.connections))
     except AttributeError as error:
         raise InternalsMissing(_WAKE_FEATURE, error)
+
+
+class ReaderBehind(object):
+    """Whether ``subscriber``'s reader thread holds a message it has not handed to the callbacks yet:
+    bytes still in the kernel's socket (``FIONREAD``), or bytes rospy has read on a connection
+    (``stat_bytes``, counted right after each ``recv``) beyond those it had read when that connection's
+    last message reached the callbacks. The second closes the window between rospy's ``recv`` and the
+    callback, where a reader thread that lost the CPU or the GIL holds the reading while the socket is
+    empty. A connection that has delivered nothing yet (its count starts with the handshake it wrote) is
+    judged on its socket alone. Ask ``behind()``."""
+
+    feature = 'a sensor reading in flight is not silence'
+
+    def __init__(self, subscriber):
+        self._subscriber = subscriber
+        self._delivered = {}   # connection -> its stat_bytes when its last message reached the callbacks
+        try:   # called after the callbacks registered before it, in rospy's reader thread
+            subscriber.impl.add_callback(self._on_message, None)
+        except AttributeError as error:
+            raise InternalsMissing(self.feature, error)
+
+    def _connections(self):
+        try:
+            return list(self._subscriber.impl.connections)
+        except AttributeError as error:
+            raise InternalsMissing(self.feature, error)
+
+    def _on_message(self, msg, _args=None):
+        header = getattr(msg, '_connection_header', None)   # the delivering connection's own header dict
+        try:
+            self._delivered = {conn: conn.stat_bytes if conn.header is header else self._delivered.get(conn)
+                               for conn in self._connections()}
+        except AttributeError as error:
+            raise InternalsMissing(self.feature, error)
+
+    def behind(self):
+        delivered = self._delivered
+        try:
+            for conn in self._connections():
+                mark = delivered.get(conn)
+                if mark is not None and conn.stat_bytes > mark:
+                    return True
+        except AttributeError as error:
+            raise InternalsMissing(self.feature, error)
+        return bytes_waiting(self._subscriber) > 0
 
 
 def bytes_waiting(subscriber):
