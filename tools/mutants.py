@@ -151,6 +151,10 @@ MUTANTS = [
            '                if mark is not None and conn.stat_bytes > mark:\n',
            '                if False:\n',
            ['rospy_reader_behind.test'], 'a reading read off the socket but not yet handed over counts as silence'),
+    Mutant('status-tracker-cycle-kept', SRC + 'ros/rospy_internals.py',
+           '                        tracker.handle_tracker = None',
+           '                        pass',
+           ['action_goals_freed.test'], 'finished goals wait for a full GC (their tracker-deleter cycle)'),
 ]
 
 

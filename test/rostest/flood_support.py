@@ -38,21 +38,25 @@ class FloodRecorder(object):
         self.goal_pub.publish(msg)
         return stamp.to_sec()
 
-    def run_flood(self, clients, timeout):
-        """Starts the flood clients (``/flood/go``) and waits for each to report; (sent per client, ROS
-        time span of the flood as this node saw it)."""
+    def run_flood(self, clients, timeout, flood_round=1):
+        """Starts round ``flood_round`` of the flood clients (``/flood/go``) and waits for each to report;
+        (sent per client, ROS time span of the flood as this node saw it)."""
+        for c in clients:
+            if rospy.has_param('/flood/%s/sent' % c):
+                rospy.delete_param('/flood/%s/sent' % c)
         start = rospy.get_rostime().to_sec()
-        rospy.set_param('/flood/go', True)
+        rospy.set_param('/flood/go', True if flood_round == 1 else flood_round)
         sent = {}
         wait_until(lambda: all(rospy.has_param('/flood/%s/sent' % c) for c in clients), timeout, poll=0.1)
         for c in clients:
             sent[c] = rospy.get_param('/flood/%s/sent' % c, None)
         return sent, (start, rospy.get_rostime().to_sec())
 
-    def unfinished(self, clients, sent):
+    def unfinished(self, clients, sent, flood_round=1):
         with self.lock:
-            return ['%s-%d' % (c, n) for c in clients for n in range(sent[c] or 0)
-                    if '%s-%d' % (c, n) not in self.results]
+            ids = ['%s-%d' % (c if flood_round == 1 else '%s-r%d' % (c, flood_round), n)
+                   for c in clients for n in range(sent[c] or 0)]
+            return [goal_id for goal_id in ids if goal_id not in self.results]
 
     def step_figures(self, span):
         """Over the ROS-time span: the steps of the control grid run, as a share of the periods in it,

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""A goal-flood client for the flood rostests (a node, not a test): once ``/flood/go`` is true it publishes
-``~rate`` goals a second on ``~action``/goal for ``~duration`` wall seconds, stamped with its own ROS
-clock plus ``~stamp_offset`` s (a client whose clock runs ahead, or behind), ids ``<node name>-<n>``,
-set-points alternating around 0; then it sets ``/flood/<node name>/sent`` to the number of goals sent."""
+"""A goal-flood client for the flood rostests (a node, not a test): once ``/flood/go`` is true (round 1;
+a number N: round N) it publishes ``~rate`` goals a second on ``~action``/goal for ``~duration`` wall
+seconds, stamped with its own ROS clock plus ``~stamp_offset`` s (a client whose clock runs ahead, or
+behind), ids ``<node name>-<n>`` (``<node name>-r<round>-<n>`` after round 1), set-points alternating
+around 0; then it sets ``/flood/<node name>/sent`` to the number of goals sent, and waits for the next
+round."""
 import time
 
 import rospy
@@ -19,21 +21,23 @@ def main():
     action = rospy.get_param('~action', '/pid_control')
     name = rospy.get_name().strip('/').replace('/', '_')
     pub = rospy.Publisher(action + '/goal', TutorialActionGoal, queue_size=1000)
-    while not rospy.is_shutdown() and not rospy.get_param('/flood/go', False):
-        time.sleep(0.05)   # the test's own patience: wall time
-    sent, start = 0, time.monotonic()
-    while not rospy.is_shutdown() and time.monotonic() - start < duration:
-        stamp = rospy.get_rostime() + offset
-        msg = TutorialActionGoal()
-        msg.header.stamp = stamp
-        msg.goal_id = GoalID(stamp=stamp, id='%s-%d' % (name, sent))
-        msg.goal.position = (0.2 + 0.001 * (sent % 100)) * (1 if sent % 2 else -1)
-        pub.publish(msg)
-        sent += 1
-        time.sleep(max(0.0, start + sent / rate - time.monotonic()))
-    rospy.set_param('/flood/%s/sent' % name, sent)
-    rospy.spin()
-
+    flood_round = 1
+    while not rospy.is_shutdown():
+        while not rospy.is_shutdown() and int(rospy.get_param('/flood/go', 0)) < flood_round:
+            time.sleep(0.05)   # the test's own patience: wall time
+        prefix = name if flood_round == 1 else '%s-r%d' % (name, flood_round)
+        sent, start = 0, time.monotonic()
+        while not rospy.is_shutdown() and time.monotonic() - start < duration:
+            stamp = rospy.get_rostime() + offset
+            msg = TutorialActionGoal()
+            msg.header.stamp = stamp
+            msg.goal_id = GoalID(stamp=stamp, id='%s-%d' % (prefix, sent))
+            msg.goal.position = (0.2 + 0.001 * (sent % 100)) * (1 if sent % 2 else -1)
+            pub.publish(msg)
+            sent += 1
+            time.sleep(max(0.0, start + sent / rate - time.monotonic()))
+        rospy.set_param('/flood/%s/sent' % name, sent)
+        flood_round += 1
 
 if __name__ == '__main__':
     main()

@@ -72,11 +72,12 @@ class RestartableSimpleActionServer(actionlib.SimpleActionServer):
         actionlib.SimpleActionServer.internal_goal_callback(self, goal)
 
     def start(self):
-        try:
-            rospy_internals.bound_status(self, rospy.Duration.from_sec(STATUS_LIST_TIMEOUT), self._coalesce)
+        actionlib.SimpleActionServer.start(self)
+        try:   # after actionlib's start, which sets status_list_timeout from its parameter (5 s)
+            with rospy_internals.action_lock(self):
+                rospy_internals.bound_status(self, rospy.Duration.from_sec(STATUS_LIST_TIMEOUT), self._coalesce)
         except rospy_internals.InternalsMissing as error:
             rospy_internals.report_missing(error)
-        actionlib.SimpleActionServer.start(self)
         try:
             self.status_period, self._heartbeat = rospy_internals.take_status_timer(self)
         except rospy_internals.InternalsMissing as error:

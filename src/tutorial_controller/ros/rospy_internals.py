@@ -36,6 +36,8 @@ REQUIRED = [
     ('actionlib.status_tracker', 'StatusTracker', 'handle_destruction_time', 'source',
      'status messages bounded under a goal flood'),
     ('actionlib.status_tracker', 'StatusTracker', 'status', 'source', 'status messages bounded under a goal flood'),
+    ('actionlib.status_tracker', 'StatusTracker', 'handle_tracker', 'source',
+     'status messages bounded under a goal flood'),
     ('actionlib.action_server', 'ActionServer', 'lock', 'source', 'one lock order with the action callbacks'),
     ('actionlib.action_server', 'ActionServer', 'feedback_pub', 'source', 'synchronous actionlib feedback'),
     ('actionlib.action_server', 'ActionServer', 'result_pub', 'source', 'synchronous actionlib results'),
@@ -281,7 +283,13 @@ def bound_status(simple_server, status_list_timeout, coalesce):
     600 messages a second of 1000 statuses each, and its publish does rospy.Time arithmetic per entry and
     formats a debug line (a YAML dump of the goal id) per entry it removes. Here the list keeps finished
     goals ``status_list_timeout`` s (a rospy.Duration), the publish is ``lean_publish`` (same message) and
-    ``coalesce(publish)`` stands for it at every transition."""
+    ``coalesce(publish)`` stands for it at every transition.
+
+    Each goal's StatusTracker and its HandleTrackerDeleter refer to each other (a port of C++'s weak
+    pointer that Python holds strongly), so a dropped tracker, with its goal and a dozen other objects,
+    waited for a full collection of the cyclic GC, which CPython runs rarely: after two 2000-goal floods
+    4000 of them were still alive and the server's RSS grew 2 MB per flood. The publish breaks that cycle
+    as it drops the tracker, so reference counting frees it at once."""
     feature = 'status messages bounded under a goal flood'
     try:
         inner = simple_server.action_server
@@ -310,6 +318,7 @@ def _lean_publish(inner, feature):
                     gone = tracker.handle_destruction_time
                     gone_ns = gone.secs * 1000000000 + gone.nsecs
                     if gone_ns and (gone_ns + keep_ns < now_ns or gone_ns > now_ns):
+                        tracker.handle_tracker = None   # the cycle with its deleter: freed now, not at a full GC
                         continue
                     kept.append(tracker)
                 status_list[:] = kept
