@@ -32,13 +32,13 @@ class Air2TimeJump(unittest.TestCase):
         self.assertTrue(probe.wait_phase(first, 'driving', 20), 'x_dot never drives')
         self.assertTrue(probe.hold(1.0))
         self.assertTrue(any(abs(w) > 0.5 for w in self.last_wheel_commands(probe)), 'the wheels are not driven')
-        before = rospy.get_rostime().to_sec()
 
         rosnode.kill_nodes(['/air2/air2_sim'])   # roslaunch respawns it, its clock from 0
-        self.assertTrue(wait_until(lambda: 0 < rospy.get_rostime().to_sec() < before, 30), 'time never jumped back')
+        # judged on the server's evidence: at 4x this node may reconnect to the new /clock only after it
+        # has passed the time it was at (seen under load: 1 s after the server), so its own clock never goes back
+        status, text, ok = probe.wait_terminal(first, 30)
         with probe.lock:   # the old world's records share ROS times with the new world's
             del probe.joints[:], probe.truth[:]
-        status, text, ok = probe.wait_terminal(first, 20)
         self.assertEqual(status, GoalStatus.ABORTED, '%s: %s' % (STATE_NAMES.get(status), text))
         self.assertFalse(ok)
         self.assertIn('ROS time jumped back to', text)   # not a reading's 'since ROS time jumped back'
