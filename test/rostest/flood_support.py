@@ -10,6 +10,11 @@ from tutorial_controller.msg import TutorialActionFeedback, TutorialActionGoal, 
 PERIOD = 0.01   # s: the server's 100 Hz
 
 
+def flood_goal_id(client, flood_round, n):
+    """The id of goal ``n`` of a flood client (``goal_flood_client``) in round ``flood_round``."""
+    return '%s-%d' % (client, n) if flood_round == 1 else '%s-r%d-%d' % (client, flood_round, n)
+
+
 class FloodRecorder(object):
     def __init__(self, action='/pid_control'):
         self.lock = threading.Lock()
@@ -45,7 +50,7 @@ class FloodRecorder(object):
             if rospy.has_param('/flood/%s/sent' % c):
                 rospy.delete_param('/flood/%s/sent' % c)
         start = rospy.get_rostime().to_sec()
-        rospy.set_param('/flood/go', True if flood_round == 1 else flood_round)
+        rospy.set_param('/flood/go', flood_round)
         sent = {}
         wait_until(lambda: all(rospy.has_param('/flood/%s/sent' % c) for c in clients), timeout, poll=0.1)
         for c in clients:
@@ -54,8 +59,7 @@ class FloodRecorder(object):
 
     def unfinished(self, clients, sent, flood_round=1):
         with self.lock:
-            ids = ['%s-%d' % (c if flood_round == 1 else '%s-r%d' % (c, flood_round), n)
-                   for c in clients for n in range(sent[c] or 0)]
+            ids = [flood_goal_id(c, flood_round, n) for c in clients for n in range(sent[c] or 0)]
             return [goal_id for goal_id in ids if goal_id not in self.results]
 
     def step_figures(self, span):
