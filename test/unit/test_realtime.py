@@ -41,11 +41,33 @@ def may_use_realtime():
     return bool(caps & (1 << 23)) or soft == resource.RLIM_INFINITY or soft >= 7
 
 
+def _state_of(pid):
+    """What a stuck child is doing, from /proc (its threads' states and kernel wait channels)."""
+    lines = []
+    for tid in sorted(os.listdir('/proc/%d/task' % pid)):
+        try:
+            with open('/proc/%d/task/%s/stat' % (pid, tid)) as f:
+                state = f.read().rsplit(')', 1)[1].split()[0]
+            with open('/proc/%d/task/%s/wchan' % (pid, tid)) as f:
+                lines.append('%s %s %s' % (tid, state, f.read()))
+        except OSError:
+            pass
+    return '; '.join(lines)
+
+
 def run_child(prefix=(), python=sys.executable):
-    result = subprocess.run(list(prefix) + [python, '-c', CHILD], stdout=subprocess.PIPE, cwd='/',
-                            stderr=subprocess.PIPE, text=True, timeout=30, env={'PATH': '/usr/bin:/bin'})
-    assert result.returncode == 0, result.stderr
-    return json.loads(result.stdout)
+    child = subprocess.Popen(list(prefix) + [python, '-c', CHILD], stdout=subprocess.PIPE, cwd='/',
+                             stderr=subprocess.PIPE, text=True, env={'PATH': '/usr/bin:/bin'})
+    try:
+        out, err = child.communicate(timeout=30)
+    except subprocess.TimeoutExpired:   # once in a suite run (never alone): say where it was stuck
+        state = _state_of(child.pid)
+        child.kill()
+        out, err = child.communicate()
+        raise AssertionError('child not done in 30 s; threads (tid state wchan): %s; stdout %r; stderr %r'
+                             % (state, out, err))
+    assert child.returncode == 0, err
+    return json.loads(out)
 
 
 def test_every_thread_or_none():
