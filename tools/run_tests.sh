@@ -108,6 +108,13 @@ for name in "${names[@]}"; do
   passed=$((passed + p)); failed=$((failed + f))
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then failures+=("$name"); fi
 done
-[ ${#failures[@]} -gt 0 ] && printf 'FAILED: %s\n' "${failures[@]}"
+why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
+  case "$1" in
+    unit|install) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/$1.test" \
+         "$out/rostest/tutorial_controller" ;;
+  esac 2>&1 | head -n 60 | sed 's/^/  /'
+}
+for name in ${failures[@]+"${failures[@]}"}; do echo "FAILED: $name"; why "$name"; done
 echo "summary: $passed passed, $failed failed in $(( $(date +%s) - suite_start )) s"
 [ ${#failures[@]} -eq 0 ] && [ $passed -gt 0 ]
