@@ -14,6 +14,7 @@ from actionlib_msgs.msg import GoalStatus
 from servo_test_support import STATE_NAMES, EncoderRelay, LogWatch, ServoProbe
 
 SERVER = '/TutorialServer'
+SENSOR_TIMEOUT = 0.5   # the server's default ~sensor_timeout
 
 
 class MalformedEncoder(unittest.TestCase):
@@ -32,9 +33,8 @@ class MalformedEncoder(unittest.TestCase):
 
         self.assertTrue(relay.pass_readings())
         relay.mode = 'mixed'
-        handle = probe.send(0.5)
-        self.assertTrue(probe.wait_active(handle), 'the server no longer accepts goals')
-        self.assertTrue(probe.wait_settled_near(0.5, 0.05, 30), 'good readings among bad ones do not drive the servo')
+        handle, why = probe.settle_relayed(relay, 0.5, SENSOR_TIMEOUT)
+        self.assertIsNotNone(handle, 'good readings among bad ones do not drive the servo: %s' % why)
         with probe.lock:
             self.assertTrue(all(math.isfinite(e[3]) for e in probe.errors))
         self.assertEqual(probe.status(handle), GoalStatus.ACTIVE)

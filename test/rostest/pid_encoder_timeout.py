@@ -27,9 +27,8 @@ class EncoderTimeout(unittest.TestCase):
         self.assertIn('no reading of servo_joint on /sensor/encoder/servo yet', text)
 
         self.assertTrue(relay.pass_readings())
-        handle = probe.send(1.0)
-        self.assertTrue(probe.wait_active(handle))
-        self.assertTrue(probe.wait_settled_near(1.0, 0.05, 30), 'the goal does not bring the servo to 1 rad')
+        handle, why = probe.settle_relayed(relay, 1.0, SENSOR_TIMEOUT)
+        self.assertIsNotNone(handle, why)
         relay.mode = 'off'
         status, text, ok = probe.wait_terminal(handle, 20)
         self.assertEqual(status, GoalStatus.ABORTED, '%s: %s' % (STATE_NAMES.get(status), text))
@@ -43,15 +42,15 @@ class EncoderTimeout(unittest.TestCase):
         ended = probe.ended_at(handle)
         self.assertTrue(probe.wait_quiet(ended))
         self.assertEqual(probe.steps_after(ended), [], 'the server kept stepping on a stale reading')
-        # one stop per abort (the first goal's and this one's), and the stop is the last command
-        self.assertTrue(wait_until(lambda: probe.safe_commands() == 2, 5),
-                        '%d safe commands, 2 expected: %r' % (probe.safe_commands(), probe.commands[-3:]))
+        # one stop per abort (the first goal's, any retried one's and this one's), the stop the last command
+        aborts = 2 + probe.relay_retries
+        self.assertTrue(wait_until(lambda: probe.safe_commands() == aborts, 5), '%d safe commands, %d expected: '
+                        '%r' % (probe.safe_commands(), aborts, probe.commands[-3:]))
         self.assertEqual(probe.commands[-1][2], 0.0)
 
         self.assertTrue(relay.pass_readings())
-        handle = probe.send(0.2)
-        self.assertTrue(probe.wait_active(handle), 'the server no longer accepts goals')
-        self.assertTrue(probe.wait_settled_near(0.2, 0.05, 30), 'the server does not run goals again')
+        handle, why = probe.settle_relayed(relay, 0.2, SENSOR_TIMEOUT)
+        self.assertIsNotNone(handle, 'the server does not run goals again: %s' % why)
         probe.cancel_all()
 
 

@@ -29,6 +29,7 @@ class ServoProbe(ActionProbe):
         self.commands = []   # (ros time s, wall s, command)
         self.steps = []      # (goal id, server's ROS time s, position): the feedback every control step publishes
         self.results = {}    # goal id -> (status, text, server's ROS time s of the terminal status)
+        self.relay_retries = 0   # goals settle_relayed sent again (each one more abort, one more stop)
         self.cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
         # unbounded queues: the counts below must not lose a message while this process is starved
         self._subs = [
@@ -138,6 +139,31 @@ class ServoProbe(ActionProbe):
             return last is not None and last[2] == setpoint and abs(last[3] - setpoint) <= tolerance
         return wait_until(near, timeout)
 
+    def settle_relayed(self, relay, setpoint, sensor_timeout, tolerance=0.05, timeout=30.0, attempts=3):
+        """(handle, None) once a goal to ``setpoint`` is ACTIVE with the servo within ``tolerance``; or
+        (None, why not). The encoder goes through ``relay``, in this process: a goal the server aborts
+        "encoder silent" is sent again (at most ``attempts`` times) only if the relay's own record shows it
+        passed nothing on for ``sensor_timeout`` / 2 or more (this process starved), i.e. the server was right."""
+        import actionlib
+        from actionlib_msgs.msg import GoalStatus
+        for attempt in range(1, attempts + 1):
+            since = rospy.get_rostime().to_sec()
+            handle = self.send(setpoint)
+            done = lambda: handle.get_comm_state() == actionlib.CommState.DONE   # noqa: E731
+            wait_until(lambda: done() or (self.status(handle) == GoalStatus.ACTIVE
+                                          and self.wait_settled_near(setpoint, tolerance, 0)), timeout)
+            if not done() and self.status(handle) == GoalStatus.ACTIVE and self.wait_settled_near(
+                    setpoint, tolerance, 0):
+                return handle, None
+            text, silence = handle.get_goal_status_text(), relay.longest_silence(since)
+            why = 'goal to %g, attempt %d: %s: %s; the relay passed nothing on for up to %.3f s' % (
+                setpoint, attempt, STATE_NAMES.get(self.status(handle)), text, silence)
+            if not done() or 'encoder silent for' not in text or silence < sensor_timeout / 2.0:
+                return None, why
+            print(why + ': the server was right, again')
+            self.relay_retries += 1
+        return None, why
+
 
 class EncoderRelay(object):
     """Stands between the simulator's encoder (remapped to /sim/encoder) and the server: passes the
@@ -150,10 +176,18 @@ class EncoderRelay(object):
         self.mode = 'off'
         self.last_sent = None   # ROS time s of the last valid reading passed on
         self.last_any = None    # ... of the last message of any kind
+        self.sent = []          # ROS time s of every valid reading passed on: the relay's own silences
         self._bad = 0           # which malformed kind 'mixed' sends next
-        # 100: a reading and its malformed companion must not push each other out of the queue
-        self._pub = rospy.Publisher('/sensor/encoder/servo', JointState, queue_size=100)
+        # synchronous: a reading is out when its time is recorded (no writer thread to fall behind unseen)
+        from tutorial_controller.ros.publishers import sync_publisher
+        self._pub = sync_publisher('/sensor/encoder/servo', JointState)
         rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
+
+    def longest_silence(self, since):
+        """The longest time (ROS s) this relay passed no valid reading on, between ``since`` and now: a
+        loaded machine starves this process too, and the server then rightly finds the encoder silent."""
+        times = [since] + [t for t in self.sent if t > since] + [rospy.get_rostime().to_sec()]
+        return max(b - a for a, b in zip(times, times[1:]))
 
     def pass_readings(self, seconds=READY_S, timeout=30.0):
         """Passes readings on from now; True once they have spanned ``seconds`` of ROS time (the server's
@@ -184,5 +218,6 @@ class EncoderRelay(object):
         if mode in ('pass', 'mixed'):
             self._pub.publish(msg)
             self.last_sent = rospy.get_rostime().to_sec()
+            self.sent.append(self.last_sent)
         if mode != 'off':
             self.last_any = rospy.get_rostime().to_sec()
