@@ -10,8 +10,9 @@ One servo simulator at real time (1 kHz /clock, 100 Hz encoder) and, at the same
 
 Two windows of ``CPU_SECONDS``: no goal, then one goal held by each server. The figures are each process's
 CPU (user + system) over the window as a percentage of a core, the control steps each server published
-per simulated second (a server cheaper because it skipped steps would show here), the simulator's
-achieved real-time factor, and the ratios to ``bare_clock``
+per simulated second (a server cheaper because it skipped steps would show here), the wall time between
+each server's steps with a goal held (median, p99, largest: its loop period as this bench hears it, the
+same ears for all three), the simulator's achieved real-time factor, and the ratios to ``bare_clock``
 measured in the same window, against the targets of issue 13.
 """
 import sys
@@ -74,6 +75,16 @@ def _window(processes, seconds, step_counters):
     return cpu, steps, wall, round((sim1 - sim0) / wall, 3)
 
 
+def _periods(times):
+    """Median, p99 and largest wall time (ms) between a server's consecutive steps, as this bench heard
+    them (its own scheduling noise is in every server's figures alike)."""
+    gaps = sorted(1e3 * (b - a) for a, b in zip(times, times[1:]))
+    if not gaps:
+        return None
+    pick = lambda q: round(gaps[min(len(gaps) - 1, int(q * len(gaps)))], 2)   # noqa: E731
+    return {'median': pick(0.5), 'p99': pick(0.99), 'max': round(gaps[-1], 2), 'steps': len(times)}
+
+
 def run(seconds=CPU_SECONDS):
     import actionlib
     import rospy
@@ -87,10 +98,14 @@ def run(seconds=CPU_SECONDS):
                 wait_for_node(node)
             processes = {name: node_process(node) for name, node in NODES.items()}
             counts = {name: [0] for name in ACTIONS}
+            arrivals = {name: [] for name in ACTIONS}   # wall s of each step's error message, goal held
+            recording = []
 
             def counter(name):
                 def on_error(_msg):
                     counts[name][0] += 1
+                    if recording:
+                        arrivals[name].append(time.monotonic())
                 return on_error
             subs = [rospy.Subscriber(topic, Vector3, counter(name), queue_size=100)
                     for name, (_, _, topic) in ACTIONS.items()]
@@ -106,7 +121,9 @@ def run(seconds=CPU_SECONDS):
             for client, goal_class in clients.values():
                 client.send_goal(goal_class(position=0.5))
             time.sleep(WARM_UP_SECONDS)
+            recording.append(True)
             active_cpu, active_steps, active_wall, active_rtf = _window(processes, seconds, step_counters)
+            recording.clear()
             states = {name: client.get_state() for name, (client, _) in clients.items()}
             for client, _ in clients.values():
                 client.cancel_all_goals()
@@ -122,6 +139,7 @@ def run(seconds=CPU_SECONDS):
             'sim_real_time_factor': {'no_goal': idle_rtf, 'goal_held': active_rtf},
             'cpu_percent_no_goal': idle_cpu, 'cpu_percent_goal_held': active_cpu,
             'control_steps_per_sim_s_no_goal': idle_steps, 'control_steps_per_sim_s_goal_held': active_steps,
+            'step_period_ms_goal_held': {name: _periods(times) for name, times in arrivals.items()},
             'goals_still_active_at_end': {name: state == GoalStatus.ACTIVE for name, state in states.items()},
             'ratio_to_bare_clock': {k: round(v, 3) for k, v in ratios.items()},
             'targets': TARGETS, 'targets_met': all(ratios[k] <= v for k, v in TARGETS.items())}
