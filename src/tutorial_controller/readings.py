@@ -13,9 +13,19 @@ And a sensor whose next message is already on its way (``watch(key, waiting)``: 
 its reader holds a message not handed over yet, in the socket or read off it) is not silent, however old
 its last reading: its reader thread is behind.
 Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
+
+A reading's age in ROS time is also no more than its age on the wall clock times the pace of ROS time
+(ROS s per wall s over the last ``PACE_WINDOW_S`` of arrivals) times ``PACE_MARGIN``: a process whose
+ROS time lagged when the reading came in (its clock thread behind the reader, then catching up) would
+otherwise take a reading 4 wall ms old for one 0.576 s old (seen at 5x under load, at a goal's first step).
 """
+import collections
 import threading
 import time
+
+PACE_WINDOW_S = 2.0     # wall s of arrivals the pace of ROS time is measured over
+PACE_MIN_S = 0.25       # wall s of arrivals needed before the pace is trusted
+PACE_MARGIN = 2.0       # the pace may rise (a catching-up simulator) since it was measured
 
 
 class Sensor(object):
@@ -40,6 +50,7 @@ class Readings(object):
         self._wall_at = {s.key: None for s in self._sensors}
         self._silence = None   # while stepping: key -> (count seen, silence s); with self._stepped_at
         self._waiting = {}
+        self._pace = collections.deque()   # (wall, ROS time) of recent arrivals, any sensor
 
     def put(self, key, value, at):
         wall = self._wall()
@@ -47,6 +58,27 @@ class Readings(object):
             self._values[key], self._at[key] = value, at
             self._count[key] += 1
             self._wall_at[key] = wall
+            pace = self._pace
+            pace.append((wall, at))
+            while wall - pace[0][0] > PACE_WINDOW_S:
+                pace.popleft()
+
+    def _ros_per_wall(self):
+        """ROS s per wall s over the recent arrivals, or None (too few, or ROS time went back). Lock held."""
+        pace = self._pace
+        if len(pace) < 2:
+            return None
+        (wall0, at0), (wall1, at1) = pace[0], pace[-1]
+        if wall1 - wall0 < PACE_MIN_S or at1 < at0:
+            return None
+        return (at1 - at0) / (wall1 - wall0)
+
+    def _age(self, now, at, wall_at, wall_now, pace):
+        """``now - at``, but no more than the ROS time the wall time since the arrival can hold."""
+        age = now - at
+        if pace is not None and age > 0:
+            age = min(age, max(0.0, wall_now - wall_at) * pace * PACE_MARGIN)
+        return age
 
     def watch(self, key, waiting):
         """``waiting()``: whether a message of ``key`` waits unread (its socket holds bytes)."""
@@ -67,14 +99,16 @@ class Readings(object):
         while ROS time still read the old value, then the clock jumps: ``now - at`` is then the time the
         process did not run, not silence (seen under load at 5x: "silent for 0.524 s" for a reading
         taken that very step)."""
+        wall_now = self._wall()
         with self._lock:
             last = self._silence
             silence = {}
+            pace = self._ros_per_wall()
             for s in self._sensors:
                 key, count, at = s.key, self._count[s.key], self._at[s.key]
                 if at is None:
                     continue
-                age = max(0.0, now - at)
+                age = max(0.0, self._age(now, at, self._wall_at[key], wall_now, pace))
                 if last is None:
                     silence[key] = (count, age)
                 elif key not in last[0] or last[0][key][0] != count:
@@ -100,15 +134,17 @@ class Readings(object):
         reading that came in between ``now`` and then is not taken for one from before a jump. (Read
         before them, a reading could come in, stamped later, between the two: seen under load as "no
         reading since ROS time jumped back" with no jump.)"""
+        wall_now = self._wall()
         with self._lock:
-            snapshot = [(s, self._values[s.key], self._at[s.key]) for s in self._sensors]
+            snapshot = [(s, self._values[s.key], self._at[s.key], self._wall_at[s.key]) for s in self._sensors]
             silence = self._silence[0] if self._silence is not None else {}
+            pace = self._ros_per_wall()
         clock_now = clock() if clock is not None else None
         values = []
-        for sensor, value, at in snapshot:
+        for sensor, value, at, wall_at in snapshot:
             if at is None:
                 return None, 'no %s yet' % sensor.missing
-            age = now - at
+            age = self._age(now, at, wall_at, wall_now, pace)
             if age < 0 and clock_now is not None and at <= clock_now:
                 age = 0.0
             if age < 0:
@@ -116,7 +152,10 @@ class Readings(object):
             if sensor.key in silence:
                 age = min(age, silence[sensor.key][1])
             if age > timeout and not (sensor.key in self._waiting and self._waiting[sensor.key]()):
-                return None, '%s silent for %.3f s (~sensor_timeout %.3f s)' % (sensor.silent, age, timeout)
+                # the wall age too: ROS time runs at the simulator's pace, and the two tell apart a dead
+                # sensor from a process that saw ROS time late
+                return None, '%s silent for %.3f s (~sensor_timeout %.3f s; its last reading came %.3f wall s ago)' % (
+                    sensor.silent, age, timeout, wall_now - wall_at)
             values.append(value)
         return values, None
 
@@ -129,4 +168,5 @@ class Readings(object):
                     self._values[key] = self._at[key] = None
                     dropped.append(key)
             self._silence = None
+            self._pace.clear()
         return dropped

@@ -9,6 +9,8 @@ from actionlib_msgs.msg import GoalStatus
 
 from servo_test_support import STATE_NAMES, ServoProbe, goal_id, wait_until
 
+PERIOD = 0.01   # s: the server's ~rate 100 Hz
+
 
 class Settle(unittest.TestCase):
     def test_goal_succeeds_once_settled(self):
@@ -24,16 +26,21 @@ class Settle(unittest.TestCase):
         with probe.lock:
             last_error = probe.errors[-1]
         self.assertLessEqual(abs(last_error[4]), 0.02)
-        # settled for 0.3 s of simulated time: the steps of the server's last 0.3 s, by its own stamps (its
-        # per-step feedback; the times this test hears /control/error bunch up under load), all within it
+        # settled for 0.3 s of simulated time, by the server's own stamps (its per-step feedback; the times
+        # this test hears /control/error bunch up under load): the goal's last run of steps within the
+        # tolerance spans 0.3 s, less one period (a feedback stamp is its publishing time, up to a period
+        # after the step's). Under load the server skips the steps it is a period late for (1 step in the
+        # last 0.29 s seen, 3 side by side at 5x): the run's ends are the evidence, not its count.
         ended = probe.ended_at(handle)
         with probe.lock:
-            tail = [s for s in probe.steps if s[0] == goal_id(handle) and s[1] >= ended - 0.29]
-        # under load the server skips the steps it is a period late for (7 of 29 seen, gaps of 0.12 s): the
-        # tail needs enough of them to cover the span, not every one
-        self.assertGreaterEqual(len(tail), 3, tail)
-        self.assertLessEqual(tail[0][1], ended - 0.15, tail)
-        self.assertTrue(all(abs(0.8 - s[2]) <= 0.02 for s in tail), tail)
+            mine = [s for s in probe.steps if s[0] == goal_id(handle)]
+        run = []
+        for step in reversed(mine):
+            if abs(0.8 - step[2]) > 0.02:
+                break
+            run.insert(0, step)
+        self.assertGreaterEqual(len(run), 2, mine[-5:])
+        self.assertLessEqual(run[0][1], ended - 0.3 + PERIOD, (ended, run[:3], mine[-len(run) - 2:-len(run)]))
 
 
 if __name__ == '__main__':

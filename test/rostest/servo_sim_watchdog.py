@@ -9,6 +9,7 @@ import os
 import signal
 import unittest
 
+import actionlib
 import rospy
 import rostest
 
@@ -31,9 +32,16 @@ class Watchdog(unittest.TestCase):
         sim = SimProbe(clock=False)
         probe = ServoProbe()
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
-        probe.send(GOAL)
-        self.assertTrue(wait_until(lambda: (sim.last() or (0, 0, 0, [0]))[3][0] >= KILL_AT, 30),
-                        'the servo did not start moving')
+        moving = lambda: (sim.last() or (0, 0, 0, [0]))[3][0] >= KILL_AT   # noqa: E731
+        for attempt in range(1, 4):
+            # a goal the server ended before the servo got going (on a starved machine: "encoder silent")
+            # is not what this test is about: sent again, at most twice, and said so
+            handle = probe.send(GOAL)
+            wait_until(lambda: moving() or handle.get_comm_state() == actionlib.CommState.DONE, 30)
+            if moving() or handle.get_comm_state() != actionlib.CommState.DONE:
+                break
+            print('attempt %d: the goal ended before the servo moved: %s' % (attempt, handle.get_goal_status_text()))
+        self.assertTrue(moving(), 'the servo did not start moving: %s' % handle.get_goal_status_text())
         os.kill(node_pid('/TutorialServer'), signal.SIGKILL)
         killed_at = sim.last()[1]
         # two simulated seconds after the kill: long enough for the end stop, had nothing stopped it

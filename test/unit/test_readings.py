@@ -2,8 +2,8 @@
 from tutorial_controller.readings import Readings, Sensor
 
 
-def two_sensors():
-    return Readings([Sensor('odom', 'odom reading', 'odom'), Sensor('imu', 'imu reading', 'imu')])
+def two_sensors(wall=lambda: 100.0):
+    return Readings([Sensor('odom', 'odom reading', 'odom'), Sensor('imu', 'imu reading', 'imu')], wall=wall)
 
 
 def test_none_yet_then_fresh_in_sensor_order():
@@ -16,12 +16,15 @@ def test_none_yet_then_fresh_in_sensor_order():
 
 
 def test_silent_beyond_the_timeout_and_not_before():
-    r = two_sensors()
+    wall = [100.0]
+    r = two_sensors(wall=lambda: wall[0])
     r.put('odom', 0.1, 10.0)
     r.put('imu', 0.2, 10.4)
     assert r.fresh(10.5, 0.5) == ([0.1, 0.2], None)          # 0.5 s old: still fit
+    wall[0] = 100.1
     values, problem = r.fresh(10.51, 0.5)
-    assert values is None and problem == 'odom silent for 0.510 s (~sensor_timeout 0.500 s)'
+    assert values is None and problem == ('odom silent for 0.510 s (~sensor_timeout 0.500 s; its last reading came '
+                                   '0.100 wall s ago)')
     r.put('odom', 0.3, 10.5)
     assert r.fresh(10.6, 0.5)[1] is None
     assert r.latest('odom') == 0.3
@@ -50,3 +53,39 @@ def test_a_reading_from_after_now_is_the_old_worlds_unless_it_just_came_in():
     assert r.fresh(49.99, 0.5, clock=lambda: 50.0) == ([0.1, 0.2], None)
     assert sorted(r.drop_after(2.0)) == ['imu', 'odom']
     assert r.fresh(2.0, 0.5) == (None, 'no odom reading yet') and r.latest('odom') is None
+
+
+def test_no_older_than_the_wall_clock_allows():
+    # ROS time at 5x: arrivals every 0.02 wall s (0.1 ROS s) for 1 wall s give the pace
+    wall = [0.0]
+    r = Readings([Sensor('enc', 'encoder reading', 'encoder')], wall=lambda: wall[0])
+    for k in range(51):
+        wall[0] = 0.02 * k
+        r.put('enc', k, 0.1 * k)
+    # the process saw ROS time late: a reading 4 wall ms old, put at ROS 5.0 while the clock was at 5.6
+    wall[0] = 1.004
+    r.put('enc', 99, 5.0)
+    wall[0] = 1.008
+    assert r.fresh(5.6, 0.5) == ([99], None)          # 0.6 ROS s by the stamps; 4 wall ms at 5x: 0.04 s
+    # a dead sensor is found as before: 0.2 wall s at 5x, 1 ROS s
+    wall[0] = 1.204
+    values, problem = r.fresh(6.0, 0.5)
+    assert values is None and problem.startswith('encoder silent for 1.000 s'), problem
+    # far on in ROS time it is the wall age that bounds it: 0.2 wall s x the pace (5.0 ROS s over 1.004 wall s
+    # of arrivals) x the margin 2
+    values, problem = r.fresh(10.0, 0.5)
+    assert values is None and problem.startswith('encoder silent for 1.992 s'), problem
+
+
+def test_the_pace_needs_history_and_forward_time():
+    wall = [0.0]
+    r = Readings([Sensor('enc', 'encoder reading', 'encoder')], wall=lambda: wall[0])
+    r.put('enc', 1, 5.0)
+    wall[0] = 0.1
+    r.put('enc', 2, 5.5)      # 0.1 wall s of history: too little to trust a pace
+    wall[0] = 0.104
+    assert r.fresh(6.1, 0.5)[1].startswith('encoder silent for 0.600 s')
+    wall[0] = 0.5
+    r.put('enc', 3, 1.0)      # ROS time went back (a restart): no pace
+    wall[0] = 0.504
+    assert r.fresh(1.6, 0.5)[1].startswith('encoder silent for 0.600 s')
