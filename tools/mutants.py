@@ -115,12 +115,16 @@ MUTANTS = [
            'silence[key] = (count, age)',
            ['test/unit/test_control_timing.py'], 'a process that was not scheduled counts its pause as silence'),
     Mutant('clock-read-before-readings', SRC + 'readings.py',
-           "            silence = self._silence[0] if self._silence is not None else {}\n"
+           "            pace = self._ros_per_wall()\n"
            "        clock_now = clock() if clock is not None else None\n",
-           "            silence = self._silence[0] if self._silence is not None else {}\n"
+           "            pace = self._ros_per_wall()\n"
            "        clock_now = clock() if clock is not None else None\n"
-           "        snapshot = [(s, self._values[s.key], self._at[s.key]) for s in self._sensors]\n",
+           "        snapshot = [(s, self._values[s.key], self._at[s.key], self._wall_at[s.key]) for s in self._sensors]\n",
            ['test/unit/test_readings.py'], 'the readings taken after the clock: a fresh one looks pre-jump'),
+    Mutant('reading-age-not-wall-bounded', SRC + 'readings.py',
+           'if pace is not None and age > 0:',
+           'if False:',
+           ['test/unit/test_readings.py'], "a reading seen late by this process's ROS time looks stale"),
     Mutant('dashboard-batch-not-timed-back', SRC + 'dashboard/frames.py',
            'times = [arrival - (n - 1 - i) * self.period for i in range(n)]',
            'times = [arrival] * n',
