@@ -56,8 +56,13 @@ class PreemptMidSteering(unittest.TestCase):
             if f.phase != 'driving':
                 self.assertEqual(list(f.wheel_speeds), [0.0] * 4, 'wheels commanded %r at %.3f in %s' % (
                     list(f.wheel_speeds), t, f.phase))
-        # ... the body stood still, and no wheel rolled while a servo was off its angle.
-        for t, xi in probe.between('truth', diagonal_at, driving_at - 0.011):
+        # ... the body stood still while the servos swung: until the server drove, or (by the simulator's own
+        # stamps, as the body's) until the servos reached their angles, if that was first. Under load a
+        # feedback stamp (its publishing time) can come after the body, moved by that step's commands, is seen moving.
+        steered_at = next((t for t, steering, _ in probe.between('joints', diagonal_at, end)
+                           if max(abs(b - a) for b, a in zip(steering, target)) <= STEERED), None)
+        self.assertIsNotNone(steered_at, 'the servos never reached their angles')
+        for t, xi in probe.between('truth', diagonal_at, min(driving_at, steered_at) - 0.011):
             self.assertLess(math.hypot(xi[0], xi[1]), STILL, 'the body moved at %r at %.3f while steering' % (xi, t))
         for t, steering, wheels in probe.between('joints', diagonal_at, end):
             off = max(abs(b - a) for b, a in zip(steering, target))
