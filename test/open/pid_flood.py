@@ -78,11 +78,13 @@ class GoalFlood(unittest.TestCase):
         self.assertTrue(wait_until(lambda: not recorder.unfinished(CLIENTS, sent, flood_round), 30),
                         'goals without a terminal state: %r' % recorder.unfinished(CLIENTS, sent, flood_round)[:5])
         share, max_gap, steps = recorder.step_figures(span)
+        missed, periods = recorder.missed_by_gaps(span)
         time.sleep(4.0)   # finished goals leave actionlib's status list (1 s of ROS time) and their logs
         print('flood %d: %d goals in %.1f s of ROS time (%d flood clients %r, /cmd_pos %d); steps in %.1f %% '
-              'of the periods (%d feedback), largest gap %.1f ms; take-over after %.1f ms'
+              'of the periods (%d feedback), largest gap %.1f ms; take-over after %.1f ms; by the gaps %d '
+              'steps missed of %.0f periods (%.1f %% kept)'
               % (flood_round, total, span[1] - span[0], len(CLIENTS), sent, cmd_pos_sent[0], 100 * share, steps,
-                 1000 * max_gap, 1000 * takeover))
+                 1000 * max_gap, 1000 * takeover, missed, periods, 100 * (1 - missed / periods)))
         self.assertGreaterEqual(share, MIN_STEP_SHARE)
         self.assertLessEqual(max_gap, MAX_GAP)
         self.assertLessEqual(takeover, MAX_TAKEOVER)

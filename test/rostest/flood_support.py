@@ -75,6 +75,15 @@ class FloodRecorder(object):
         gaps = [b - a for a, b in zip(stamps, stamps[1:])]
         return len(grid) / ((span[1] - span[0]) / PERIOD), (max(gaps) if gaps else None), len(stamps)
 
+    def missed_by_gaps(self, span):
+        """The steps missed as the gaps between the server's step stamps tell it: round(gap / period) - 1
+        for each gap over 1.5 periods (a count that a goal starting its own grid between two steps does
+        not lower, unlike ``step_figures``' share); and the periods of the span."""
+        with self.lock:
+            stamps = sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+        missed = sum(int(round((b - a) / PERIOD)) - 1 for a, b in zip(stamps, stamps[1:]) if b - a > 1.5 * PERIOD)
+        return missed, (span[1] - span[0]) / PERIOD
+
     def first_feedback(self, goal_id):
         with self.lock:
             return next((t for t, g in self.feedback if g == goal_id), None)
