@@ -62,12 +62,16 @@ class FloodRecorder(object):
             ids = [flood_goal_id(c, flood_round, n) for c in clients for n in range(sent[c] or 0)]
             return [goal_id for goal_id in ids if goal_id not in self.results]
 
+    def _stamps(self, span):
+        """The server's stamps on its per-step feedback within the ROS-time span, in order."""
+        with self.lock:
+            return sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+
     def step_figures(self, span):
         """Over the ROS-time span: the steps of the control grid run, as a share of the periods in it,
         and the largest gap between steps, from the server's stamps on its per-step feedback (a goal's
         first step, run at its arrival between two grid steps, is not counted as one of them)."""
-        with self.lock:
-            stamps = sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+        stamps = self._stamps(span)
         grid = stamps[:1]
         for t in stamps[1:]:
             if t - grid[-1] >= 0.5 * PERIOD:
@@ -79,8 +83,7 @@ class FloodRecorder(object):
         """The steps missed as the gaps between the server's step stamps tell it: round(gap / period) - 1
         for each gap over 1.5 periods (a count that a goal starting its own grid between two steps does
         not lower, unlike ``step_figures``' share); and the periods of the span."""
-        with self.lock:
-            stamps = sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+        stamps = self._stamps(span)
         missed = sum(int(round((b - a) / PERIOD)) - 1 for a, b in zip(stamps, stamps[1:]) if b - a > 1.5 * PERIOD)
         return missed, (span[1] - span[0]) / PERIOD
 

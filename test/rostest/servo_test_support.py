@@ -150,10 +150,10 @@ class ServoProbe(ActionProbe):
             since = rospy.get_rostime().to_sec()
             handle = self.send(setpoint)
             done = lambda: handle.get_comm_state() == actionlib.CommState.DONE   # noqa: E731
-            wait_until(lambda: done() or (self.status(handle) == GoalStatus.ACTIVE
-                                          and self.wait_settled_near(setpoint, tolerance, 0)), timeout)
-            if not done() and self.status(handle) == GoalStatus.ACTIVE and self.wait_settled_near(
-                    setpoint, tolerance, 0):
+            settled = lambda: (self.status(handle) == GoalStatus.ACTIVE               # noqa: E731
+                               and self.wait_settled_near(setpoint, tolerance, 0))
+            wait_until(lambda: done() or settled(), timeout)
+            if not done() and settled():
                 return handle, None
             text, silence = handle.get_goal_status_text(), relay.longest_silence(since)
             why = 'goal to %g, attempt %d: %s: %s; the relay passed nothing on for up to %.3f s' % (

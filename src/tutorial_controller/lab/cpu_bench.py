@@ -16,6 +16,7 @@ same ears for all three), the simulator's achieved real-time factor, and the rat
 measured in the same window, against the targets of issue 13.
 """
 import sys
+import threading
 import time
 
 from tutorial_controller.lab.processes import Running, start_launch, start_process
@@ -99,12 +100,12 @@ def run(seconds=CPU_SECONDS):
             processes = {name: node_process(node) for name, node in NODES.items()}
             counts = {name: [0] for name in ACTIONS}
             arrivals = {name: [] for name in ACTIONS}   # wall s of each step's error message, goal held
-            recording = []
+            recording = threading.Event()
 
             def counter(name):
                 def on_error(_msg):
                     counts[name][0] += 1
-                    if recording:
+                    if recording.is_set():
                         arrivals[name].append(time.monotonic())
                 return on_error
             subs = [rospy.Subscriber(topic, Vector3, counter(name), queue_size=100)
@@ -121,7 +122,7 @@ def run(seconds=CPU_SECONDS):
             for client, goal_class in clients.values():
                 client.send_goal(goal_class(position=0.5))
             time.sleep(WARM_UP_SECONDS)
-            recording.append(True)
+            recording.set()
             active_cpu, active_steps, active_wall, active_rtf = _window(processes, seconds, step_counters)
             recording.clear()
             states = {name: client.get_state() for name, (client, _) in clients.items()}
