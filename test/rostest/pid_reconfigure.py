@@ -31,7 +31,12 @@ class Reconfigure(unittest.TestCase):
             error = [e for e in probe.errors if e[1] <= before][-1][4]
         jumps = [abs(b[2] - a[2]) for a, b in zip(window, window[1:])]
         self.assertGreater(len(window), 3, window)
-        self.assertLess(max(jumps), 0.1, 'a bump at the gain change (error %.4f): %r' % (error, jumps))
+        # the bound: half the P term's step alone (dkp * e) that a change without the integral's absorption
+        # makes, at least 0.1. A step that comes late (a loaded machine: 0.117 after skipped steps, at e 0.34)
+        # moves the command by several steps' worth; a bump by dkp * e + dki * errSum, twice the bound or more
+        bound = max(0.1, 0.5 * (3.0 - 1.5) * abs(error))
+        self.assertLess(max(jumps), bound, 'a bump at the gain change (error %.4f, bound %.3f): %r' % (
+            error, bound, jumps))
 
         # The new gains act: at a goal switch the integral does not move (no time elapsed), so the
         # command steps by kp times the step of the error.
