@@ -115,9 +115,9 @@ MUTANTS = [
            'silence[key] = (count, age)',
            ['test/unit/test_control_timing.py'], 'a process that was not scheduled counts its pause as silence'),
     Mutant('clock-read-before-readings', SRC + 'readings.py',
-           "            pace = self._ros_per_wall()\n"
+           "            silence = self._silence[0] if self._silence is not None else {}\n"
            "        clock_now = clock() if clock is not None else None\n",
-           "            pace = self._ros_per_wall()\n"
+           "            silence = self._silence[0] if self._silence is not None else {}\n"
            "        clock_now = clock() if clock is not None else None\n"
            "        snapshot = [(s, self._values[s.key], self._at[s.key], self._wall_at[s.key]) for s in self._sensors]\n",
            ['test/unit/test_readings.py'], 'the readings taken after the clock: a fresh one looks pre-jump'),

@@ -9,13 +9,20 @@ of ROS time and float seconds of wall time, so the rules are tested without a ma
     How many more /clock messages until ROS time reaches ``due_ns`` (at least 1, at most ``most``).
 ``ClockPeriod``
     The /clock message period, estimated from the times seen and the bytes received between them.
+``ClockPace``
+    How fast this process's ROS time runs: ROS s per wall s over the last ``PACE_WINDOW_S`` of /clock
+    messages as they were handled (``observe(wall, ros_ns)``), once ``PACE_MIN_S`` of them were seen
+    and while ROS time went forward over them; else None.
 ``Liveness(timeout_s)``
     Wall-clock liveness of a running goal: ROS time must move, and every sensor must deliver, at least
     once every ``timeout_s`` wall seconds; else ``problem`` names what stood still.
 """
+import collections
 import math
 
 NS = 1000000000
+PACE_WINDOW_S = 2.0     # wall s of /clock messages the pace of ROS time is measured over
+PACE_MIN_S = 0.25       # wall s of them needed before the pace is trusted
 
 
 class StepSchedule(object):
@@ -73,6 +80,30 @@ class ClockPeriod(object):
         elif elapsed < 0 or bytes_received < last[1]:   # a jump back, a new connection: learn afresh
             self.period_ns = None
         return self.period_ns
+
+
+class ClockPace(object):
+    """See the module docstring. Not thread-safe: its owner serializes ``observe`` and ``pace``."""
+
+    def __init__(self, window_s=PACE_WINDOW_S, min_s=PACE_MIN_S):
+        self.window_s, self.min_s = window_s, min_s
+        self._seen = collections.deque()   # (wall s, ROS ns)
+
+    def observe(self, wall, ros_ns):
+        seen = self._seen
+        if seen and ros_ns < seen[-1][1]:   # a jump back: the old world's pace says nothing of the new
+            seen.clear()
+        seen.append((wall, ros_ns))
+        while wall - seen[0][0] > self.window_s:
+            seen.popleft()
+
+    def pace(self):
+        if len(self._seen) < 2:
+            return None
+        (wall0, ros0), (wall1, ros1) = self._seen[0], self._seen[-1]
+        if wall1 - wall0 < self.min_s:
+            return None
+        return (ros1 - ros0) / 1e9 / (wall1 - wall0)
 
 
 class Liveness(object):

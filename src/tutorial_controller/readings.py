@@ -15,16 +15,15 @@ its last reading: its reader thread is behind.
 Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
 
 A reading's age in ROS time is also no more than its age on the wall clock times the pace of ROS time
-(ROS s per wall s over the last ``PACE_WINDOW_S`` of arrivals) times ``PACE_MARGIN``: a process whose
-ROS time lagged when the reading came in (its clock thread behind the reader, then catching up) would
-otherwise take a reading 4 wall ms old for one 0.576 s old (seen at 5x under load, at a goal's first step).
+times ``PACE_MARGIN``: a process whose ROS time lagged when the reading came in (its clock thread behind
+the reader, then catching up) would otherwise take a reading 4 wall ms old for one 0.576 s old (seen at
+5x under load, at a goal's first step). The pace (ROS s per wall s, or None when unknown) comes from
+``pace_from(pace)``: the control server gives its clock's (``control_timing.ClockPace``), which sees
+every /clock batch whether a sensor speaks or not, so the bound holds from a goal's first step.
 """
-import collections
 import threading
 import time
 
-PACE_WINDOW_S = 2.0     # wall s of arrivals the pace of ROS time is measured over
-PACE_MIN_S = 0.25       # wall s of arrivals needed before the pace is trusted
 PACE_MARGIN = 2.0       # the pace may rise (a catching-up simulator) since it was measured
 
 
@@ -50,7 +49,12 @@ class Readings(object):
         self._wall_at = {s.key: None for s in self._sensors}
         self._silence = None   # while stepping: key -> (count seen, silence s); with self._stepped_at
         self._waiting = {}
-        self._pace = collections.deque()   # (wall, ROS time) of recent arrivals, any sensor
+        self._pace = lambda: None
+
+    def pace_from(self, pace):
+        """``pace()``: ROS s per wall s of this process's ROS time lately, or None (unknown). Called
+        outside this object's lock."""
+        self._pace = pace
 
     def put(self, key, value, at):
         wall = self._wall()
@@ -58,20 +62,6 @@ class Readings(object):
             self._values[key], self._at[key] = value, at
             self._count[key] += 1
             self._wall_at[key] = wall
-            pace = self._pace
-            pace.append((wall, at))
-            while wall - pace[0][0] > PACE_WINDOW_S:
-                pace.popleft()
-
-    def _ros_per_wall(self):
-        """ROS s per wall s over the recent arrivals, or None (too few, or ROS time went back). Lock held."""
-        pace = self._pace
-        if len(pace) < 2:
-            return None
-        (wall0, at0), (wall1, at1) = pace[0], pace[-1]
-        if wall1 - wall0 < PACE_MIN_S or at1 < at0:
-            return None
-        return (at1 - at0) / (wall1 - wall0)
 
     def _age(self, now, at, wall_at, wall_now, pace):
         """``now - at``, but no more than the ROS time the wall time since the arrival can hold."""
@@ -99,11 +89,11 @@ class Readings(object):
         while ROS time still read the old value, then the clock jumps: ``now - at`` is then the time the
         process did not run, not silence (seen under load at 5x: "silent for 0.524 s" for a reading
         taken that very step)."""
+        pace = self._pace()
         wall_now = self._wall()
         with self._lock:
             last = self._silence
             silence = {}
-            pace = self._ros_per_wall()
             for s in self._sensors:
                 key, count, at = s.key, self._count[s.key], self._at[s.key]
                 if at is None:
@@ -134,11 +124,11 @@ class Readings(object):
         reading that came in between ``now`` and then is not taken for one from before a jump. (Read
         before them, a reading could come in, stamped later, between the two: seen under load as "no
         reading since ROS time jumped back" with no jump.)"""
+        pace = self._pace()
         wall_now = self._wall()
         with self._lock:
             snapshot = [(s, self._values[s.key], self._at[s.key], self._wall_at[s.key]) for s in self._sensors]
             silence = self._silence[0] if self._silence is not None else {}
-            pace = self._ros_per_wall()
         clock_now = clock() if clock is not None else None
         values = []
         for sensor, value, at, wall_at in snapshot:
@@ -168,5 +158,4 @@ class Readings(object):
                     self._values[key] = self._at[key] = None
                     dropped.append(key)
             self._silence = None
-            self._pace.clear()
         return dropped

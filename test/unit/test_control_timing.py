@@ -3,7 +3,7 @@ period estimate, wall-clock liveness, silence counted over the steps actually ru
 coalesced status."""
 import pytest
 
-from tutorial_controller.control_timing import ClockPeriod, Liveness, StepSchedule, messages_until
+from tutorial_controller.control_timing import ClockPace, ClockPeriod, Liveness, StepSchedule, messages_until
 from tutorial_controller.readings import Readings, Sensor
 
 MS = 1000000
@@ -72,6 +72,30 @@ def test_liveness_ros_time_standing_still():
     liveness.observe(11.9, 5 * 10 ** 9)   # the same time: no progress
     problem = liveness.problem(12.1, [('encoder', 11.5)])
     assert problem.startswith('ROS time stood still at 5.000 s for 2.10 wall s') and '2 s' in problem
+
+
+# --- ClockPace -----------------------------------------------------------------------------------------
+def test_clock_pace_needs_history_and_forward_time():
+    pace = ClockPace(window_s=2.0, min_s=0.25)
+    assert pace.pace() is None
+    for k in range(6):                       # 5x: a message every 0.02 wall s, 0.1 ROS s apart
+        pace.observe(0.02 * k, 100000000 * k)
+    assert pace.pace() is None               # 0.1 wall s of history: too little
+    for k in range(6, 51):
+        pace.observe(0.02 * k, 100000000 * k)
+    assert abs(pace.pace() - 5.0) < 1e-9
+    pace.observe(1.02, 0)                    # ROS time went back (a restart): learnt afresh
+    assert pace.pace() is None
+    pace.observe(1.3, 300000000)             # 0.28 wall s, 0.3 ROS s
+    assert abs(pace.pace() - 0.3 / 0.28) < 1e-9
+
+
+def test_clock_pace_forgets_beyond_its_window():
+    pace = ClockPace(window_s=2.0, min_s=0.25)
+    pace.observe(0.0, 0)
+    pace.observe(1.0, 0)                     # paused for a wall second
+    pace.observe(3.0, 10 * 1000000000)       # then 10 ROS s in 2 wall s: the pause is out of the window
+    assert abs(pace.pace() - 5.0) < 1e-9
 
 
 def test_liveness_a_sensor_silent_on_the_wall_clock():

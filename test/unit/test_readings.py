@@ -56,36 +56,31 @@ def test_a_reading_from_after_now_is_the_old_worlds_unless_it_just_came_in():
 
 
 def test_no_older_than_the_wall_clock_allows():
-    # ROS time at 5x: arrivals every 0.02 wall s (0.1 ROS s) for 1 wall s give the pace
-    wall = [0.0]
+    # ROS time at 5x, as the clock measured it; the sensor spoke only once before (no history of its own)
+    wall, pace = [1.0], [5.0]
     r = Readings([Sensor('enc', 'encoder reading', 'encoder')], wall=lambda: wall[0])
-    for k in range(51):
-        wall[0] = 0.02 * k
-        r.put('enc', k, 0.1 * k)
+    r.pace_from(lambda: pace[0])
     # the process saw ROS time late: a reading 4 wall ms old, put at ROS 5.0 while the clock was at 5.6
-    wall[0] = 1.004
     r.put('enc', 99, 5.0)
-    wall[0] = 1.008
+    wall[0] = 1.004
     assert r.fresh(5.6, 0.5) == ([99], None)          # 0.6 ROS s by the stamps; 4 wall ms at 5x: 0.04 s
     # a dead sensor is found as before: 0.2 wall s at 5x, 1 ROS s
-    wall[0] = 1.204
+    wall[0] = 1.2
     values, problem = r.fresh(6.0, 0.5)
     assert values is None and problem.startswith('encoder silent for 1.000 s'), problem
-    # far on in ROS time it is the wall age that bounds it: 0.2 wall s x the pace (5.0 ROS s over 1.004 wall s
-    # of arrivals) x the margin 2
+    # far on in ROS time it is the wall age that bounds it: 0.2 wall s x the pace 5 x the margin 2
     values, problem = r.fresh(10.0, 0.5)
-    assert values is None and problem.startswith('encoder silent for 1.992 s'), problem
+    assert values is None and problem.startswith('encoder silent for 2.000 s'), problem
+    # the bound holds at a goal's first step too (stepping from idle)
+    wall[0] = 1.004
+    r.stepping(5.6, 0.01)
+    assert r.fresh(5.6, 0.5) == ([99], None)
 
 
-def test_the_pace_needs_history_and_forward_time():
-    wall = [0.0]
+def test_without_a_pace_the_age_is_the_ros_age():
+    wall = [0.104]
     r = Readings([Sensor('enc', 'encoder reading', 'encoder')], wall=lambda: wall[0])
-    r.put('enc', 1, 5.0)
-    wall[0] = 0.1
-    r.put('enc', 2, 5.5)      # 0.1 wall s of history: too little to trust a pace
-    wall[0] = 0.104
+    r.put('enc', 2, 5.5)
+    assert r.fresh(6.1, 0.5)[1].startswith('encoder silent for 0.600 s')   # no pace_from: unknown
+    r.pace_from(lambda: None)                                                # the clock has too little history
     assert r.fresh(6.1, 0.5)[1].startswith('encoder silent for 0.600 s')
-    wall[0] = 0.5
-    r.put('enc', 3, 1.0)      # ROS time went back (a restart): no pace
-    wall[0] = 0.504
-    assert r.fresh(1.6, 0.5)[1].startswith('encoder silent for 0.600 s')

@@ -16,6 +16,8 @@ check must run when ROS time stops), or once ``wake()`` is called (a goal came, 
 - The clock's own evidence of a restart: a message more than ``BACKWARDS_TOLERANCE_NS`` older than the
   latest seen is a jump back (``take_jump``). Goal stamps from other clients are no evidence.
 - On wall time (no /use_sim_time) it waits on a condition with the time left to the step as timeout.
+- ``pace()``: ROS s per wall s of this process's ROS time lately (``control_timing.ClockPace`` over the
+  /clock batches as they were handled; 1.0 on wall time), for ``readings.Readings``' age bound.
 
 ``run_control_loop(lock, clock, plan, tick)`` runs until ``plan`` says stop: ``plan()`` (under ``lock``)
 returns ``(due_ns, wall_timeout, stop)``; after each wait, ``tick()`` runs under ``lock``.
@@ -25,7 +27,7 @@ import time
 
 import rospy
 
-from tutorial_controller.control_timing import ClockPeriod, messages_until
+from tutorial_controller.control_timing import ClockPace, ClockPeriod, messages_until
 from tutorial_controller.ros import rospy_internals
 
 BACKWARDS_TOLERANCE_NS = 5000000   # 5 ms: one publisher's /clock never goes back; a restart goes back to 0
@@ -50,6 +52,7 @@ class StepClock(object):
         self._batching = True      # the low-water mark is usable
         self._mark = None          # messages per wake-up last set
         self._clock_period = ClockPeriod(CLOCK_MESSAGE_BYTES)
+        self._pace = ClockPace()
         self._sub = None
         if use_sim_time:
             from rosgraph_msgs.msg import Clock
@@ -58,7 +61,9 @@ class StepClock(object):
     # --- the receive thread of /clock --------------------------------------------------------------
     def _on_clock(self, msg):
         now = _ns(msg.clock)
+        wall = time.monotonic()
         with self._cond:
+            self._pace.observe(wall, now)
             if self._latest is not None and now < self._latest - BACKWARDS_TOLERANCE_NS:
                 self._jump = msg.clock
                 self._cond.notify_all()
@@ -111,6 +116,12 @@ class StepClock(object):
         with self._cond:
             self._woken = True
             self._cond.notify_all()
+
+    def pace(self):
+        if not self.use_sim_time:
+            return 1.0
+        with self._cond:
+            return self._pace.pace()
 
     def take_jump(self):
         """The time ROS time jumped back to (rospy.Time), once, or None."""

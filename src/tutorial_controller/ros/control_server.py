@@ -121,6 +121,7 @@ class ControlServer(object):
         self._server.register_preempt_callback(self._on_preempt)
         self.lock = rospy_internals.action_lock(self._server)
         self._clock = StepClock(self._period_ns)
+        readings.pace_from(self._clock.pace)
         self.goal = None               # the active goal, None when idle
         self._last_step = None         # ROS time of the last control step
         self._first_step_ns = None     # ROS time (ns) of the last first step run in a goal callback
