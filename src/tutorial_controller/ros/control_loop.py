@@ -10,7 +10,13 @@ check must run when ROS time stops), or once ``wake()`` is called (a goal came, 
   messages still to come before the next step (at most one control period of them): the kernel then wakes
   rospy's receive thread once per step instead of once per message, and rospy deserializes only the last
   message of each batch (its queue size is 1). Without a goal the mark is one control period of messages,
-  so a goal arriving never waits longer than one period for its second step. Lacking the internals
+  so a goal arriving never waits longer than one period for its second step.
+  Only the receive thread sets the mark, after each batch, before it reads again. A mark lowered while a
+  read waits does not shorten that read: Linux fixed its target (the old mark) when the read began, and
+  wakes it only when a new mark's worth of bytes has come, so it returns after the first multiple of the
+  new mark past the old one (a 9-message mark under a 10-message read: 18 messages, a lost step; seen
+  after every goal taken off the step grid during a goal flood). Set from the control thread, a mark
+  could only ever come late, so the control thread does not set it. Lacking the internals
   (``rospy_internals``), it says so once and reads every message, still waking the control thread only
   when a step is due.
 - The clock's own evidence of a restart: a message more than ``BACKWARDS_TOLERANCE_NS`` older than the
@@ -74,13 +80,11 @@ class StepClock(object):
                 self._cond.notify_all()
 
     def _set_mark(self, now):
-        """Called with ``_cond`` held: the next wake-up of the receive thread at the next step."""
+        """Called by the receive thread with ``_cond`` held: its next wake-up at the next step."""
         try:
-            if now is not None:
-                self._clock_period.observe(now, rospy_internals.bytes_received(self._sub))
+            self._clock_period.observe(now, rospy_internals.bytes_received(self._sub))
             clock_period = self._clock_period.period_ns
             most = max(1, self.period_ns // clock_period) if clock_period else 1
-            now = now if now is not None else self._latest
             due = self._due
             if due is not None and now >= due:   # this message wakes the step; the mark is for the next one
                 due += (now - due) // self.period_ns * self.period_ns + self.period_ns
@@ -97,8 +101,6 @@ class StepClock(object):
         deadline = None if wall_timeout is None else time.monotonic() + wall_timeout
         with self._cond:
             self._due = due_ns
-            if self._batching and self._sub is not None and self._latest is not None:
-                self._set_mark(None)
             while not self._woken and self._jump is None:
                 now = _ns(rospy.get_rostime())
                 if due_ns is not None and now >= due_ns:

@@ -379,14 +379,16 @@ class ControlServer(object):
 
     # --- the control thread -----------------------------------------------------------------------
     def _plan(self):
-        """(next step's ROS time in ns or None, wall timeout, stop): read under the lock."""
+        """(next wake-up's ROS time in ns or None, wall timeout, stop): read under the lock. While a goal
+        runs the wake-ups are its steps, and the status goes out at the first step after it is due: a
+        wake-up off the step grid would have the /clock receive thread (which expects the next one a
+        period on) wake a period late for the next step (``control_loop``)."""
         if self._shutting_down:
             return None, None, True
-        due = self._status_due_ns
         if self.goal is None:
-            return due, 0.0 if self._goal_pending else IDLE_POLL_S, False
+            return self._status_due_ns, 0.0 if self._goal_pending else IDLE_POLL_S, False
         step = self._schedule.due_ns
-        return (step if due is None or (step is not None and step < due) else due), self._liveness_poll, False
+        return (step if step is not None else self._status_due_ns), self._liveness_poll, False
 
     def _status_heartbeat(self, now_ns):
         """The action status every status period of ROS time (actionlib's timer thread is stopped)."""
