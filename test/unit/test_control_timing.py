@@ -198,6 +198,26 @@ def test_log_budget_one_line_per_period_with_the_count_left_out():
     assert budget.take('preempt') == (True, 2)
 
 
+def test_log_lines_are_written_in_order_by_their_own_thread():
+    import threading
+    from tutorial_controller.ros.control_server import LineWriter
+    lines, writers, gate = [], set(), threading.Event()
+
+    def log_line(fmt, *args):
+        gate.wait(5.0)
+        writers.add(threading.current_thread().name)
+        lines.append(fmt % args)
+    writer = LineWriter('test_log', most=3)
+    for k in range(4):              # not started: they wait; the 4th is one too many
+        writer.write(log_line, 'line %d', k)
+    assert writer.dropped == 1 and lines == []
+    writer.start()
+    assert not writer.flush(0.05)    # the writer is held at its first line
+    gate.set()
+    assert writer.flush(5.0)
+    assert lines == ['line 0', 'line 1', 'line 2'] and writers == {'test_log'}
+
+
 def test_coalesced_status_holds_back_and_flushes():
     from tutorial_controller.ros.restartable_action_server import CoalescedStatus
     sent, wall = [], FakeWall(0.0)

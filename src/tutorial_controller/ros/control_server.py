@@ -36,18 +36,24 @@ ABORTED with that reason and the safe command goes out. A paused simulation is n
 A **restart** is this node's own clock going back (``control_loop.StepClock``: more than
 ``BACKWARDS_TOLERANCE_NS``), never a goal's stamp; it is handled before the next goal is looked at.
 
-**Goal floods**: a goal is taken (the running one preempted, the first step run) in the goal callback
-only if no goal was taken within the last control period; else the next step of the grid, within one
-period, takes the newest goal, and SimpleActionServer cancels those it replaced meanwhile, a step that is due when a goal comes runs before the goal is looked at (the goal threads
-would otherwise hold the lock nearly all the time), log lines of goal ends are aggregated (at most one per ``LOG_PERIOD_S`` wall s per kind,
-with the count of the ones left out) and actionlib's status messages are bounded
-(``restartable_action_server``).
+**Goal floods**:
+- a goal is taken (the running one preempted, the first step run) in the goal callback only if no goal
+  was taken within the last control period; else the next step of the grid, within one period, takes
+  the newest goal, and SimpleActionServer cancels those it replaced meanwhile;
+- a step that is due when a goal comes runs before the goal is looked at (the goal threads would
+  otherwise hold the lock nearly all the time);
+- the control thread's wake-ups are the goal's steps only (``_plan``), so that /clock's receive thread
+  wakes on the step grid (``control_loop``);
+- log lines of goal ends are aggregated (at most one per ``LOG_PERIOD_S`` wall s per kind, with the count
+  of the ones left out) and written by a thread of their own (``LineWriter``), not under the lock;
+- actionlib's status messages are bounded (``restartable_action_server``).
 
 Params every server reads (``CONTROL_PARAMS``, documented in each node): ``~rate`` within
 [``RATE_MIN``, ``RATE_MAX``] Hz, ``~liveness_timeout`` (wall s) and ``~realtime_priority`` (0: normal
 scheduling; 1-99: every thread of the server on ``SCHED_RR``, see ``realtime``; without the right to it
 the server says so once and runs normally scheduled).
 """
+import collections
 import threading
 import time
 
@@ -66,6 +72,7 @@ RATE_MIN, RATE_MAX = 1.0, 1000.0   # Hz: below, one step a second is no control;
 LIVENESS_POLL_S = 0.1   # wall s between liveness checks while a goal runs and ROS time stands still
 IDLE_POLL_S = 1.0       # wall s between looks at the clock without a goal (a jump back wakes it at once)
 LOG_PERIOD_S = 1.0      # wall s: at most one log line per kind of goal end (a line costs milliseconds)
+SHUTDOWN_LOG_S = 0.5    # wall s the shutdown waits for the goal-end lines still to be written
 
 CONTROL_PARAMS = [
     Param('rate', 100.0, float, within(RATE_MIN, RATE_MAX), 'control rate, Hz (ROS time)'),
@@ -95,6 +102,58 @@ class LogBudget(object):
         return False, None
 
 
+class LineWriter(object):
+    """Log lines written in order by a thread of their own, started by ``start()``: a log line takes
+    milliseconds (rosout's serialization, the log file, stdout; 1.5-17 ms measured in a goal flood), and
+    the goal-end lines are written under the action lock, which the control thread waits for. Lines
+    beyond ``most`` waiting are dropped and counted (``dropped``). ``flush(timeout)``: waits (wall s) until
+    every line is written; True if they were."""
+
+    def __init__(self, name, most=1000):
+        self._name, self._most = name, most
+        self._cond = threading.Condition()
+        self._lines = collections.deque()
+        self._writing = False
+        self.dropped = 0
+
+    def start(self):
+        thread = threading.Thread(target=self._run, name=self._name)
+        thread.daemon = True
+        thread.start()
+
+    def write(self, log_line, *args):
+        with self._cond:
+            if len(self._lines) >= self._most:
+                self.dropped += 1
+                return
+            self._lines.append((log_line, args))
+            self._cond.notify_all()
+
+    def _run(self):
+        while True:
+            with self._cond:
+                while not self._lines:
+                    self._cond.wait()
+                log_line, args = self._lines.popleft()
+                self._writing = True
+            try:
+                log_line(*args)
+            finally:
+                with self._cond:
+                    self._writing = False
+                    self._cond.notify_all()
+
+    def flush(self, timeout):
+        deadline = time.monotonic() + timeout
+        with self._cond:
+            while self._lines or self._writing:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return False
+                self._cond.wait(left)
+        return True
+
+
 class ControlServer(object):
     """See the module docstring. ``readings``: a ``readings.Readings`` of the sensors ``measure`` uses."""
 
@@ -112,6 +171,7 @@ class ControlServer(object):
         self._liveness = Liveness(liveness_timeout)
         self._liveness_poll = min(LIVENESS_POLL_S, liveness_timeout / 4.0)
         self._log_budget = LogBudget()
+        self._lines = LineWriter('%s_log' % action_name)
         spec = action_class()
         self._result_class = type(spec.action_result.result)
         self.feedback_class = type(spec.action_feedback.feedback)
@@ -169,6 +229,7 @@ class ControlServer(object):
                 rospy_internals.report_missing(error)
         if self._realtime_priority:
             self._use_realtime()
+        self._lines.start()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%s)', rospy.get_name(), self.action_name, self.ready_text())
 
@@ -178,6 +239,7 @@ class ControlServer(object):
             if self.goal is not None:
                 self.finish('abort', 'server shutting down')
         self._clock.wake()
+        self._lines.flush(SHUTDOWN_LOG_S)
 
     def watch(self, key, subscriber):
         """``subscriber`` delivers the readings of ``key``: while its reader thread holds an unread message
@@ -289,7 +351,7 @@ class ControlServer(object):
         go, left_out = self._log_budget.take(kind)
         if go:
             more = ' (and %d more like it in the last %g s)' % (left_out, LOG_PERIOD_S) if left_out else ''
-            log_line('%s: %s%s', rospy.get_name(), text, more)
+            self._lines.write(log_line, '%s: %s%s', rospy.get_name(), text, more)
 
     def finish(self, how, reason, safe=True, log=True):
         """Ends the active goal ('succeed', 'abort', 'preempt') with a reason; ``safe``: the safe command
