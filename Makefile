@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench mutants clean multimachine open-tests
+.PHONY: setup viz-setup build demo test unit rostest bench mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -43,7 +43,3 @@ clean:
 # tools/multimachine.sh, report in output/multimachine/report.txt.
 multimachine: build
 	@bash tools/multimachine.sh
-
-# Requirements not met reliably yet (test/open/README.md): not part of `make test`.
-open-tests: build
-	@tools/env.sh rostest tutorial_controller pid_flood.test

@@ -1,6 +1,9 @@
 """What the goal-flood rostests share: a recorder of the server's results and per-step feedback (the
-server's own stamps), the flood's start and end, and the figures judged on them."""
+server's own stamps), the flood's start and end, the figures judged on them, and a meter of the CPU time
+the hypervisor took from this virtual machine (``StealMeter``)."""
+import bisect
 import threading
+import time
 
 import rospy
 
@@ -19,7 +22,7 @@ class FloodRecorder(object):
     def __init__(self, action='/pid_control'):
         self.lock = threading.Lock()
         self.results = {}    # goal id -> (status, text)
-        self.feedback = []   # (server stamp s, goal id)
+        self.feedback = []   # (server stamp s, goal id, wall arrival s: time.monotonic)
         self.goal_pub = rospy.Publisher(action + '/goal', TutorialActionGoal, queue_size=10)
         rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)
         rospy.Subscriber(action + '/feedback', TutorialActionFeedback, self._on_feedback, queue_size=100000)
@@ -30,7 +33,7 @@ class FloodRecorder(object):
 
     def _on_feedback(self, msg):
         with self.lock:
-            self.feedback.append((msg.header.stamp.to_sec(), msg.status.goal_id.id))
+            self.feedback.append((msg.header.stamp.to_sec(), msg.status.goal_id.id, time.monotonic()))
 
     def send(self, goal_id, position, offset=0.0):
         """A goal published as any client does, stamped with this node's clock (+ offset); its stamp (s)."""
@@ -65,7 +68,7 @@ class FloodRecorder(object):
     def _stamps(self, span):
         """The server's stamps on its per-step feedback within the ROS-time span, in order."""
         with self.lock:
-            return sorted(t for t, _ in self.feedback if span[0] <= t <= span[1])
+            return sorted(t for t, _, _ in self.feedback if span[0] <= t <= span[1])
 
     def step_figures(self, span):
         """Over the ROS-time span: the steps of the control grid run, as a share of the periods in it,
@@ -89,7 +92,59 @@ class FloodRecorder(object):
 
     def first_feedback(self, goal_id):
         with self.lock:
-            return next((t for t, g in self.feedback if g == goal_id), None)
+            return next((t for t, g, _ in self.feedback if g == goal_id), None)
+
+    def gaps_over(self, span, bound):
+        """The gaps between the server's step stamps within the span longer than ``bound`` s, each as
+        (gap s, wall arrival of the step before it, wall arrival of the step after it)."""
+        with self.lock:
+            steps = sorted((t, wall) for t, _, wall in self.feedback if span[0] <= t <= span[1])
+        return [(b[0] - a[0], a[1], b[1]) for a, b in zip(steps, steps[1:]) if b[0] - a[0] > bound]
+
+
+class StealMeter(object):
+    """Samples each CPU's steal time (``/proc/stat``: time the hypervisor ran something else while this
+    virtual machine's CPU was ready to run) every ``interval`` wall s, in a thread of its own, from
+    ``start()`` to ``stop()``. A gap in the control loop that the machine had no CPU for is no fault of the
+    server: on the 2-core test VM, under load, the hypervisor took one CPU for 100 ms now and then (10
+    jiffies of steal in one 0.1 s sample), and that 100 ms was a 104 ms gap in the server's steps.
+    ``most_stolen(wall0, wall1)``: the most steal (s) any one CPU had within that wall window; on a machine
+    without steal (bare metal) always 0."""
+
+    def __init__(self, interval=0.005, path='/proc/stat'):
+        import os
+        self.interval, self._path = interval, path
+        self.tick = 1.0 / os.sysconf('SC_CLK_TCK')   # s: the resolution of the kernel's CPU times
+        self._samples = []   # (wall s, [steal ticks per CPU])
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name='steal_meter')
+        self._thread.daemon = True
+
+    def _read(self):
+        with open(self._path) as f:
+            return [int(line.split()[8]) for line in f if line.startswith('cpu') and line[3].isdigit()]
+
+    def _run(self):
+        while not self._stop.is_set():
+            self._samples.append((time.monotonic(), self._read()))
+            self._stop.wait(self.interval)
+
+    def start(self):
+        self._thread.start()
+        return self
+
+    def stop(self):
+        self._stop.set()
+        self._thread.join(2.0)
+
+    def most_stolen(self, wall0, wall1):
+        samples = list(self._samples)
+        if len(samples) < 2:
+            return 0.0
+        walls = [w for w, _ in samples]
+        first = samples[max(0, bisect.bisect_right(walls, wall0) - 1)][1]
+        last = samples[min(len(samples) - 1, bisect.bisect_left(walls, wall1))][1]
+        return max(b - a for a, b in zip(first, last)) * self.tick
 
 
 def server_rss(node):

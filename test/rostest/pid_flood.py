@@ -2,19 +2,24 @@
 """A goal flood cannot starve the control loop (issue 9): three action clients at 50 goals/s each and
 /cmd_pos at 50/s (through TutorialClient), 200 goals/s for 10 s, in real time (rtf 1), a goal running
 before; then the same flood again. Judged on the server's own stamps (its per-step action feedback).
-Asserted for each flood: every flood goal ends in a terminal state; at least MIN_STEP_SHARE of the control
-periods have a step and no gap between steps exceeds MAX_GAP; a goal sent after the flood gets its first
-step within MAX_TAKEOVER of its stamp. And the server's RSS comes back to within MAX_RSS_GROWTH (the
-issue's 2 MB) of its level before the first flood, and grows by at most MAX_RSS_GROWTH_AGAIN in the
-second (a leak grows again by as much: before the goals were freed, 2 MB per flood for four floods).
 
-The step bounds are weaker than issue 9's targets (95 %, two periods, one period). With the server on
-SCHED_RR (the .test sets realtime_priority 10) most runs keep >= 95 % of the steps; the 20 ms gap bound
-holds in about half of them; normally scheduled: 55-85 % of the steps, gaps of 40-120 ms (before the
-flood work: 19 % of the steps, gaps of 0.3 s, take-over 1.7 s, results lost). test/open/README.md has the
-rest; the figures are printed on every run."""
-import os
-import sys
+Asserted for each flood, the issue's targets: every flood goal ends in a terminal state; at least 95 % of
+the control periods have a step; no gap between steps is over two periods; a goal sent after the flood
+gets its first step within one period of its stamp. The stamps come from the 1 kHz /clock, so a gap or a
+take-over read from them is allowed one tick (1 ms) per stamp. And the server's RSS comes back to within
+MAX_RSS_GROWTH (the issue's 2 MB) of its level before the first flood, and grows by at most
+MAX_RSS_GROWTH_AGAIN in the second (a leak grows again by as much: before the goals were freed, 2 MB per
+flood for four floods).
+
+A longer gap is excused only when the machine had no CPU for it: when one CPU's steal time (the
+hypervisor running something else, ``flood_support.StealMeter``) within the gap covers what the gap is
+over the bound, less one sampling tick. On the 2-core test VM under load that happened about once in ten
+floods (a 104 ms gap with 100 ms of steal on one CPU); on a machine without steal nothing is excused.
+
+Measured after the /clock wake-up fix (2026-12-17; 2 cores; the server on SCHED_RR, realtime_priority 10
+in the .test): 97.2-100 % of the periods, gaps 11-20 ms, take-over -9 to +4 ms, idle and under
+tools/load.sh. Before it: 89-99 %, gaps 19-50 ms; normally scheduled 55-85 %, gaps 40-120 ms; before the
+flood work 19 %, gaps of 0.3 s, take-over 1.7 s, results lost. The figures are printed on every run."""
 import threading
 import time
 import unittest
@@ -23,15 +28,15 @@ import rospy
 import rostest
 from std_msgs.msg import Float64
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'rostest'))
-from flood_support import FloodRecorder, server_rss  # noqa: E402  (the rostest helpers)
-from servo_test_support import ServoProbe, wait_until  # noqa: E402
+from flood_support import PERIOD, FloodRecorder, StealMeter, server_rss
+from servo_test_support import ServoProbe, wait_until
 
 CLIENTS = ['flood_a', 'flood_b', 'flood_c']
 FLOOD_S = 10.0
-MIN_STEP_SHARE = 0.35   # 49.8-66 % measured at load 7-16; 19 % before the flood work
-MAX_GAP = 0.5           # s of ROS time
-MAX_TAKEOVER = 0.1      # s of ROS time
+CLOCK_TICK = 0.001      # s: the /clock period, the resolution of every stamp
+MIN_STEP_SHARE = 0.95
+MAX_GAP = 2 * PERIOD + CLOCK_TICK
+MAX_TAKEOVER = PERIOD + 2 * CLOCK_TICK   # two stamps: the goal's (this node's clock) and the step's
 MAX_RSS_GROWTH = 2 * 2 ** 20        # the issue's bound: met since the goals are freed (0.86-1.25 MB)
 MAX_RSS_GROWTH_AGAIN = 1 * 2 ** 20   # the second flood
 
@@ -40,6 +45,8 @@ class GoalFlood(unittest.TestCase):
     def test_flood(self):
         probe = ServoProbe()
         recorder = FloodRecorder()
+        self.steal = StealMeter().start()
+        self.addCleanup(self.steal.stop)
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
         self.assertTrue(wait_until(lambda: probe.cmd_pos.get_num_connections() > 0, 30))
         recorder.send('before-flood', 0.5)
@@ -85,9 +92,17 @@ class GoalFlood(unittest.TestCase):
               'steps missed of %.0f periods (%.1f %% kept)'
               % (flood_round, total, span[1] - span[0], len(CLIENTS), sent, cmd_pos_sent[0], 100 * share, steps,
                  1000 * max_gap, 1000 * takeover, missed, periods, 100 * (1 - missed / periods)))
-        self.assertGreaterEqual(share, MIN_STEP_SHARE)
-        self.assertLessEqual(max_gap, MAX_GAP)
-        self.assertLessEqual(takeover, MAX_TAKEOVER)
+        long_gaps = [(gap, self.steal.most_stolen(wall0, wall1)) for gap, wall0, wall1
+                     in recorder.gaps_over(span, MAX_GAP)]
+        unexcused = [(gap, stolen) for gap, stolen in long_gaps if stolen < gap - MAX_GAP - self.steal.tick]
+        if long_gaps:
+            print('flood %d: gaps over %.0f ms, with the most steal one CPU had in each: %s' % (
+                flood_round, 1000 * MAX_GAP, ', '.join('%.0f ms (steal %.0f ms)' % (1000 * g, 1000 * t)
+                                                     for g, t in long_gaps)))
+        self.assertGreaterEqual(share, MIN_STEP_SHARE, 'steps in %.1f %% of the periods' % (100 * share))
+        self.assertEqual(unexcused, [], 'gaps over %.0f ms that no steal time covers: %s' % (
+            1000 * MAX_GAP, ', '.join('%.1f ms (steal %.0f ms)' % (1000 * g, 1000 * t) for g, t in unexcused)))
+        self.assertLessEqual(takeover, MAX_TAKEOVER, 'take-over after %.1f ms' % (1000 * takeover))
 
 if __name__ == '__main__':
     rospy.init_node('pid_flood_test')
