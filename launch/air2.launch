@@ -16,6 +16,7 @@
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
+  <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="server_respawn" default="false" doc="respawn air2_server when it dies"/>
   <arg name="command_timeout" default="1.0" doc="s of sim time: the simulator stops and holds a wheel whose command is older; 0: never"/>
@@ -33,6 +34,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="respawn" value="$(arg sim_respawn)"/>
+    <arg name="realtime_priority" value="$(arg sim_realtime_priority)"/>
     <arg name="command_timeout" value="$(arg command_timeout)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>

@@ -23,6 +23,7 @@
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
+  <arg name="realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -45,6 +46,7 @@
       <param name="start_latitude" value="$(arg start_latitude)"/>
       <param name="start_heading" value="$(arg start_heading)"/>
       <param name="command_timeout" value="$(arg command_timeout)"/>
+      <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
 
     <node if="$(arg odometry)" pkg="tutorial_controller" type="air2_odometry" name="air2_odometry"

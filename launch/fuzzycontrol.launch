@@ -18,6 +18,7 @@
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn FuzzyServer when it dies"/>
+  <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>
   <arg name="sim_respawn" default="false" doc="respawn the simulator when it dies (a restart: ROS time jumps back)"/>
   <arg name="client" default="true" doc="start FuzzyClient (/cmd_pos -> goals)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
@@ -34,6 +35,7 @@
     <arg name="clock_rate" value="$(arg clock_rate)"/>
     <arg name="command_timeout" value="$(arg command_timeout)"/>
     <arg name="respawn" value="$(arg sim_respawn)"/>
+    <arg name="realtime_priority" value="$(arg sim_realtime_priority)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>

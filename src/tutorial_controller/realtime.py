@@ -17,6 +17,14 @@ import os
 PRIORITY_MAX = 99
 
 
+def priority_param(whose):
+    """The ``~realtime_priority`` spec of a node (servers and simulators): ``whose`` threads, for its doc."""
+    from tutorial_controller.params import Param, within
+    return Param('realtime_priority', 0, int, within(0, PRIORITY_MAX),
+                 "SCHED_RR priority of %s threads (1-99; needs CAP_SYS_NICE or an rtprio limit); "
+                 '0: normal scheduling' % whose)
+
+
 def use_round_robin(priority, tasks_dir='/proc/self/task'):
     """Puts every thread of this process (the entries of ``tasks_dir``) on ``SCHED_RR`` at ``priority``
     (1-99). Returns the number of threads switched; raises OSError (EPERM without the right) after
@@ -28,10 +36,10 @@ def use_round_robin(priority, tasks_dir='/proc/self/task'):
     try:
         for name in sorted(os.listdir(tasks_dir)):
             tid = int(name)
-            before = os.sched_getscheduler(tid), os.sched_getparam(tid)
             try:
+                before = os.sched_getscheduler(tid), os.sched_getparam(tid)
                 os.sched_setscheduler(tid, os.SCHED_RR, param)
-            except ProcessLookupError:   # a thread that ended meanwhile
+            except ProcessLookupError:   # a thread that ended meanwhile (rospy starts and ends threads)
                 continue
             switched.append((tid, before))
     except OSError:

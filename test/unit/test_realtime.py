@@ -81,6 +81,30 @@ def test_every_thread_or_none():
         assert all(p == ['SCHED_OTHER', 0] for p in outcome['threads']), outcome
 
 
+ENDED_CHILD = REALTIME_SOURCE + r'''
+import json, os, tempfile
+# this process's threads, plus one that ended between the listing and the switch (no such task)
+tasks = tempfile.mkdtemp()
+for tid in os.listdir('/proc/self/task') + ['2147483646']:
+    open(os.path.join(tasks, tid), 'w').close()
+try:
+    outcome = {'switched': use_round_robin(7, tasks_dir=tasks)}
+except OSError as error:
+    outcome = {'refused': error.errno}
+print(json.dumps(outcome))
+'''
+
+
+@pytest.mark.skipif(not may_use_realtime(), reason='needs CAP_SYS_NICE or an rtprio limit')
+def test_a_thread_that_ended_meanwhile_is_skipped():
+    # seen in the loaded suite: "~realtime_priority 10 not applied (No such process)", the whole server
+    # left normally scheduled because one of rospy's short-lived threads ended during the switch
+    child = subprocess.run([sys.executable, '-c', ENDED_CHILD], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True, cwd='/', env={'PATH': '/usr/bin:/bin'}, timeout=30)
+    assert child.returncode == 0, child.stderr
+    assert json.loads(child.stdout) == {'switched': 1}
+
+
 def test_priority_out_of_range():
     for bad in (0, 100, -1):
         with pytest.raises(ValueError):

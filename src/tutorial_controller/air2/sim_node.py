@@ -44,6 +44,7 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
+from tutorial_controller.realtime import priority_param
 from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
 from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
@@ -66,6 +67,7 @@ NODE_PARAMS = [
             '/clock messages per simulated second (sim time only); the controllers tick at 100 Hz, and each '
             '/clock goes to every node: at 200 Hz it was 80 percent of the sends'),
     P.Param('seed', 0, int, None, 'seed of the IMU noise'),
+    priority_param("the simulator's"),
     P.Param('command_timeout', 1.0, float, P.non_negative,
             'a wheel speed command older than this (s of sim time) is replaced by a hold; 0: never'),
     P.Param('publish_tf', True, bool, None, 'broadcast world -> base_link from the ground truth'),

@@ -61,9 +61,10 @@ import rospy
 
 from tutorial_controller.control_timing import Liveness, StepSchedule
 from tutorial_controller.params import Param, positive, within
-from tutorial_controller.realtime import PRIORITY_MAX, policy_of, use_round_robin
+from tutorial_controller.realtime import priority_param
 from tutorial_controller.ros import rospy_internals
 from tutorial_controller.ros.control_loop import BACKWARDS_TOLERANCE_NS, StepClock, run_control_loop
+from tutorial_controller.ros.node import use_realtime
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, make_synchronous
 from tutorial_controller.ros.restartable_action_server import RestartableSimpleActionServer, time_jump_reason
 
@@ -77,9 +78,7 @@ SHUTDOWN_LOG_S = 0.5    # wall s the shutdown waits for the goal-end lines still
 CONTROL_PARAMS = [
     Param('rate', 100.0, float, within(RATE_MIN, RATE_MAX), 'control rate, Hz (ROS time)'),
     Param('liveness_timeout', 2.0, float, positive, 'wall s without ROS time or sensor progress that abort a goal'),
-    Param('realtime_priority', 0, int, within(0, PRIORITY_MAX),
-          "SCHED_RR priority of the server's threads (1-99; needs CAP_SYS_NICE or an rtprio limit); "
-          '0: normal scheduling'),
+    priority_param("the server's"),
 ]
 
 _VERBS = {'succeed': 'succeeded', 'abort': 'aborted', 'preempt': 'preempted'}
@@ -227,8 +226,8 @@ class ControlServer(object):
                 make_synchronous(rospy_internals.action_publisher(self._server, kind), CONTROLLER_STALL_GUARD)
             except rospy_internals.InternalsMissing as error:
                 rospy_internals.report_missing(error)
-        if self._realtime_priority:
-            self._use_realtime()
+        if self._realtime_priority:   # every thread so far; the control thread, started next, inherits it
+            use_realtime(self._realtime_priority)
         self._lines.start()
         self._thread.start()
         rospy.loginfo('%s: action %s ready (%s)', rospy.get_name(), self.action_name, self.ready_text())
@@ -262,17 +261,6 @@ class ControlServer(object):
 
     def publish_feedback(self, feedback):
         self._server.publish_feedback(feedback)
-
-    def _use_realtime(self):
-        """Every thread so far on SCHED_RR (the control thread, started next, inherits it)."""
-        try:
-            count = use_round_robin(self._realtime_priority)
-        except OSError as error:
-            rospy.logwarn('%s: ~realtime_priority %d not applied (%s: needs CAP_SYS_NICE or an rtprio limit); '
-                          'normal scheduling', rospy.get_name(), self._realtime_priority, error.strerror)
-            return
-        policy, priority = policy_of()
-        rospy.loginfo('%s: %d threads on %s priority %d', rospy.get_name(), count, policy, priority)
 
     # --- goals (actionlib calls these with self.lock held) ----------------------------------------
     def _on_preempt(self):

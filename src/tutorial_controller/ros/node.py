@@ -73,6 +73,21 @@ def _exit_after(deadline, signum):
     os._exit(1)
 
 
+def use_realtime(priority):
+    """Every thread of this node so far on SCHED_RR at ``priority`` (threads started later inherit it),
+    said in one line; without the right to it one warning, and the node runs normally scheduled."""
+    import rospy
+    from tutorial_controller.realtime import policy_of, use_round_robin
+    try:
+        count = use_round_robin(priority)
+    except OSError as error:
+        rospy.logwarn('%s: ~realtime_priority %d not applied (%s: needs CAP_SYS_NICE or an rtprio limit); '
+                      'normal scheduling', rospy.get_name(), priority, error.strerror)
+        return
+    policy, got = policy_of()
+    rospy.loginfo('%s: %d threads on %s priority %d', rospy.get_name(), count, policy, got)
+
+
 def freeze_set_up():
     """After a node's set-up: one full collection, then the objects that survive it (the imports: rospy,
     genpy, numpy, the message classes; about 70 thousand) leave the cyclic collector's view

@@ -42,12 +42,14 @@ def take_over_clock():
 
 def run_simulator(node_name, param_specs, sim_class, argv=None):
     """The ``main()`` of a simulator node: init, read and validate its params (nonsense: one fatal line and
-    exit ``node.BAD_PARAMETER_EXIT``), build ``sim_class(cfg, use_sim_time)``, run it until shutdown, close it."""
+    exit ``node.BAD_PARAMETER_EXIT``), build ``sim_class(cfg, use_sim_time)``, put its threads on SCHED_RR if
+    ``~realtime_priority`` says so (a simulator stands in for hardware, which a busy controller machine
+    does not slow down), run it until shutdown, close it."""
     import sys
     import pybullet
     import rospy
     from tutorial_controller import params
-    from tutorial_controller.ros.node import bad_parameter, freeze_set_up, init_node, read_private
+    from tutorial_controller.ros.node import bad_parameter, freeze_set_up, init_node, read_private, use_realtime
     init_node(node_name, argv=argv if argv is not None else sys.argv)
     try:
         cfg = read_private(param_specs)
@@ -58,6 +60,8 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
         sim = sim_class(cfg, use_sim_time)
     except (ValueError, RuntimeError) as e:
         bad_parameter(e)
+    if cfg['realtime_priority']:
+        use_realtime(cfg['realtime_priority'])
     freeze_set_up()
     try:
         sim.run()

@@ -24,6 +24,7 @@ import time
 
 from tutorial_controller import params as P
 from tutorial_controller.command_watchdog import CommandWatchdog, timeout_steps
+from tutorial_controller.realtime import priority_param
 from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
@@ -48,6 +49,7 @@ PARAMS = [
     P.Param('seed', 0, int, None, 'seed of the encoder noise'),
     P.Param('clock_rate', 1000.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
     P.Param('start_time', 0.0, float, P.non_negative, 'simulated time at start, s'),
+    priority_param("the simulator's"),
     P.Param('command_timeout', 0.2, float, P.non_negative,
             'a command older than this (s of sim time) is replaced by the safe one (velocity 0, or hold the '
             'measured angle); 0: never'),
