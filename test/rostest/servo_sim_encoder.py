@@ -53,11 +53,11 @@ class EncoderModel(SimTestCase):
         self.assertTrue(wait_until(lambda: self.probe.last()[4][0] > 1.0, 10.0), 'the joint never moved')
         with self.probe.lock:
             first = next(r for r in self.probe.encoder if r[0] >= sent and r[4][0] > 1.0)
-        # it was sampled after the command was sent (test_2: readings arrive DELAY after their sampling).
-        # Judged on the reading's own stamp: the time this test hears a reading is its clock's, which lags
-        # under load (seen: heard 0.030 s after sending while the simulator had run 0.05 s)
+        # it was sampled after the command was sent, and test_2 shows readings arrive DELAY after their
+        # sampling: together, the command shows up DELAY later. Judged on the reading's own stamp only: the
+        # time this test hears one reading is its clock's, which lags the simulator's (seen: heard 0.030 s
+        # after sending while the simulator had run 0.05 s; heard at 13.02 s a reading stamped 13.03 s)
         self.assertGreaterEqual(first[1], sent - 0.005)
-        self.assertGreaterEqual(first[0], first[1])
         self.probe.send(0.0)
 
 
