@@ -146,6 +146,20 @@ MUTANTS = [
            "            self._clock.take_jump()   # this one\n            rospy.logwarn('%s: ROS time moved backwards",
            "            self._clock.take_jump()   # this one\n            return\n            rospy.logwarn('%s: ROS time moved backwards",
            ['pid_time_jump.test'], 'a simulator restart neither ends the goal nor lets new goals in'),
+    Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'ros/control_loop.py',
+           "            self._due = due_ns\n",
+           "            self._due = due_ns\n"
+           "            if self._batching and self._sub is not None and self._latest is not None:\n"
+           "                self._set_mark(self._latest)\n",
+           ['step_clock_wake.test'], "the control thread lowers /clock's mark under the receive thread's "
+           'waiting read: a wake-up a tick early comes 9 ticks late'),
+    Mutant('status-wake-up-off-the-step-grid', SRC + 'control_timing.py',
+           '        return self.due_ns if self.due_ns is not None else status_due_ns\n',
+           '        if self.due_ns is None or status_due_ns is None:\n'
+           '            return self.due_ns if self.due_ns is not None else status_due_ns\n'
+           '        return min(self.due_ns, status_due_ns)\n',
+           ['test/unit/test_control_timing.py'], 'the status heartbeat wakes the control thread off the step '
+           'grid: the next step a period late'),
     Mutant('dt-from-wall-time', SRC + 'ros/control_server.py',
            '        dt = (now - self._last_step).to_sec()\n',
            '        import time\n        wall = time.monotonic()\n'

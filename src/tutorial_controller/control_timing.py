@@ -4,7 +4,8 @@ of ROS time and float seconds of wall time, so the rules are tested without a ma
 ``StepSchedule(period_ns)``
     The control steps of one goal on a fixed grid of ROS time: ``start(now)`` after a goal's first step,
     ``due_ns`` the next step, ``is_due(now)``, ``advance(now)`` after a step (the next grid point after
-    ``now``: a step missed because the controller fell behind is skipped, not run back to back).
+    ``now``: a step missed because the controller fell behind is skipped, not run back to back),
+    ``wake_up_ns(status_due_ns)`` the control thread's next wake-up (the step's while steps run).
 ``messages_until(due_ns, now_ns, clock_period_ns, most)``
     How many more /clock messages until ROS time reaches ``due_ns`` (at least 1, at most ``most``).
 ``ClockPeriod``
@@ -46,6 +47,14 @@ class StepSchedule(object):
         """A step ran at ``now_ns`` (>= ``due_ns``): the next grid point after it."""
         missed = (int(now_ns) - self.due_ns) // self.period_ns
         self.due_ns += (max(missed, 0) + 1) * self.period_ns
+
+    def wake_up_ns(self, status_due_ns):
+        """When the control thread wakes next: at the next step while steps run, even when the status
+        heartbeat (``status_due_ns``) is due first; else at the status's. The /clock receive thread
+        expects the next wake-up a period after the last (``ros.control_loop``), so one off the step grid
+        would have it wake a period late for the next step; the status goes out at the first step after it
+        is due instead."""
+        return self.due_ns if self.due_ns is not None else status_due_ns
 
 
 def messages_until(due_ns, now_ns, clock_period_ns, most):

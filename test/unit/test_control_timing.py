@@ -39,6 +39,20 @@ def test_steps_missed_while_behind_are_skipped_not_run_back_to_back():
     assert schedule.due_ns is None and not schedule.is_due(10 ** 12)
 
 
+def test_while_steps_run_the_wake_ups_are_the_steps():
+    # the status heartbeat due first does not wake the control thread off the step grid (the /clock
+    # receive thread would then wake a period late for the next step: a lost step in goal floods)
+    schedule = StepSchedule(10 * MS)
+    assert schedule.wake_up_ns(1005 * MS) == 1005 * MS        # no steps: the status's
+    assert schedule.wake_up_ns(None) is None
+    schedule.start(1003 * MS)
+    assert schedule.wake_up_ns(1005 * MS) == 1013 * MS        # the status is due first: still the step
+    assert schedule.wake_up_ns(1020 * MS) == 1013 * MS
+    assert schedule.wake_up_ns(None) == 1013 * MS
+    schedule.stop()
+    assert schedule.wake_up_ns(1020 * MS) == 1020 * MS
+
+
 def test_a_schedule_needs_a_period():
     with pytest.raises(ValueError):
         StepSchedule(0)

@@ -430,15 +430,12 @@ class ControlServer(object):
     # --- the control thread -----------------------------------------------------------------------
     def _plan(self):
         """(next wake-up's ROS time in ns or None, wall timeout, stop): read under the lock. While a goal
-        runs the wake-ups are its steps, and the status goes out at the first step after it is due: a
-        wake-up off the step grid would have the /clock receive thread (which expects the next one a
-        period on) wake a period late for the next step (``control_loop``)."""
+        runs the wake-ups are its steps (``StepSchedule.wake_up_ns``)."""
         if self._shutting_down:
             return None, None, True
         if self.goal is None:
             return self._status_due_ns, 0.0 if self._goal_pending else IDLE_POLL_S, False
-        step = self._schedule.due_ns
-        return (step if step is not None else self._status_due_ns), self._liveness_poll, False
+        return self._schedule.wake_up_ns(self._status_due_ns), self._liveness_poll, False
 
     def _status_heartbeat(self, now_ns):
         """The action status every status period of ROS time (actionlib's timer thread is stopped)."""
