@@ -9,7 +9,9 @@ import rospy
 from rostest_support import wait_until
 from tutorial_controller.lab.dashboard_bench import HeadlessChromium
 
-IMAGES = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'docs', 'images')
+CHECKOUT = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..')
+# the screenshots go to output/images; DASHBOARD_SCREENSHOTS=docs/images (the README's) renews those
+IMAGES = os.path.join(CHECKOUT, os.environ.get('DASHBOARD_SCREENSHOTS', os.path.join('output', 'images')))
 PATIENCE_MS = 60000   # for one page condition
 
 
@@ -42,7 +44,7 @@ def dashboard_url(param='/dashboard/url', timeout=60.0):
 
 
 def screenshot(page, name):
-    """docs/images/<name> of the checkout, for the README."""
+    """<name> in IMAGES: output/images of the checkout, or $DASHBOARD_SCREENSHOTS (relative to it)."""
     os.makedirs(IMAGES, exist_ok=True)
     page.screenshot(path=os.path.join(IMAGES, name), full_page=True)
 
