@@ -65,10 +65,13 @@ class FloodRecorder(object):
             ids = [flood_goal_id(c, flood_round, n) for c in clients for n in range(sent[c] or 0)]
             return [goal_id for goal_id in ids if goal_id not in self.results]
 
-    def _stamps(self, span):
-        """The server's stamps on its per-step feedback within the ROS-time span, in order."""
+    def _steps(self, span):
+        """(server stamp, wall arrival) of the per-step feedback within the ROS-time span, in stamp order."""
         with self.lock:
-            return sorted(t for t, _, _ in self.feedback if span[0] <= t <= span[1])
+            return sorted((t, wall) for t, _, wall in self.feedback if span[0] <= t <= span[1])
+
+    def _stamps(self, span):
+        return [t for t, _ in self._steps(span)]
 
     def step_figures(self, span):
         """Over the ROS-time span: the steps of the control grid run, as a share of the periods in it,
@@ -97,8 +100,7 @@ class FloodRecorder(object):
     def gaps_over(self, span, bound):
         """The gaps between the server's step stamps within the span longer than ``bound`` s, each as
         (gap s, wall arrival of the step before it, wall arrival of the step after it)."""
-        with self.lock:
-            steps = sorted((t, wall) for t, _, wall in self.feedback if span[0] <= t <= span[1])
+        steps = self._steps(span)
         return [(b[0] - a[0], a[1], b[1]) for a, b in zip(steps, steps[1:]) if b[0] - a[0] > bound]
 
 

@@ -104,6 +104,7 @@ class GoalFlood(unittest.TestCase):
             1000 * MAX_GAP, ', '.join('%.1f ms (steal %.0f ms)' % (1000 * g, 1000 * t) for g, t in unexcused)))
         self.assertLessEqual(takeover, MAX_TAKEOVER, 'take-over after %.1f ms' % (1000 * takeover))
 
+
 if __name__ == '__main__':
     rospy.init_node('pid_flood_test')
     rostest.rosrun('tutorial_controller', 'pid_flood', GoalFlood)
