@@ -48,16 +48,19 @@ class EncoderModel(SimTestCase):
         self.assertTrue(all(r[4][0] == 0.0 for r in self.probe.encoder_between(start, start + n / RATE)))
 
     def test_4_a_command_shows_up_delay_later(self):
+        # the clock read before sending: read after, a test thread descheduled in between (0.1 wall s is
+        # 0.5 s here) dates the command after readings that already show it
+        before = rospy.get_time()
         self.probe.send(2.0)
-        sent = rospy.get_time()
         self.assertTrue(wait_until(lambda: self.probe.last()[4][0] > 1.0, 10.0), 'the joint never moved')
         with self.probe.lock:
-            first = next(r for r in self.probe.encoder if r[0] >= sent and r[4][0] > 1.0)
+            first = next(r for r in self.probe.encoder if r[0] >= before and r[4][0] > 1.0)
         # it was sampled after the command was sent, and test_2 shows readings arrive DELAY after their
         # sampling: together, the command shows up DELAY later. Judged on the reading's own stamp only: the
         # time this test hears one reading is its clock's, which lags the simulator's (seen: heard 0.030 s
-        # after sending while the simulator had run 0.05 s; heard at 13.02 s a reading stamped 13.03 s)
-        self.assertGreaterEqual(first[1], sent - 0.005)
+        # after sending while the simulator had run 0.05 s; heard at 13.02 s a reading stamped 13.03 s), so
+        # the clock read before sending is no later than the simulator's when the command left
+        self.assertGreaterEqual(first[1], before)
         self.probe.send(0.0)
 
 

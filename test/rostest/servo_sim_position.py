@@ -30,16 +30,16 @@ class PositionModeWallTime(SimTestCase):
         self.assertAlmostEqual(self.probe.last()[3][0], INITIAL, delta=1e-6)
 
     def test_3_a_target_angle_is_reached_like_a_servo(self):
+        before = rospy.get_time()   # read before sending, so that a descheduled test cannot date it late
         self.probe.send(1.5)
-        sent = rospy.get_time()
-        self.assertTrue(wait_until(lambda: self.probe.last()[1] >= sent + 1.5, 5.0))
-        readings = self.probe.encoder_between(sent, sent + 1.5)
+        self.assertTrue(wait_until(lambda: self.probe.last()[1] >= before + 1.5, 5.0))
+        readings = self.probe.encoder_between(before, before + 1.5)
         positions = [r[3][0] for r in readings]
         self.assertTrue(all(abs(r[4][0]) <= 6.0 + 1e-6 for r in readings))          # speed limit
         self.assertLessEqual(max(positions), 1.5 + 1e-6)                            # no overshoot
         self.assertAlmostEqual(positions[-1], 1.5, delta=0.01)
         t90 = next(r[1] for r in readings if r[3][0] >= INITIAL + 0.9 * (1.5 - INITIAL))
-        self.assertTrue(0.15 <= t90 - sent <= 0.6, t90 - sent)   # ~0.3 s plus the command's wall latency
+        self.assertTrue(0.15 <= t90 - before <= 0.6, t90 - before)   # ~0.3 s plus the command's wall latency
 
     def test_4_targets_beyond_the_travel_stop_at_the_limit(self):
         self.probe.send(-10.0)

@@ -12,6 +12,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 import rostest_support
+from tutorial_controller.ros import rospy_internals
 
 # these tests poll every 2 ms, not the shared 5 ms
 wait_until = functools.partial(rostest_support.wait_until, poll=0.002)
@@ -24,8 +25,9 @@ class SimProbe(object):
         self.clock = []     # clock s
         self.command = rospy.Publisher('/motor/servo', Float64, queue_size=10)
         rospy.Subscriber('/sensor/encoder/servo', JointState, self._on_encoder, queue_size=1000, tcp_nodelay=True)
+        self._clock_sub = None
         if clock:
-            rospy.Subscriber('/clock', Clock, self._on_clock, queue_size=10000, tcp_nodelay=True)
+            self._clock_sub = rospy.Subscriber('/clock', Clock, self._on_clock, queue_size=10000, tcp_nodelay=True)
 
     def _on_encoder(self, msg):
         with self.lock:
@@ -39,7 +41,13 @@ class SimProbe(object):
     def wait_for_encoder(self, timeout=20.0):
         ok = wait_until(lambda: self.encoder, timeout)
         # and for our command publisher to be connected to the simulator
-        return ok and wait_until(lambda: self.command.get_num_connections() > 0, timeout)
+        ok = ok and wait_until(lambda: self.command.get_num_connections() > 0, timeout)
+        if ok and self._clock_sub is not None:
+            # the /clock connection is rospy's time subscriber's, with its queue of 1: a busy test node kept
+            # 173 of 1000 ticks once; from the first tick heard (the connection is there) it keeps all
+            ok = wait_until(lambda: self.clock, timeout)
+            rospy_internals.receive_every_message(self._clock_sub)
+        return ok
 
     def last(self):
         with self.lock:

@@ -24,14 +24,10 @@ class VelocityMode(SimTestCase):
             # on the 1 ms grid in whole ms: float bounds would count a tick at either end by rounding
             first_ms = int(round(start * 1000)) + 500
             ticks = [t for t in self.probe.clock if first_ms <= int(round(t * 1000)) < first_ms + 1000]
-        # rospy shares one /clock connection per node, with its own time subscriber's queue of 1, so a busy
-        # test node drops some ticks (488 of 1000 heard once in a suite run): count a lower bound only that still
-        # tells 1 kHz from 100 or 200 Hz, and check the grid
-        self.assertGreaterEqual(len(ticks), 0.25 * CLOCK_RATE)
-        self.assertLessEqual(len(ticks), CLOCK_RATE)
+        # every 1 ms step published, none lost: the probe's /clock connection drops nothing
+        self.assertEqual(len(ticks), CLOCK_RATE)
         steps = [int(round((b - a) * 1e6)) for a, b in zip(ticks, ticks[1:])]
-        self.assertTrue(all(s > 0 and s % 1000 == 0 for s in steps), 'clock not on the 1 ms grid')
-        self.assertEqual(min(steps), 1000)                          # published every 1 ms step
+        self.assertEqual(set(steps), {1000}, 'clock not on the 1 ms grid')
         self.assertLess(rospy.get_time() - start, 2.0 + 1.0)      # it stays near what was asked, not AFAP
 
     def test_3_encoder_rate_and_message_in_sim_time(self):

@@ -12,6 +12,8 @@ import re
 ROSPY_CHECKED = '1.15.15'
 ACTIONLIB_CHECKED = '1.14.0'
 
+_EVERY_MESSAGE = 'every message of a topic a node on sim time also receives for its clock'
+
 # (module, class or None, attribute, how it is found: 'attr' on the class/module, or 'source' in its
 # source text for instance attributes set in __init__ or module globals set at run time, feature)
 REQUIRED = [
@@ -53,6 +55,8 @@ REQUIRED = [
     ('actionlib.action_client', 'ActionClient', 'last_status_msg', 'source', "the dashboard's action client without feedback"),
     ('actionlib.action_client', 'ActionClient', 'pub_goal', 'source', "the dashboard's action client without feedback"),
     ('rospy.msg', 'AnyMsg', '_buff', 'source', 'raw reads of a topic (AnyMsg bytes)'),
+    ('rospy.impl.tcpros_base', 'TCPROSTransport', 'protocol', 'source', _EVERY_MESSAGE),
+    ('rospy.impl.tcpros_base', 'TCPROSTransportProtocol', 'queue_size', 'source', _EVERY_MESSAGE),
 ]
 
 
@@ -226,6 +230,20 @@ def set_receive_batch(subscriber, size, timeout):
     _set_receive_options(subscriber, 'batched reads of a fast topic',
                          [(socket.SOL_SOCKET, socket.SO_RCVTIMEO, timeval),
                           (socket.SOL_SOCKET, socket.SO_RCVLOWAT, int(size))])
+
+
+def receive_every_message(subscriber):
+    """No message dropped on the connections ``subscriber`` has now: rospy fixes a connection's queue
+    when it connects, from the topic's queue size then. On sim time rospy's own /clock subscriber (queue 1)
+    comes first, so a later /clock subscriber's ``queue_size`` does not reach the connection it shares, and
+    a reader thread that falls behind keeps only the last of the ticks it reads at once. Call it once a
+    message has arrived (the connection is listed by then); a connection made later takes the topic's
+    queue size, which a later subscriber's ``queue_size`` did set."""
+    try:
+        for conn in list(subscriber.impl.connections):
+            conn.protocol.queue_size = None
+    except AttributeError as error:
+        raise InternalsMissing(_EVERY_MESSAGE, error)
 
 
 def take_over_clock():
