@@ -89,9 +89,14 @@ class FloodRecorder(object):
         """The steps missed as the gaps between the server's step stamps tell it: round(gap / period) - 1
         for each gap over 1.5 periods (a count that a goal starting its own grid between two steps does
         not lower, unlike ``step_figures``' share); and the periods of the span."""
-        stamps = self._stamps(span)
-        missed = sum(int(round((b - a) / PERIOD)) - 1 for a, b in zip(stamps, stamps[1:]) if b - a > 1.5 * PERIOD)
-        return missed, (span[1] - span[0]) / PERIOD
+        return sum(missed for missed, _, _, _ in self.missed_in_gaps(span)), (span[1] - span[0]) / PERIOD
+
+    def missed_in_gaps(self, span):
+        """Each gap of over 1.5 periods between the server's step stamps within the span, as (steps
+        missed in it: round(gap / period) - 1, gap s, wall arrival of the step before it, of the one after)."""
+        steps = self._steps(span)
+        return [(int(round((b[0] - a[0]) / PERIOD)) - 1, b[0] - a[0], a[1], b[1])
+                for a, b in zip(steps, steps[1:]) if b[0] - a[0] > 1.5 * PERIOD]
 
     def first_feedback(self, goal_id):
         with self.lock:

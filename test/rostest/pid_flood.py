@@ -15,6 +15,9 @@ A longer gap is excused only when the machine had no CPU for it: when one CPU's 
 hypervisor running something else, ``flood_support.StealMeter``) within the gap covers what the gap is
 over the bound, less one sampling tick. On the 2-core test VM under load that happened about once in ten
 floods (a 104 ms gap with 100 ms of steal on one CPU); on a machine without steal nothing is excused.
+Likewise the steps missed in a gap count as kept for the 95 % when one CPU's steal inside the gap covers
+all the time the gap lost (over one period). In a phase of heavy steal (2026-12-17: 20-30 ms stolen in
+each of 15 gaps of one flood) the share alone was 84-86 % with the server alone on an idle machine.
 
 Measured after the /clock wake-up fix (2026-12-17; 2 cores; the server on SCHED_RR, realtime_priority 10
 in the .test): 97.2-100 % of the periods, gaps 11-20 ms, take-over -9 to +4 ms, idle and under
@@ -99,7 +102,17 @@ class GoalFlood(unittest.TestCase):
             print('flood %d: gaps over %.0f ms, with the most steal one CPU had in each: %s' % (
                 flood_round, 1000 * MAX_GAP, ', '.join('%.0f ms (steal %.0f ms)' % (1000 * g, 1000 * t)
                                                      for g, t in long_gaps)))
-        self.assertGreaterEqual(share, MIN_STEP_SHARE, 'steps in %.1f %% of the periods' % (100 * share))
+        # the steps missed in gaps that the machine had no CPU for: one CPU's steal inside the gap covers
+        # the time the gap lost (what it is over one period); no tick allowed, so a gap of one missed step
+        # with no steal measured is the server's
+        excused = sum(missed for missed, gap, wall0, wall1 in recorder.missed_in_gaps(span)
+                      if self.steal.most_stolen(wall0, wall1) >= gap - PERIOD - 1e-9)
+        if excused:
+            print('flood %d: %d missed steps excused by steal: %.1f %% of the periods with a step or stolen'
+                  % (flood_round, excused, 100 * (share + excused / periods)))
+        self.assertGreaterEqual(share + excused / periods, MIN_STEP_SHARE,
+                                'steps in %.1f %% of the periods, %d more excused by steal'
+                                % (100 * share, excused))
         self.assertEqual(unexcused, [], 'gaps over %.0f ms that no steal time covers: %s' % (
             1000 * MAX_GAP, ', '.join('%.1f ms (steal %.0f ms)' % (1000 * g, 1000 * t) for g, t in unexcused)))
         self.assertLessEqual(takeover, MAX_TAKEOVER, 'take-over after %.1f ms' % (1000 * takeover))

@@ -22,12 +22,19 @@ try:
     outcome = {'switched': use_round_robin(7)}
 except OSError as error:
     outcome = {'refused': error.errno}
-later = []
-t = threading.Thread(target=lambda: later.append(policy_of()))
-t.start(); t.join()
-outcome['threads'] = [policy_of(int(tid)) for tid in os.listdir('/proc/self/task')]
-outcome['started_later'] = later[0]
-stop.set()
+try:
+    later = []
+    t = threading.Thread(target=lambda: later.append(policy_of()))
+    t.start(); t.join()
+    outcome['threads'] = []
+    for tid in os.listdir('/proc/self/task'):
+        try:
+            outcome['threads'].append(policy_of(int(tid)))
+        except ProcessLookupError:   # a thread that ended after the listing (seen: the joined one)
+            pass
+    outcome['started_later'] = later[0]
+finally:   # else the workers wait for ever and the child with them
+    stop.set()
 print(json.dumps(outcome))
 '''
 
@@ -67,7 +74,9 @@ def run_child(prefix=(), python=sys.executable):
         raise AssertionError('child not done in 30 s; threads (tid state wchan): %s; stdout %r; stderr %r'
                              % (state, out, err))
     assert child.returncode == 0, err
-    return json.loads(out)
+    outcome = json.loads(out)
+    assert len(outcome['threads']) >= 4, outcome   # the main thread and the three workers, alive throughout
+    return outcome
 
 
 def test_every_thread_or_none():
