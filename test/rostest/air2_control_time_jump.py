@@ -31,7 +31,10 @@ class Air2TimeJump(unittest.TestCase):
         first = probe.send(SPEED, 0.0, 0.0)
         self.assertTrue(probe.wait_phase(first, 'driving', 20), 'x_dot never drives')
         self.assertTrue(probe.hold(1.0))
-        self.assertTrue(any(abs(w) > 0.5 for w in self.last_wheel_commands(probe)), 'the wheels are not driven')
+        # waited for, not sampled: this node may hear the commands later than the feedback (seen idle with
+        # three tests side by side: the wheels' last command heard was still below 0.5 rad/s)
+        self.assertTrue(wait_until(lambda: any(abs(w or 0.0) > 0.5 for w in self.last_wheel_commands(probe)), 10),
+                        'the wheels are not driven: %s' % self.last_wheel_commands(probe))
 
         rosnode.kill_nodes(['/air2/air2_sim'])   # roslaunch respawns it, its clock from 0
         # judged on the server's evidence: at 4x this node may reconnect to the new /clock only after it

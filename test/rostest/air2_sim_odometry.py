@@ -10,6 +10,9 @@ really moved (it covered >= 80 % of the commanded distance); the dead-reckoned d
 ground truth's path along the tank within 3 % + 5 mm.
 """
 import math
+import os
+import signal
+import time
 import unittest
 
 import numpy as np
@@ -17,11 +20,13 @@ import rospy
 import rostest
 
 from air2_test_support import Air2Probe
+from rostest_support import node_pid, wait_until
 from tutorial_controller.air2.kinematics import CrossKinematics
 
 STEER_S = 1.5
 SPIN_UP_S = 1.0
 DRIVE_S = 8.0
+PAUSE_S = 0.5   # wall s: at 10x real time 250 readings wait in the odometry node's socket when it resumes
 
 
 class OpenLoop(unittest.TestCase):
@@ -83,6 +88,30 @@ class OpenLoop(unittest.TestCase):
         self.assertGreaterEqual(truth[:, 2].mean(), 0.8 * xi[2], 'the robot hardly turned')
         self.assertLessEqual(abs(odom[:, 2].mean() - truth[:, 2].mean()), 0.02 * xi[2] + 0.005)
         self.assertLessEqual(np.abs(odom[:, :2].mean(axis=0) - truth[:, :2].mean(axis=0)).max(), 0.003)
+
+    def test_3_a_stopped_odometry_node_loses_no_reading(self):
+        # stopped as a starved process is (SIGSTOP), then resumed: every reading the simulator published
+        # meanwhile is still integrated and published with its stamp (with rospy's 100-reading queue, the
+        # first read after the pause kept the last 100 of the 170 it brought)
+        pid = node_pid(rospy.resolve_name('air2_odometry'))
+        self.assertTrue(wait_until(lambda: self.probe.latest('odom') is not None, 30))
+        before = self.probe.latest('joints')[0]
+        os.kill(pid, signal.SIGSTOP)
+        try:
+            time.sleep(PAUSE_S)
+        finally:
+            os.kill(pid, signal.SIGCONT)
+        resumed = self.probe.latest('joints')[0]
+        self.assertTrue(wait_until(lambda: self.probe.latest('odom')[0] >= resumed + 0.5, 30),
+                        'the odometry stopped')
+        readings = [s[0] for s in self.probe.between('joints', before, resumed + 0.5)]
+        odom = set(round(s[0], 6) for s in self.probe.between('odom', before, resumed + 0.5))
+        lost = [t for t in readings if round(t, 6) not in odom]
+        rospy.loginfo('paused %.1f wall s: %d readings from %.2f to %.2f s, %d without odometry',
+                      PAUSE_S, len(readings), before, resumed + 0.5, len(lost))
+        self.assertGreater(resumed - before, 0.5, "the simulator did not run meanwhile")
+        self.assertEqual(len(lost), 0, '%d of %d readings without odometry, from %.2f s on'
+                         % (len(lost), len(readings), lost[0] if lost else 0.0))
 
 
 if __name__ == '__main__':

@@ -29,6 +29,7 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, 
                                                  CrossKinematics)
 from tutorial_controller.joint_state import JointStateReader
 from tutorial_controller.ros.node import read_private, run_node
+from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 
 
 PARAMS = GEOMETRY_PARAMS + [
@@ -65,13 +66,18 @@ class Air2Odometry(object):
         self.pose = DeadReckoning()
         self._last_stamp = None
         self._integrated = 0   # readings integrated so far (a gap before the first is the start-up)
+        # Every reading is integrated and published, also after the node lost the CPU for a while: written
+        # from the callback (no writer thread that can fall behind and drop), never blocking on a stalled
+        # subscriber (the simulators' guard), and a receive queue of 1000 readings (2 wall s at 10x real
+        # time; rospy keeps only the last ``queue_size`` of what one read brings, and 100 lost readings
+        # after 0.3 s stopped)
         self.tf_pub = None
         if cfg['publish_tf']:
             from tf2_msgs.msg import TFMessage
             self._TFMessage = TFMessage
-            self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=100)
-        self.odom_pub = rospy.Publisher('odom', Odometry, queue_size=100)   # bursts at high real-time factors
-        self.sub = rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=100,
+            self.tf_pub = sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD)
+        self.odom_pub = sync_publisher('odom', Odometry, SIMULATOR_STALL_GUARD)
+        self.sub = rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1000,
                                     tcp_nodelay=True)
 
     def _on_joint_states(self, msg):
