@@ -94,9 +94,8 @@ class FloodRecorder(object):
     def missed_in_gaps(self, span):
         """Each gap of over 1.5 periods between the server's step stamps within the span, as (steps
         missed in it: round(gap / period) - 1, gap s, wall arrival of the step before it, of the one after)."""
-        steps = self._steps(span)
-        return [(int(round((b[0] - a[0]) / PERIOD)) - 1, b[0] - a[0], a[1], b[1])
-                for a, b in zip(steps, steps[1:]) if b[0] - a[0] > 1.5 * PERIOD]
+        return [(int(round(gap / PERIOD)) - 1, gap, wall0, wall1)
+                for gap, wall0, wall1 in self.gaps_over(span, 1.5 * PERIOD)]
 
     def first_feedback(self, goal_id):
         with self.lock:

@@ -69,8 +69,8 @@ class Air2Odometry(object):
         # Every reading is integrated and published, also after the node lost the CPU for a while: written
         # from the callback (no writer thread that can fall behind and drop), never blocking on a stalled
         # subscriber (the simulators' guard), and a receive queue of 1000 readings (2 wall s at 10x real
-        # time; rospy keeps only the last ``queue_size`` of what one read brings, and 100 lost readings
-        # after 0.3 s stopped)
+        # time; rospy keeps only the last ``queue_size`` of what one read brings: with 100, stopped for
+        # 0.5 wall s at 10x, 99 of 230 readings were lost)
         self.tf_pub = None
         if cfg['publish_tf']:
             from tf2_msgs.msg import TFMessage
