@@ -60,6 +60,17 @@ def sends_to_me(node, topic):
     return code == 1 and any(c[1] == me and c[2] == 'o' and c[4] == topic and c[5] for c in connections)
 
 
+def publishers_send_to_me(topic):
+    """True once every node the master lists as publishing ``topic`` sends it to this node (``sends_to_me``).
+    A subscriber counts a connection once the publisher's header came, but rospy's publisher writes that
+    header before it adds the connection to those it publishes to (``topic_connection_handler``), so a
+    message published in between is not sent: seen, a goal's abort command right after the probe counted
+    its connection."""
+    import rosgraph
+    publishers = dict(rosgraph.Master(rospy.get_name()).getSystemState()[0]).get(topic, [])
+    return bool(publishers) and all(sends_to_me(node, topic) for node in publishers)
+
+
 class LogWatch(object):
     """What the nodes say on /rosout (rostest starts no rosout node, so straight from each node): a
     node's own evidence that it saw something, where a test would otherwise sleep and hope.

@@ -7,7 +7,8 @@ import rospy
 from geometry_msgs.msg import Vector3
 from std_msgs.msg import Float64
 
-from rostest_support import STATE_NAMES, TERMINAL, ActionProbe, LogWatch, listening, wait_until
+from rostest_support import (STATE_NAMES, TERMINAL, ActionProbe, LogWatch, listening, publishers_send_to_me,
+                             wait_until)
 from tutorial_controller.lab.servo_experiment import READY_S
 
 __all__ = ['EncoderRelay', 'LogWatch', 'ServoProbe', 'STATE_NAMES', 'TERMINAL', 'goal_id', 'wait_until']
@@ -59,9 +60,12 @@ class ServoProbe(ActionProbe):
             self.results[msg.status.goal_id.id] = (msg.status.status, msg.status.text, msg.header.stamp.to_sec())
 
     def wait_for_server(self, timeout=30.0):
-        """The action server is up and this probe hears its command, error and action topics."""
+        """The action server is up and this probe hears its command, error and action topics, as the
+        publishers see it (``publishers_send_to_me``)."""
         return (wait_until(lambda: self.client.wait_for_server(rospy.Duration(0.05)), timeout)
-                and wait_until(lambda: all(s.get_num_connections() > 0 for s in self._subs), timeout))
+                and wait_until(lambda: all(s.get_num_connections() > 0 for s in self._subs), timeout)
+                and wait_until(lambda: all(publishers_send_to_me(s.resolved_name) for s in self._subs), timeout,
+                               poll=0.05))
 
     def ended_at(self, handle, timeout=10.0):
         """The server's ROS time (s) of the goal's terminal status (its result's stamp), or None."""
@@ -147,7 +151,7 @@ class ServoProbe(ActionProbe):
         import actionlib
         from actionlib_msgs.msg import GoalStatus
         for attempt in range(1, attempts + 1):
-            since = rospy.get_rostime().to_sec()
+            since, since_wall = rospy.get_rostime().to_sec(), time.monotonic()
             handle = self.send(setpoint)
             done = lambda: handle.get_comm_state() == actionlib.CommState.DONE   # noqa: E731
             settled = lambda: (self.status(handle) == GoalStatus.ACTIVE               # noqa: E731
@@ -155,7 +159,7 @@ class ServoProbe(ActionProbe):
             wait_until(lambda: done() or settled(), timeout)
             if not done() and settled():
                 return handle, None
-            text, silence = handle.get_goal_status_text(), relay.longest_silence(since)
+            text, silence = handle.get_goal_status_text(), relay.longest_silence(since, since_wall)
             why = 'goal to %g, attempt %d: %s: %s; the relay passed nothing on for up to %.3f s' % (
                 setpoint, attempt, STATE_NAMES.get(self.status(handle)), text, silence)
             if not done() or 'encoder silent for' not in text or silence < sensor_timeout / 2.0:
@@ -176,18 +180,26 @@ class EncoderRelay(object):
         self.mode = 'off'
         self.last_sent = None   # ROS time s of the last valid reading passed on
         self.last_any = None    # ... of the last message of any kind
-        self.sent = []          # ROS time s of every valid reading passed on: the relay's own silences
+        self.sent = []          # (ROS s, wall s) of every valid reading passed on: the relay's own silences
         self._bad = 0           # which malformed kind 'mixed' sends next
         # synchronous: a reading is out when its time is recorded (no writer thread to fall behind unseen)
         from tutorial_controller.ros.publishers import sync_publisher
         self._pub = sync_publisher('/sensor/encoder/servo', JointState)
         rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
 
-    def longest_silence(self, since):
-        """The longest time (ROS s) this relay passed no valid reading on, between ``since`` and now: a
-        loaded machine starves this process too, and the server then rightly finds the encoder silent."""
-        times = [since] + [t for t in self.sent if t > since] + [rospy.get_rostime().to_sec()]
-        return max(b - a for a, b in zip(times, times[1:]))
+    def longest_silence(self, since, since_wall):
+        """The longest time (ROS s) this relay passed no valid reading on, between ``since`` (ROS s; wall s
+        ``since_wall``) and now: a loaded machine starves this process too, and the server then rightly
+        finds the encoder silent. Read on the wall clock too, at the pace ROS time kept meanwhile: a starved
+        process's own ROS time can stand still across its silence (its /clock catches up after the readings
+        it passes on in a burst; seen: 0.040 s on ROS time where the server heard nothing for 0.161 wall s)."""
+        now, now_wall = rospy.get_rostime().to_sec(), time.monotonic()
+        passed = [(t, wall) for t, wall in self.sent if wall > since_wall]
+        times = [since] + [t for t, _ in passed] + [now]
+        walls = [since_wall] + [wall for _, wall in passed] + [now_wall]
+        pace = (now - since) / max(now_wall - since_wall, 1e-9)
+        return max(max(b - a for a, b in zip(times, times[1:])),
+                   pace * max(b - a for a, b in zip(walls, walls[1:])))
 
     def pass_readings(self, seconds=READY_S, timeout=30.0):
         """Passes readings on from now; True once they have spanned ``seconds`` of ROS time (the server's
@@ -218,6 +230,6 @@ class EncoderRelay(object):
         if mode in ('pass', 'mixed'):
             self._pub.publish(msg)
             self.last_sent = rospy.get_rostime().to_sec()
-            self.sent.append(self.last_sent)
+            self.sent.append((self.last_sent, time.monotonic()))
         if mode != 'off':
             self.last_any = rospy.get_rostime().to_sec()
