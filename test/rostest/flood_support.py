@@ -23,7 +23,11 @@ class FloodRecorder(object):
         self.lock = threading.Lock()
         self.results = {}    # goal id -> (status, text)
         self.feedback = []   # (server stamp s, goal id, wall arrival s: time.monotonic)
-        self.goal_pub = rospy.Publisher(action + '/goal', TutorialActionGoal, queue_size=10)
+        # synchronous: a goal has left this node when send returns (a queued publisher's writer thread, run
+        # late by a starved test, delayed one 88 ms past its stamp)
+        from tutorial_controller.ros.publishers import sync_publisher
+        self.goal_pub = sync_publisher(action + '/goal', TutorialActionGoal)
+        self.last_send_s = 0.0   # wall s the last send took, from reading the stamp to the goal's leaving
         rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)
         rospy.Subscriber(action + '/feedback', TutorialActionFeedback, self._on_feedback, queue_size=100000)
 
@@ -38,12 +42,14 @@ class FloodRecorder(object):
     def send(self, goal_id, position, offset=0.0):
         """A goal published as any client does, stamped with this node's clock (+ offset); its stamp (s)."""
         from actionlib_msgs.msg import GoalID
+        start = time.monotonic()
         stamp = rospy.get_rostime() + rospy.Duration.from_sec(offset)
         msg = TutorialActionGoal()
         msg.header.stamp = stamp
         msg.goal_id = GoalID(stamp=stamp, id=goal_id)
         msg.goal.position = position
         self.goal_pub.publish(msg)
+        self.last_send_s = time.monotonic() - start
         return stamp.to_sec()
 
     def run_flood(self, clients, timeout, flood_round=1):

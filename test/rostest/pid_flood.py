@@ -5,8 +5,9 @@ before; then the same flood again. Judged on the server's own stamps (its per-st
 
 Asserted for each flood, the issue's targets: every flood goal ends in a terminal state; at least 95 % of
 the control periods have a step; no gap between steps is over two periods; a goal sent after the flood
-gets its first step within one period of its stamp. The stamps come from the 1 kHz /clock, so a gap or a
-take-over read from them is allowed one tick (1 ms) per stamp. And the server's RSS comes back to within
+gets its first step within one period of leaving this node (its stamp plus the wall time the send
+took). The stamps come from the 1 kHz /clock, so a gap or a take-over read from them is allowed one tick
+(1 ms) per stamp. And the server's RSS comes back to within
 MAX_RSS_GROWTH (the issue's 2 MB) of its level before the first flood, and grows by at most
 MAX_RSS_GROWTH_AGAIN in the second (a leak grows again by as much: before the goals were freed, 2 MB per
 flood for four floods).
@@ -84,17 +85,20 @@ class GoalFlood(unittest.TestCase):
         after = 'after-flood-%d' % flood_round
         after_stamp = recorder.send(after, 0.3)   # it ends the flood's last goal, still running
         self.assertTrue(wait_until(lambda: recorder.first_feedback(after) is not None, 10))
-        takeover = recorder.first_feedback(after) - after_stamp
+        # from the goal's leaving this node (rtf 1: wall s are ROS s), not from its stamp, when this node
+        # was slow to send it
+        takeover = recorder.first_feedback(after) - after_stamp - recorder.last_send_s
         self.assertTrue(wait_until(lambda: not recorder.unfinished(CLIENTS, sent, flood_round), 30),
                         'goals without a terminal state: %r' % recorder.unfinished(CLIENTS, sent, flood_round)[:5])
         share, max_gap, steps = recorder.step_figures(span)
         missed, periods = recorder.missed_by_gaps(span)
         time.sleep(4.0)   # finished goals leave actionlib's status list (1 s of ROS time) and their logs
         print('flood %d: %d goals in %.1f s of ROS time (%d flood clients %r, /cmd_pos %d); steps in %.1f %% '
-              'of the periods (%d feedback), largest gap %.1f ms; take-over after %.1f ms; by the gaps %d '
-              'steps missed of %.0f periods (%.1f %% kept)'
+              'of the periods (%d feedback), largest gap %.1f ms; take-over after %.1f ms (sending it took '
+              '%.1f ms); by the gaps %d steps missed of %.0f periods (%.1f %% kept)'
               % (flood_round, total, span[1] - span[0], len(CLIENTS), sent, cmd_pos_sent[0], 100 * share, steps,
-                 1000 * max_gap, 1000 * takeover, missed, periods, 100 * (1 - missed / periods)))
+                 1000 * max_gap, 1000 * takeover, 1000 * recorder.last_send_s, missed, periods,
+                 100 * (1 - missed / periods)))
         long_gaps = [(gap, self.steal.most_stolen(wall0, wall1)) for gap, wall0, wall1
                      in recorder.gaps_over(span, MAX_GAP)]
         unexcused = [(gap, stolen) for gap, stolen in long_gaps if stolen < gap - MAX_GAP - self.steal.tick]
