@@ -117,7 +117,7 @@ class Driver(object):
         return self.wait(lambda: self.encoder[-1][1] >= start + seconds, timeout)
 
     def step(self, setpoint, hold=STEP_HOLD):
-        from tutorial_controller.step_metrics import step_metrics
+        from tutorial_controller.dashboard.step_metrics import step_metrics
         start_position = self.position()
         with self.lock:
             t0 = self.encoder[-1][1]
@@ -211,7 +211,7 @@ def drive(relay_path, out_path):
 def stop_after_cut(encoder, cut_at, restored_at):
     """How the servo stopped, from the robot's readings (wall, stamp, position, velocity) between 1 s
     before the cut and the link's return (``command_watchdog.stop_after_last_command``), or None."""
-    from tutorial_controller.command_watchdog import stop_after_last_command
+    from tutorial_controller.sim.watchdog import stop_after_last_command
     return stop_after_last_command([r[1:] for r in encoder if cut_at - 1.0 <= r[0] <= restored_at])
 
 

@@ -86,7 +86,7 @@ MUTANTS = [
            'self.u = min(max(self.u + out * self.gain, self.output_min), self.output_max)',
            'self.u = min(max(self.u - out * self.gain, self.output_min), self.output_max)',
            ['test/unit/test_fuzzy_law.py'], 'the incremental law integrates the wrong way'),
-    Mutant('settle-immediately', SRC + 'settle.py',
+    Mutant('settle-immediately', SRC + 'control/settle.py',
            'return now - self.inside_since >= self.settle_time',
            'return True',
            ['test/unit/test_servo_server_logic.py'], 'success as soon as the error enters the band'),
@@ -110,18 +110,18 @@ MUTANTS = [
            'math.atan2(vy, vx), speed, None if current_steering is None else current[i])',
            'math.atan2(-vy, vx), speed, None if current_steering is None else current[i])',
            ['test/unit/test_air2_kinematics.py'], 'the inverse kinematics steer the mirrored way'),
-    Mutant('reading-age-uncapped', SRC + 'readings.py',
+    Mutant('reading-age-uncapped', SRC + 'control/readings.py',
            'silence[key] = (count, min(age, max_gap))',
            'silence[key] = (count, age)',
            ['test/unit/test_control_timing.py'], 'a process that was not scheduled counts its pause as silence'),
-    Mutant('clock-read-before-readings', SRC + 'readings.py',
+    Mutant('clock-read-before-readings', SRC + 'control/readings.py',
            "            silence = self._silence[0] if self._silence is not None else {}\n"
            "        clock_now = clock() if clock is not None else None\n",
            "            silence = self._silence[0] if self._silence is not None else {}\n"
            "        clock_now = clock() if clock is not None else None\n"
            "        snapshot = [(s, self._values[s.key], self._at[s.key], self._wall_at[s.key]) for s in self._sensors]\n",
            ['test/unit/test_readings.py'], 'the readings taken after the clock: a fresh one looks pre-jump'),
-    Mutant('reading-age-not-wall-bounded', SRC + 'readings.py',
+    Mutant('reading-age-not-wall-bounded', SRC + 'control/readings.py',
            'if pace is not None and age > 0:',
            'if False:',
            ['test/unit/test_readings.py'], "a reading seen late by this process's ROS time looks stale"),
@@ -129,7 +129,7 @@ MUTANTS = [
            'times = [arrival - (n - 1 - i) * self.period for i in range(n)]',
            'times = [arrival] * n',
            ['test/unit/test_dashboard_frames.py'], "a batch's samples all get its arrival time"),
-    Mutant('sensor-timeout-ignored', SRC + 'readings.py',
+    Mutant('sensor-timeout-ignored', SRC + 'control/readings.py',
            'if age > timeout and not (',
            'if False and not (',
            ['test/unit/test_readings.py', 'pid_encoder_timeout.test'], 'a silent sensor never aborts a goal'),
@@ -153,7 +153,7 @@ MUTANTS = [
            "                self._set_mark(self._latest)\n",
            ['step_clock_wake.test'], "the control thread lowers /clock's mark under the receive thread's "
            'waiting read: a wake-up a tick early comes 9 ticks late'),
-    Mutant('status-wake-up-off-the-step-grid', SRC + 'control_timing.py',
+    Mutant('status-wake-up-off-the-step-grid', SRC + 'control/timing.py',
            '        return self.due_ns if self.due_ns is not None else status_due_ns\n',
            '        if self.due_ns is None or status_due_ns is None:\n'
            '            return self.due_ns if self.due_ns is not None else status_due_ns\n'

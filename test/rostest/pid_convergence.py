@@ -18,7 +18,7 @@ from servo_test_support import ServoProbe
 from tutorial_controller.lab.servo_experiment import (CONVERGED_BAND, PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND,
                                                       SETTLING_MIN_BAND)
 from tutorial_controller.pid import PidLaw
-from tutorial_controller.step_metrics import step_metrics
+from tutorial_controller.dashboard.step_metrics import step_metrics
 
 MODEL_BAND = 0.015   # rad
 PERIOD = 0.01        # s: the server's ~rate 100 Hz

@@ -9,7 +9,7 @@ from std_msgs.msg import Float64
 
 from rostest_support import STATE_NAMES, LogWatch, wait_until
 from tutorial_controller.lab.servo_experiment import PID_HOLD_S, PID_SETPOINTS, SETTLING_BAND, SETTLING_MIN_BAND
-from tutorial_controller.step_metrics import step_metrics
+from tutorial_controller.dashboard.step_metrics import step_metrics
 
 
 def preempt_then_cancel(test, probe):

@@ -6,7 +6,7 @@ import pytest
 
 from tutorial_controller import params as P
 from tutorial_controller.air2 import odometry_node, sim_node
-from tutorial_controller.sim_clock import Schedule
+from tutorial_controller.sim.clock import Schedule
 
 
 def test_defaults_are_valid_and_names_unique():

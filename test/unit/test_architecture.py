@@ -5,7 +5,8 @@ Rules:
   anything that does (checked on the closure of its package imports);
 - ``ros/`` imports no robot (``servo/``, ``air2/``) and no ``lab/``;
 - nothing outside ``lab/`` imports ``lab/``;
-- there is no import cycle among the package's modules.
+- there is no import cycle among the package's modules;
+- at most ``FLAT_MOST`` modules sit flat at the top of the package (every other one in the folder of its layer).
 Each rule is also shown to fire on a deliberately bad import graph (the ``*_fires`` tests).
 """
 import ast
@@ -17,16 +18,17 @@ ROOT = os.path.join(os.path.dirname(__file__), '..', '..', 'src')
 PACKAGE = 'tutorial_controller'
 
 # pure: no rospy, directly or through the package's own modules
-PURE = ['tutorial_controller.pid', 'tutorial_controller.command_watchdog', 'tutorial_controller.params',
-        'tutorial_controller.settle', 'tutorial_controller.readings', 'tutorial_controller.control_timing',
-        'tutorial_controller.joint_state', 'tutorial_controller.sim_clock',
-        'tutorial_controller.step_metrics', 'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
+PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.joint_state',
+        'tutorial_controller.control', 'tutorial_controller.sim', 'tutorial_controller.dashboard.step_metrics',
+        'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
         'tutorial_controller.servo.logic', 'tutorial_controller.air2.kinematics',
         'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',
         'tutorial_controller.air2.dead_reckoning', 'tutorial_controller.air2.filters',
         'tutorial_controller.air2.switcher', 'tutorial_controller.air2.sequencer',
         'tutorial_controller.air2.motion_control']
-ROSPY = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros')
+ROSPY = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros', 'rclpy')
+# the package's own top level: shared by every layer, so only what every layer needs
+FLAT_MOST = 4
 # generated at build time (messages, dynamic_reconfigure), not sources of this tree
 GENERATED = ('tutorial_controller.msg', 'tutorial_controller.cfg')
 
@@ -141,6 +143,11 @@ def cycles(internal):
     return found
 
 
+def flat_modules(modules):
+    return sorted(m for m in modules if m.count('.') == 1 and not os.path.isdir(
+        os.path.join(ROOT, *m.split('.'))))
+
+
 @pytest.fixture(scope='module')
 def graph():
     return import_graph()
@@ -163,6 +170,11 @@ def test_ros_imports_no_robot_and_nothing_imports_lab(graph):
 
 def test_no_import_cycles(graph):
     assert cycles(graph[0]) == []
+
+
+def test_few_modules_are_flat(graph):
+    flat = flat_modules(graph[0])
+    assert len(flat) <= FLAT_MOST, flat
 
 
 # --- each rule fires on a bad graph ----------------------------------------------------------------
@@ -191,3 +203,8 @@ def test_relative_and_function_level_imports_are_read(tmp_path):
     path.write_text('def f():\n    from . import sibling\n    import rospy\n')
     assert imports_of(str(path), 'tutorial_controller.servo.mod', False) >= {
         'tutorial_controller.servo.sibling', 'rospy'}
+
+
+def test_flat_rule_fires():
+    modules = ['tutorial_controller.%s' % name for name in ('a', 'b', 'c', 'd', 'e')] + ['tutorial_controller.control']
+    assert flat_modules(modules) == ['tutorial_controller.%s' % name for name in ('a', 'b', 'c', 'd', 'e')]

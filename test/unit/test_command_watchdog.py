@@ -1,8 +1,8 @@
-"""The robot-side command watchdog (tutorial_controller.command_watchdog): counted in steps, fires once per
+"""The robot-side command watchdog (tutorial_controller.sim.watchdog): counted in steps, fires once per
 silence, re-arms with the next command, nothing before the first command, 0 disables it."""
 import pytest
 
-from tutorial_controller.command_watchdog import CommandWatchdog, timeout_steps
+from tutorial_controller.sim.watchdog import CommandWatchdog, timeout_steps
 
 
 def test_timeout_in_whole_steps():
@@ -47,7 +47,7 @@ def test_negative_is_refused():
 
 
 def test_the_stop_is_read_off_the_encoder():
-    from tutorial_controller.command_watchdog import stop_after_last_command
+    from tutorial_controller.sim.watchdog import stop_after_last_command
     commanded = [(0.01 * k, 0.02 * k, 2.0 - 0.02 * k) for k in range(10)]        # the PID's speed falls
     held = [(0.01 * k, 0.02 * k, 1.75) for k in range(10, 30)]                     # the last command, held
     braking = [(0.30, 0.6, 0.4)]

@@ -3,8 +3,9 @@ period estimate, wall-clock liveness, silence counted over the steps actually ru
 coalesced status."""
 import pytest
 
-from tutorial_controller.control_timing import ClockPace, ClockPeriod, Liveness, StepSchedule, messages_until
-from tutorial_controller.readings import Readings, Sensor
+from tutorial_controller.control.liveness import Liveness
+from tutorial_controller.control.timing import ClockPace, ClockPeriod, StepSchedule, messages_until
+from tutorial_controller.control.readings import Readings, Sensor
 
 MS = 1000000
 

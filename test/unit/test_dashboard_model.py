@@ -3,7 +3,7 @@ its figures (the package's step_metrics), AIR-2's unrolled path."""
 import math
 
 from tutorial_controller.dashboard.model import GoalLog, StepRecord, UnrolledPath, json_figures
-from tutorial_controller.step_metrics import step_metrics
+from tutorial_controller.dashboard.step_metrics import step_metrics
 
 
 def test_goal_log_follows_goal_status_result():

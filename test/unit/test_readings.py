@@ -1,5 +1,5 @@
 """Sensor freshness (readings.Readings): what makes a reading unfit to control with, in ROS seconds."""
-from tutorial_controller.readings import Readings, Sensor
+from tutorial_controller.control.readings import Readings, Sensor
 
 
 def two_sensors(wall=lambda: 100.0):

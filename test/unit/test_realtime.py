@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from tutorial_controller import realtime
-from tutorial_controller.realtime import use_round_robin
+from tutorial_controller.ros import realtime
+from tutorial_controller.ros.realtime import use_round_robin
 
 # The child carries the module's own source: run as nobody (below) it may not read the checkout or the venv.
 REALTIME_SOURCE = open(realtime.__file__).read()

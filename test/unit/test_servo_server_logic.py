@@ -7,7 +7,7 @@ from tutorial_controller.params import ParamError, validate
 from tutorial_controller.servo.pid_node import NODE_PARAMS, check_output_limits, make_law
 from tutorial_controller.joint_state import read_joint
 from tutorial_controller.servo.logic import goal_problem, safe_command
-from tutorial_controller.settle import SettleCheck
+from tutorial_controller.control.settle import SettleCheck
 
 LIMITS = (-math.pi, math.pi)
 

@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
+from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
 
 
 class FakeWall(object):

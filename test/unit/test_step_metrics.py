@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from tutorial_controller.step_metrics import format_table, split_steps, step_metrics
+from tutorial_controller.dashboard.step_metrics import format_table, split_steps, step_metrics
 
 DT = 0.001
 

@@ -82,12 +82,12 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND,
 from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
 from tutorial_controller.joint_state import JointStateError, JointStateReader
-from tutorial_controller.readings import Readings, Sensor
+from tutorial_controller.control.readings import Readings, Sensor
 from tutorial_controller.resources import package_file
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.node import read_private, run_node
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
-from tutorial_controller.settle import SettleCheck
+from tutorial_controller.control.settle import SettleCheck
 
 ACTION_NAME = 'air2_control'
 CONTROL_CONFIG = package_file('config', 'air2_control.yaml')

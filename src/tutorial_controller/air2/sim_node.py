@@ -44,8 +44,8 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twist,
                                             default_urdf_path, imu_reading)
-from tutorial_controller.realtime import priority_param
-from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
+from tutorial_controller.ros.realtime import priority_param
+from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
 from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 

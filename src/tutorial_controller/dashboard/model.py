@@ -7,7 +7,7 @@ import math
 import threading
 
 from tutorial_controller.air2.unrolled import unroll
-from tutorial_controller.step_metrics import step_metrics
+from tutorial_controller.dashboard.step_metrics import step_metrics
 
 TERMINAL = ('PREEMPTED', 'SUCCEEDED', 'ABORTED', 'REJECTED', 'RECALLED', 'LOST')
 

@@ -51,7 +51,7 @@ from tutorial_controller.air2.unrolled import unroll
 from tutorial_controller.ros.goal_client import STATE_NAMES
 from tutorial_controller.ros.node import init_node, read_private
 from tutorial_controller.resources import output_dir, package_file
-from tutorial_controller.step_metrics import step_metrics
+from tutorial_controller.dashboard.step_metrics import step_metrics
 
 AXES = ('x_dot', 'y_dot', 'theta_dot')
 TARGET_SS_ERROR = 0.05

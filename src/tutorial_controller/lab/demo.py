@@ -72,7 +72,7 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
     """Runs one experiment (see the module docstring) in an initialised RosSession; returns its report."""
     import rospy
     from std_msgs.msg import Float64
-    from tutorial_controller.step_metrics import format_table, split_steps, step_metrics
+    from tutorial_controller.dashboard.step_metrics import format_table, split_steps, step_metrics
     rtf = real_time_factor if real_time_factor > 0 else 50.0   # for the driver's patience only
     launch = start_launch(launch_file, real_time_factor='%g' % real_time_factor)
     recorder = ErrorRecorder()

@@ -22,7 +22,7 @@ check must run when ROS time stops), or once ``wake()`` is called (a goal came, 
 - The clock's own evidence of a restart: a message more than ``BACKWARDS_TOLERANCE_NS`` older than the
   latest seen is a jump back (``take_jump``). Goal stamps from other clients are no evidence.
 - On wall time (no /use_sim_time) it waits on a condition with the time left to the step as timeout.
-- ``pace()``: ROS s per wall s of this process's ROS time lately (``control_timing.ClockPace`` over the
+- ``pace()``: ROS s per wall s of this process's ROS time lately (``control.timing.ClockPace`` over the
   /clock batches as they were handled; 1.0 on wall time), for ``readings.Readings``' age bound.
 
 ``run_control_loop(lock, clock, plan, tick)`` runs until ``plan`` says stop: ``plan()`` (under ``lock``)
@@ -33,7 +33,7 @@ import time
 
 import rospy
 
-from tutorial_controller.control_timing import ClockPace, ClockPeriod, messages_until
+from tutorial_controller.control.timing import ClockPace, ClockPeriod, messages_until
 from tutorial_controller.ros import rospy_internals
 
 BACKWARDS_TOLERANCE_NS = 5000000   # 5 ms: one publisher's /clock never goes back; a restart goes back to 0

@@ -28,7 +28,7 @@ preempt callbacks, so the control thread taking it keeps one lock order); sensor
 into ``self.readings`` (a leaf lock).
 
 The control thread (``control_loop``) is woken when ROS time reaches the next step of the goal's grid
-(``control_timing.StepSchedule``), not on every /clock message, and at least every ``LIVENESS_POLL_S``
+(``control.timing.StepSchedule``), not on every /clock message, and at least every ``LIVENESS_POLL_S``
 wall seconds while a goal runs: **liveness on the wall clock**. If ROS time or any sensor (the readings'
 arrival, on the wall clock) makes no progress for ``~liveness_timeout`` wall seconds, the goal ends
 ABORTED with that reason and the safe command goes out. A paused simulation is not a fault until then.
@@ -59,9 +59,10 @@ import time
 
 import rospy
 
-from tutorial_controller.control_timing import Liveness, StepSchedule
+from tutorial_controller.control.liveness import Liveness
+from tutorial_controller.control.timing import StepSchedule
 from tutorial_controller.params import Param, positive, within
-from tutorial_controller.realtime import priority_param
+from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.ros import rospy_internals
 from tutorial_controller.ros.control_loop import BACKWARDS_TOLERANCE_NS, StepClock, run_control_loop
 from tutorial_controller.ros.node import use_realtime

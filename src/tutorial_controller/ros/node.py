@@ -77,7 +77,7 @@ def use_realtime(priority):
     """Every thread of this node so far on SCHED_RR at ``priority`` (threads started later inherit it),
     said in one line; without the right to it one warning, and the node runs normally scheduled."""
     import rospy
-    from tutorial_controller.realtime import policy_of, use_round_robin
+    from tutorial_controller.ros.realtime import policy_of, use_round_robin
     try:
         count = use_round_robin(priority)
     except OSError as error:

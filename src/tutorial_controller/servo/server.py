@@ -52,11 +52,11 @@ from std_msgs.msg import Float64
 
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.readings import Readings, Sensor
+from tutorial_controller.control.readings import Readings, Sensor
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
 from tutorial_controller.servo.logic import COMMAND_MODES, goal_problem, safe_command
-from tutorial_controller.settle import SettleCheck
+from tutorial_controller.control.settle import SettleCheck
 
 ENCODER_TOPIC = '/sensor/encoder/servo'
 SERVO_PARAMS = CONTROL_PARAMS + [

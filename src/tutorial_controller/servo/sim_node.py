@@ -23,12 +23,12 @@ import threading
 import time
 
 from tutorial_controller import params as P
-from tutorial_controller.command_watchdog import CommandWatchdog, timeout_steps
-from tutorial_controller.realtime import priority_param
+from tutorial_controller.sim.watchdog import CommandWatchdog, timeout_steps
+from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
-from tutorial_controller.sim_clock import Schedule, SimClock, to_ns
+from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
 
 PARAMS = [
     P.Param('command_mode', 'velocity', str, P.one_of(*COMMAND_MODES),

@@ -1,4 +1,4 @@
-"""When a controller steps, and when it has lost its world. Pure (no rospy): times are integer nanoseconds
+"""When a controller steps. Pure (no rospy): times are integer nanoseconds
 of ROS time and float seconds of wall time, so the rules are tested without a master.
 
 ``StepSchedule(period_ns)``
@@ -14,12 +14,8 @@ of ROS time and float seconds of wall time, so the rules are tested without a ma
     How fast this process's ROS time runs: ROS s per wall s over the last ``PACE_WINDOW_S`` of /clock
     messages as they were handled (``observe(wall, ros_ns)``), once ``PACE_MIN_S`` of them were seen
     and while ROS time went forward over them; else None.
-``Liveness(timeout_s)``
-    Wall-clock liveness of a running goal: ROS time must move, and every sensor must deliver, at least
-    once every ``timeout_s`` wall seconds; else ``problem`` names what stood still.
 """
 import collections
-import math
 
 NS = 1000000000
 PACE_WINDOW_S = 2.0     # wall s of /clock messages the pace of ROS time is measured over
@@ -113,28 +109,3 @@ class ClockPace(object):
         if wall1 - wall0 < self.min_s:
             return None
         return (ros1 - ros0) / 1e9 / (wall1 - wall0)
-
-
-class Liveness(object):
-    """See the module docstring. ``observe(wall, ros_ns)`` at every look at the clock; ``problem(wall,
-    arrivals)`` with ``arrivals`` a list of (sensor name, wall time of its last message or None)."""
-
-    def __init__(self, timeout_s):
-        if not (timeout_s > 0 and math.isfinite(timeout_s)):
-            raise ValueError('liveness timeout must be finite and > 0, got %r' % (timeout_s,))
-        self.timeout_s = float(timeout_s)
-        self._ros_ns = None
-        self._moved_wall = None
-
-    def observe(self, wall, ros_ns):
-        if self._ros_ns is None or ros_ns != self._ros_ns:
-            self._ros_ns, self._moved_wall = ros_ns, wall
-
-    def problem(self, wall, arrivals):
-        if self._moved_wall is not None and wall - self._moved_wall > self.timeout_s:
-            return 'ROS time stood still at %.3f s for %.2f wall s (~liveness_timeout %g s)' % (
-                self._ros_ns / 1e9, wall - self._moved_wall, self.timeout_s)
-        for name, arrived in arrivals:
-            if arrived is not None and wall - arrived > self.timeout_s:
-                return '%s silent for %.2f wall s (~liveness_timeout %g s)' % (name, wall - arrived, self.timeout_s)
-        return None
