@@ -90,7 +90,7 @@ MUTANTS = [
            'return now - self.inside_since >= self.settle_time',
            'return True',
            ['test/unit/test_servo_server_logic.py'], 'success as soon as the error enters the band'),
-    Mutant('servo-goal-limits-removed', SRC + 'servo/logic.py',
+    Mutant('servo-goal-limits-removed', SRC + 'servo/control.py',
            'if not low <= setpoint <= high:',
            'if False:',
            ['test/unit/test_servo_server_logic.py'], 'goals outside ~position_limits accepted'),

@@ -14,11 +14,18 @@ class Param(object):
     """One private parameter: its default, its type and an optional check.
 
     ``check`` takes the converted value and returns None when it is fine, or a sentence saying what is
-    wrong with it.
+    wrong with it. ``default`` may be a ``Lazy(function)``: read from a file, say, the first time it is
+    asked for, not when the spec is made (at import).
     """
 
     def __init__(self, name, default, kind=float, check=None, doc=''):
-        self.name, self.default, self.kind, self.check, self.doc = name, default, kind, check, doc
+        self.name, self._default, self.kind, self.check, self.doc = name, default, kind, check, doc
+
+    @property
+    def default(self):
+        if isinstance(self._default, Lazy):
+            self._default = self._default.function()
+        return self._default
 
     def convert(self, value):
         try:
@@ -41,6 +48,13 @@ class Param(object):
             if problem:
                 raise ParamError('~%s = %r: %s' % (self.name, value, problem))
         return converted
+
+
+class Lazy(object):
+    """A default computed when it is first asked for."""
+
+    def __init__(self, function):
+        self.function = function
 
 
 def validate(specs, raw):

@@ -1,15 +1,16 @@
 #!/usr/bin/env python3
-"""A finished goal is freed once it leaves the status list (issue 9, "RSS returns after a flood").
+"""A finished goal is freed once it leaves the status list (the server's memory returns after a flood).
 
-actionlib's StatusTracker and its HandleTrackerDeleter refer to each other, so each finished goal was a
+actionlib's StatusTracker and its HandleTrackerDeleter refer to each other, so each finished goal is a
 cycle of about a dozen objects that only a full collection of the cyclic GC frees, and CPython runs those
-rarely: after two floods of 2000 goals, 4000 trackers were still alive in the PID server and its RSS grew
-2 MB per flood. Here the cyclic GC is off, 300 goals run through a ``RestartableSimpleActionServer`` in
-this process, and the trackers still alive are counted: those in the status list, no more."""
+rarely. Here the cyclic GC is off, 300 goals run through an ``actionlib.ActionServer`` whose status the
+tuning bounds (``ros.action_status.ActionStatus``, as every control server's) in this process, and the
+trackers still alive are counted: those in the status list, no more."""
 import gc
 import time
 import unittest
 
+import actionlib
 import rospy
 import rostest
 from actionlib.status_tracker import StatusTracker
@@ -17,22 +18,24 @@ from actionlib_msgs.msg import GoalID
 
 from rostest_support import wait_until
 from tutorial_controller.msg import TutorialAction, TutorialActionGoal, TutorialResult
-from tutorial_controller.ros.restartable_action_server import STATUS_LIST_TIMEOUT, RestartableSimpleActionServer
+from tutorial_controller.ros.action_status import STATUS_LIST_TIMEOUT, ActionStatus
+from tutorial_controller.ros.tuning import Tuning
 
 GOALS = 300
 
 
 class GoalsFreed(unittest.TestCase):
     def test_finished_goals_are_freed_without_the_cyclic_gc(self):
-        server = RestartableSimpleActionServer('goals_freed', TutorialAction, auto_start=False)
         done = []
 
-        def on_goal():
-            goal = server.accept_new_goal()
-            server.set_succeeded(TutorialResult(ok=True), 'done')
-            done.append(goal.position)
-        server.register_goal_callback(on_goal)
+        def on_goal(handle):
+            handle.set_accepted('taken')
+            handle.set_succeeded(TutorialResult(ok=True), 'done')
+            done.append(handle.get_goal().position)
+        server = actionlib.ActionServer('goals_freed', TutorialAction, on_goal, auto_start=False)
         server.start()
+        status = ActionStatus(server, Tuning(True))
+        status.start()
         pub = rospy.Publisher('goals_freed/goal', TutorialActionGoal, queue_size=GOALS)
         self.assertTrue(wait_until(lambda: pub.get_num_connections() > 0, 20))
         time.sleep(0.5)
@@ -55,8 +58,8 @@ class GoalsFreed(unittest.TestCase):
             send(GOALS)                             # its transitions publish the status: the list is pruned
             self.assertTrue(wait_until(lambda: len(done) == GOALS + 1, 10))
             time.sleep(0.2)
-            server.flush_status()
-            listed = len(server.action_server.status_list)
+            status.beat(rospy.get_rostime().to_nsec())   # and one held back goes out
+            listed = len(server.status_list)
             alive = sum(1 for o in gc.get_objects() if isinstance(o, StatusTracker))
         finally:
             gc.enable()

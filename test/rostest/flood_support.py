@@ -25,8 +25,8 @@ class FloodRecorder(object):
         self.feedback = []   # (server stamp s, goal id, wall arrival s: time.monotonic)
         # synchronous: a goal has left this node when send returns (a queued publisher's writer thread, run
         # late by a starved test, delayed one 88 ms past its stamp)
-        from tutorial_controller.ros.publishers import sync_publisher
-        self.goal_pub = sync_publisher(action + '/goal', TutorialActionGoal)
+        from tutorial_controller.ros.tuning import Tuning, publisher
+        self.goal_pub = publisher(Tuning(True), action + '/goal', TutorialActionGoal)
         self.last_send_s = 0.0   # wall s the last send took, from reading the stamp to the goal's leaving
         rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)
         rospy.Subscriber(action + '/feedback', TutorialActionFeedback, self._on_feedback, queue_size=100000)

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""A reading in flight is not silence (issue 9): ``rospy_internals.ReaderBehind`` on a real rospy subscriber.
+"""A reading in flight is not silence: ``ros.tuning.readers.ReaderBehind`` on a real rospy subscriber.
 
 rospy reads a message off the socket, then deserializes it and runs the callbacks in the same reader
 thread. While that thread holds a message it has read (it lost the CPU or the GIL; here: its callback
 blocks), the kernel's socket is empty, so "bytes waiting" alone would call the sensor silent. At 10x real
-time that was a false "encoder silent for 0.510 s" in about 1 of 3 loaded runs of ``pid_high_rtf``."""
+time, on a loaded machine, that made a live encoder look silent."""
 import threading
 import unittest
 
@@ -13,8 +13,9 @@ import rostest
 from std_msgs.msg import String
 
 from rostest_support import wait_until
-from tutorial_controller.ros import rospy_internals
-from tutorial_controller.ros.publishers import sync_publisher
+from tutorial_controller.ros.tuning import Tuning, publisher
+from tutorial_controller.ros.tuning.clock import ClockBatching
+from tutorial_controller.ros.tuning.readers import ReaderBehind, bytes_waiting
 
 TOPIC = '/reader_behind'
 
@@ -28,25 +29,29 @@ class ReaderBehindTest(unittest.TestCase):
             release.wait()
             delivered.append(msg.data)
         sub = rospy.Subscriber(TOPIC, String, on_message, queue_size=1, tcp_nodelay=True)
-        behind = rospy_internals.ReaderBehind(sub)
-        pub = sync_publisher(TOPIC, String)
+        tuning = Tuning(True)
+        behind = ReaderBehind(tuning, sub)
+        received_by = ClockBatching(tuning, sub).bytes_received   # what rospy read on the connections
+        pub = publisher(tuning, TOPIC, String)
         self.assertTrue(wait_until(lambda: pub.get_num_connections() == 1 and sub.get_num_connections() == 1, 20))
+        # the connection counts before the subscriber has read the publisher's handshake off its socket
+        self.assertTrue(wait_until(lambda: bytes_waiting(sub) == 0, 10), 'the handshake never read')
         self.assertFalse(behind.behind(), 'nothing sent yet')
 
         def first_delivered():              # a message sent before the connection is up is lost: resend
             pub.publish(String('first'))
             return wait_until(lambda: bool(delivered), 0.2)
         self.assertTrue(wait_until(first_delivered, 20))   # delivered: the connection has a mark now
-        self.assertTrue(wait_until(lambda: rospy_internals.bytes_waiting(sub) == 0, 10))
+        self.assertTrue(wait_until(lambda: bytes_waiting(sub) == 0, 10))
         rospy.sleep(0.2)
         del delivered[:]
         self.assertFalse(behind.behind(), 'delivered: nothing held')
 
         release.clear()                     # the reader thread takes the next one and blocks in the callback
-        received = rospy_internals.bytes_received(sub)
+        received = received_by()
         pub.publish(String('second'))
-        self.assertTrue(wait_until(lambda: rospy_internals.bytes_received(sub) > received, 10))
-        self.assertEqual(rospy_internals.bytes_waiting(sub), 0, 'the socket is empty: rospy read the message')
+        self.assertTrue(wait_until(lambda: received_by() > received, 10))
+        self.assertEqual(bytes_waiting(sub), 0, 'the socket is empty: rospy read the message')
         self.assertEqual(delivered, [])
         self.assertTrue(behind.behind(), 'read but not handed over: the reader is behind, not silent')
 

@@ -190,3 +190,13 @@ class StalledSubscriber(object):
 
     def close(self):
         self.socket.close()
+
+
+def receive_every_message(subscriber):
+    """No message dropped on the connections ``subscriber`` has now (a test's probe of /clock). rospy fixes a
+    connection's queue when it connects, from the topic's queue size then; on sim time rospy's own /clock
+    subscriber (queue 1) comes first, so a later subscriber's ``queue_size`` does not reach the connection it
+    shares. Reaches into rospy (``TCPROSTransport.protocol.queue_size``): tests only. Call it once a message
+    has arrived (the connection is listed by then)."""
+    for conn in list(subscriber.impl.connections):
+        conn.protocol.queue_size = None

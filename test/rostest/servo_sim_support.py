@@ -12,7 +12,6 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 import rostest_support
-from tutorial_controller.ros import rospy_internals
 
 # these tests poll every 2 ms, not the shared 5 ms
 wait_until = functools.partial(rostest_support.wait_until, poll=0.002)
@@ -46,7 +45,7 @@ class SimProbe(object):
             # the /clock connection is rospy's time subscriber's, with its queue of 1: a busy test node kept
             # 173 of 1000 ticks once; from the first tick heard (the connection is there) it keeps all
             ok = wait_until(lambda: self.clock, timeout)
-            rospy_internals.receive_every_message(self._clock_sub)
+            rostest_support.receive_every_message(self._clock_sub)
         return ok
 
     def last(self):

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""StepClock's wake-ups on a real 1 kHz /clock (issue 9's goal flood): a wake-up asked for just before the
-one the /clock receive thread already waits for comes no later than that one.
+"""StepClock's wake-ups on a real 1 kHz /clock: a wake-up asked for just before the one the /clock receive
+thread already waits for comes no later than that one.
 
-The server batches /clock with the socket's low-water mark: the receive thread wakes once per control
-step, not once per message (``ros.control_loop``). Linux fixes a waiting read's target when the read
+Tuned, the server batches /clock with the socket's low-water mark: the receive thread wakes once per
+control step, not once per message (``ros.step_clock``). Linux fixes a waiting read's target when the read
 begins, and a mark lowered under it wakes the read only at the first multiple of the new mark past the
 old one. So if the control thread set the mark for an earlier due time (a goal taken off the step grid
-in a flood), a 9-message mark under a 10-message read returned after 18 messages: a step 8 ms late,
-after nearly every goal taken off the grid. Only the receive thread sets the mark, after each batch.
+in a flood), a 9-message mark under a 10-message read would return after 18 messages: a step 8 ms late.
+Only the receive thread sets the mark, after each batch.
 
 Here this node is the control thread of an in-process StepClock on servo_sim's /clock: it keeps a
 10 ms step grid, and every few steps asks for a wake-up one /clock tick before the next grid step, the
@@ -19,7 +19,8 @@ import rospy
 import rostest
 
 from rostest_support import wait_until
-from tutorial_controller.ros.control_loop import StepClock
+from tutorial_controller.ros.step_clock import StepClock
+from tutorial_controller.ros.tuning import Tuning
 from tutorial_controller.ros.node import use_realtime
 
 PERIOD_NS = 10 * 1000 * 1000
@@ -34,7 +35,7 @@ def now_ns():
 
 class StepClockWake(unittest.TestCase):
     def test_an_earlier_wake_up_is_not_delayed(self):
-        clock = StepClock(PERIOD_NS, use_sim_time=True)
+        clock = StepClock(PERIOD_NS, Tuning(True), use_sim_time=True)
         self.assertTrue(wait_until(lambda: now_ns() > 0, 20), 'no /clock')
         use_realtime(10)     # as the servers run in the suite; without the right, normally scheduled
         due = now_ns() + PERIOD_NS

@@ -21,7 +21,7 @@ PACKAGE = 'tutorial_controller'
 PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.joint_state',
         'tutorial_controller.control', 'tutorial_controller.sim', 'tutorial_controller.dashboard.step_metrics',
         'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
-        'tutorial_controller.servo.logic', 'tutorial_controller.air2.kinematics',
+        'tutorial_controller.servo.control', 'tutorial_controller.air2.kinematics',
         'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',
         'tutorial_controller.air2.dead_reckoning', 'tutorial_controller.air2.filters',
         'tutorial_controller.air2.switcher', 'tutorial_controller.air2.sequencer',

@@ -200,9 +200,9 @@ def test_arrivals_on_the_wall_clock():
     assert readings.arrivals() == [('encoder', 50.0)]
 
 
-# --- the log budget and the coalesced status (ros/, no master needed) -----------------------------------
+# --- the log budget and the coalesced status (no master needed) -----------------------------------
 def test_log_budget_one_line_per_period_with_the_count_left_out():
-    from tutorial_controller.ros.control_server import LogBudget
+    from tutorial_controller.control.log_lines import LogBudget
     wall = FakeWall(0.0)
     budget = LogBudget(period=1.0, wall=wall)
     assert budget.take('preempt') == (True, 0)
@@ -215,7 +215,7 @@ def test_log_budget_one_line_per_period_with_the_count_left_out():
 
 def test_log_lines_are_written_in_order_by_their_own_thread():
     import threading
-    from tutorial_controller.ros.control_server import LineWriter
+    from tutorial_controller.control.log_lines import LineWriter
     lines, writers, gate = [], set(), threading.Event()
 
     def log_line(fmt, *args):
@@ -224,7 +224,7 @@ def test_log_lines_are_written_in_order_by_their_own_thread():
         lines.append(fmt % args)
     writer = LineWriter('test_log', most=3)
     for k in range(4):              # not started: they wait; the 4th is one too many
-        writer.write(log_line, 'line %d', k)
+        writer.put(log_line, 'line %d', k)
     assert writer.dropped == 1 and lines == []
     writer.start()
     assert not writer.flush(0.05)    # the writer is held at its first line
@@ -234,7 +234,7 @@ def test_log_lines_are_written_in_order_by_their_own_thread():
 
 
 def test_coalesced_status_holds_back_and_flushes():
-    from tutorial_controller.ros.restartable_action_server import CoalescedStatus
+    from tutorial_controller.ros.action_status import CoalescedStatus
     sent, wall = [], FakeWall(0.0)
     status = CoalescedStatus(lambda: sent.append(wall.now), interval=0.01, wall=wall)
     status()

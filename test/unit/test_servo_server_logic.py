@@ -6,7 +6,7 @@ import pytest
 from tutorial_controller.params import ParamError, validate
 from tutorial_controller.servo.pid_node import NODE_PARAMS, check_output_limits, make_law
 from tutorial_controller.joint_state import read_joint
-from tutorial_controller.servo.logic import goal_problem, safe_command
+from tutorial_controller.servo.control import goal_problem, safe_command
 from tutorial_controller.control.settle import SettleCheck
 
 LIMITS = (-math.pi, math.pi)
@@ -61,7 +61,7 @@ def test_rate_bounds_are_inclusive():
 
 
 def test_a_huge_goal_prints_short():
-    from tutorial_controller.servo.logic import goal_problem
+    from tutorial_controller.servo.control import goal_problem
     problem = goal_problem(1e308, (-math.pi, math.pi))
     assert '1e+308' in problem and len(problem) < 100
 

@@ -20,6 +20,7 @@ file pushes the robot's namespace).
     ``~wheel_radius`` (0.05 m), ``~half_span`` (0.18 m): the geometry (``kinematics.GEOMETRY_PARAMS``);
     ``~odom_frame`` ('odom'), ``~base_frame`` ('base_link'), ``~publish_tf`` (false),
     ``~max_gap`` (0.5 s): a gap between readings longer than this is not integrated into the pose.
+    ``~transport_tuning`` (true): rospy transport tuning (``ros.tuning``); false: public API only.
 """
 import math
 
@@ -29,7 +30,7 @@ from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_JOINTS, 
                                                  CrossKinematics)
 from tutorial_controller.joint_state import JointStateReader
 from tutorial_controller.ros.node import read_private, run_node
-from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
+from tutorial_controller.ros.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
 
 
 PARAMS = GEOMETRY_PARAMS + [
@@ -37,6 +38,7 @@ PARAMS = GEOMETRY_PARAMS + [
     P.Param('base_frame', 'base_link', str, None, 'the body frame'),
     P.Param('publish_tf', False, bool, None, 'broadcast odom -> base_link'),
     P.Param('max_gap', 0.5, float, P.positive, 'longest gap between readings that is integrated, s'),
+    TUNING_PARAM,
 ]
 
 
@@ -61,6 +63,7 @@ class Air2Odometry(object):
         from sensor_msgs.msg import JointState
         self._rospy, self._Odometry = rospy, Odometry
         self.cfg = cfg
+        self.tuning = Tuning(cfg['transport_tuning'])
         self.kinematics = CrossKinematics(cfg['half_span'], cfg['wheel_radius'])
         self.reader = EncoderReader()
         self.pose = DeadReckoning()
@@ -75,8 +78,8 @@ class Air2Odometry(object):
         if cfg['publish_tf']:
             from tf2_msgs.msg import TFMessage
             self._TFMessage = TFMessage
-            self.tf_pub = sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD)
-        self.odom_pub = sync_publisher('odom', Odometry, SIMULATOR_STALL_GUARD)
+            self.tf_pub = publisher(self.tuning, '/tf', TFMessage, SIMULATOR_STALL_GUARD)
+        self.odom_pub = publisher(self.tuning, 'odom', Odometry, SIMULATOR_STALL_GUARD)
         self.sub = rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1000,
                                     tcp_nodelay=True)
 

@@ -33,6 +33,8 @@ new clock are taken (``ros.restartable_action_server``).
     (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
     loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
     scheduling; 0: normal scheduling.
+    ``~transport_tuning`` (bool, true): rospy/actionlib transport tuning (``ros.tuning``); false: public API
+    only, the same behaviour at more CPU and latency.
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
     sent at once); 0: every control step. Feedback at 100 Hz doubled the server's CPU for no reader.
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
@@ -80,14 +82,13 @@ from tutorial_controller.air2.filters import LowPass, SampleClock
 from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND, STEER_JOINTS, WHEEL_COMMAND,
                                                  WHEEL_JOINTS, WHEELS, CrossKinematics)
 from tutorial_controller.air2.sequencer import StopSteerDrive
-from tutorial_controller.air2.switcher import STOP, GoalError, Switcher
+from tutorial_controller.air2.goal_control import SENSORS, Air2Control
+from tutorial_controller.air2.switcher import Switcher
 from tutorial_controller.joint_state import JointStateError, JointStateReader
-from tutorial_controller.control.readings import Readings, Sensor
 from tutorial_controller.resources import package_file
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.node import read_private, run_node
-from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
-from tutorial_controller.control.settle import SettleCheck
+from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
 
 ACTION_NAME = 'air2_control'
 CONTROL_CONFIG = package_file('config', 'air2_control.yaml')
@@ -132,7 +133,7 @@ SERVER_PARAMS = CONTROL_PARAMS + [
     P.Param('imu_time_constant', 0.5, float, P.positive, 's'),
     P.Param('wheel_definition', package_file('config', 'fuzzy', 'air2_wheel_speed.yaml'), str, _is_file),
     P.Param('steering_definition', package_file('config', 'fuzzy', 'air2_steering.yaml'), str, _is_file),
-    P.Param('gains', tuned_gains(), dict, _is_gains, 'mode -> {wheel, steering} law gains'),
+    P.Param('gains', P.Lazy(tuned_gains), dict, _is_gains, 'mode -> {wheel, steering} law gains'),
     P.Param('goal_tolerance', 0.0, float, P.non_negative, 'fraction of the set-point; 0: until preempted'),
     P.Param('settle_time', 1.0, float, P.non_negative, 's'),
 ] + GEOMETRY_PARAMS
@@ -149,52 +150,32 @@ def build_control(settings):
                     settings['steering_definition'], settings['gains'], settings['max_wheel_speed'])
 
 
-def relative_error(goal, feedback, scales):
-    """The largest error of a commanded component as a fraction of it (0 when nothing is commanded)."""
-    worst = 0.0
-    for g, f, scale in zip(goal, feedback, scales):
-        if abs(g) > scale:
-            worst = max(worst, abs(g - f) / abs(g))
-    return worst
-
-
 class Air2ControlServer(ControlServer):
     """The action server; see the module docstring."""
-
-    failure_text = 'controller failed'
 
     def __init__(self, settings):
         from tutorial_controller.msg import MotionControlAction
         try:
-            self.control = build_control(settings)
+            control = build_control(settings)
         except (ValueError, OSError) as error:
             raise P.ParamError(str(error))
-        ControlServer.__init__(self, ACTION_NAME, MotionControlAction, settings['rate'], Readings(
-            [Sensor(key, '%s received' % rospy.resolve_name(key), rospy.resolve_name(key))
-             for key in ('odom', 'imu', 'joint_states')]), settings['liveness_timeout'], settings['realtime_priority'])
-        self._settings = settings
-        self._last_feedback = None     # (ROS time s, mode, phase) of the last feedback sent
-        self._settle = SettleCheck(1.0 if settings['goal_tolerance'] > 0 else 0.0, settings['settle_time'])
-        self._scales = (settings['linear_threshold'], settings['linear_threshold'], settings['angular_threshold'])
+        names = [rospy.resolve_name(key) for key in SENSORS]
+        goal_control = Air2Control(control, settings, lambda: rospy.get_rostime().to_sec(), names)
+        ControlServer.__init__(self, ACTION_NAME, MotionControlAction, goal_control, self._send, settings,
+                               '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % settings['rate'])
+        self._readings = goal_control.readings
         self._imu_lock = threading.Lock()      # leaf lock of the IMU filter's state
         self._imu_filter = LowPass(settings['imu_time_constant'])
         self._imu_clock = SampleClock()        # the filter's dt: header stamps, else reception times
         self._joint_reader = JointStateReader(STEER_JOINTS + WHEEL_JOINTS)
-
-        # Synchronous (ros.publishers.sync_publisher): a queued publisher's last message, the wheels' 0 at
-        # shutdown, can be dropped when rospy closes its connections right after the shutdown hooks.
-        self._wheel_pubs = [sync_publisher(WHEEL_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
-        self._steer_pubs = [sync_publisher(STEER_COMMAND % w, Float64, CONTROLLER_STALL_GUARD) for w in WHEELS]
-        self.watch('odom', rospy.Subscriber('odom', Odometry, self._on_odometry, queue_size=1, tcp_nodelay=True))
-        self.watch('imu', rospy.Subscriber('imu', Imu, self._on_imu, queue_size=10, tcp_nodelay=True))
-        self.watch('joint_states', rospy.Subscriber('joint_states', JointState, self._on_joint_states, queue_size=1,
-                                                    tcp_nodelay=True))
-
-    def ready_text(self):
-        return '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % self._settings['rate']
-
-    def describe(self, goal):
-        return '(%.6g, %.6g, %.6g)' % (goal.x_dot, goal.y_dot, goal.theta_dot)
+        guard = CONTROLLER_STALL_GUARD
+        self._wheel_pubs = [publisher(self.tuning, WHEEL_COMMAND % w, Float64, guard) for w in WHEELS]
+        self._steer_pubs = [publisher(self.tuning, STEER_COMMAND % w, Float64, guard) for w in WHEELS]
+        for key, msg_class, callback, queue_size in (('odom', Odometry, self._on_odometry, 1),
+                                                     ('imu', Imu, self._on_imu, 10),
+                                                     ('joint_states', JointState, self._on_joint_states, 1)):
+            sub = rospy.Subscriber(key, msg_class, callback, queue_size=queue_size, tcp_nodelay=True)
+            self._readings.watch(key, ReaderBehind(self.tuning, sub).behind)
 
     # --- sensors (their own threads; only leaf locks) ---------------------------------------------
     def _on_odometry(self, msg):
@@ -203,7 +184,7 @@ class Air2ControlServer(ControlServer):
         if not all(math.isfinite(v) for v in xi):
             rospy.logwarn_throttle(WARN_PERIOD, '%s: non-finite odometry %r ignored' % (rospy.get_name(), xi))
             return
-        self.readings.put('odom', xi, rospy.get_rostime().to_sec())
+        self._readings.put('odom', xi, rospy.get_rostime().to_sec())
 
     def _on_imu(self, msg):
         received = rospy.get_rostime().to_sec()
@@ -216,7 +197,7 @@ class Air2ControlServer(ControlServer):
         if value is None:
             rospy.logwarn_throttle(WARN_PERIOD, '%s: non-finite IMU theta_dot ignored' % rospy.get_name())
             return
-        self.readings.put('imu', value, received)
+        self._readings.put('imu', value, received)
 
     def _on_joint_states(self, msg):
         try:
@@ -226,74 +207,15 @@ class Air2ControlServer(ControlServer):
             return
         steers = len(STEER_JOINTS)
         reading = (joints['position'][:steers], joints['velocity'][:steers], joints['velocity'][steers:])
-        self.readings.put('joint_states', reading, rospy.get_rostime().to_sec())
+        self._readings.put('joint_states', reading, rospy.get_rostime().to_sec())
 
-    # --- the control-server hooks -----------------------------------------------------------------
-    def accept(self, goal):
-        try:
-            mode = self.control.set_goal(goal.x_dot, goal.y_dot, goal.theta_dot)
-        except GoalError as error:
-            return str(error)
-        rospy.loginfo('%s: goal %s: %s motion', rospy.get_name(), self.describe(goal), mode)
-        return None
-
-    def measure(self, now):
-        values, problem = self.readings.fresh(now.to_sec(), self._settings['sensor_timeout'],
-                                              clock=lambda: rospy.get_rostime().to_sec())
-        if problem:
-            return None, problem
-        odometry, imu, (steering, rates, wheels) = values
-        return mc.Measurement(odometry, imu, steering, rates, wheels), None
-
-    def begin(self, measurement):
-        self._settle.reset()
-        self._last_feedback = None
-
-    def step(self, now, measurement, dt):
-        command = self.control.tick(measurement, dt)
-        if not all(math.isfinite(v) for v in command.steering + command.wheel_speeds):
-            return 'abort', 'controller produced a non-finite command %r' % (command,)
-        for pub, value in zip(self._steer_pubs, command.steering):
+    # --- the control thread -----------------------------------------------------------------------
+    def _send(self, output):
+        if output.steering is not None:
+            for pub, value in zip(self._steer_pubs, output.steering):
+                pub.publish(Float64(value))
+        for pub, value in zip(self._wheel_pubs, output.wheel_speeds):
             pub.publish(Float64(value))
-        for pub, value in zip(self._wheel_pubs, command.wheel_speeds):
-            pub.publish(Float64(value))
-        self._publish_feedback(now.to_sec(), command)
-        tolerance = self._settings['goal_tolerance']
-        if tolerance > 0:
-            if command.mode == STOP:
-                error = max(abs(w) for w in measurement.wheel_speeds) / self._settings['stop_speed']
-            else:
-                error = relative_error(self.control.goal, command.feedback, self._scales) / tolerance
-            if command.phase == 'driving' and self._settle.settled(error, now.to_sec()):
-                return 'succeed', 'within %.1f %% of the goal for %.3f s' % (
-                    100 * tolerance, self._settings['settle_time'])
-        return None
-
-    def _publish_feedback(self, now, command):
-        rate, last = self._settings['feedback_rate'], self._last_feedback
-        if last is not None and rate > 0 and now - last[0] < 1.0 / rate and now >= last[0] \
-                and (command.mode, command.phase) == last[1:]:
-            return
-        self._last_feedback = (now, command.mode, command.phase)
-        feedback = self.feedback_class()
-        feedback.x_dot, feedback.y_dot, feedback.theta_dot = command.feedback
-        feedback.mode, feedback.phase = command.mode, command.phase
-        feedback.steering_angles, feedback.wheel_speeds = command.steering, command.wheel_speeds
-        self.publish_feedback(feedback)
-
-    def safe_stop(self):
-        """The wheels stop (speed 0, which the simulator holds); the servos hold their last commands."""
-        self.control.stop()
-        for pub in self._wheel_pubs:
-            pub.publish(Float64(0.0))
-
-    def restart(self, now):
-        """The new world starts from its measured steering: wheels driving while its servos re-steer would slip."""
-        with self._imu_lock:
-            self._imu_filter.reset()
-            self._imu_clock.reset()
-        self.control.reset()
-        self._last_feedback = None
 
 
 def make_server():

@@ -46,8 +46,9 @@ from tutorial_controller.air2.plant import (PHYSICAL_PARAMS, Air2Plant, body_twi
                                             default_urdf_path, imu_reading)
 from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
-from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
-from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
+from tutorial_controller.ros.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
+from tutorial_controller.ros.tuning.clock import take_over_clock
+from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp
 
 GROUND_TRUTH_TOPIC = 'ground_truth/odom'
 TANK_MARKER_TOPIC = 'tank_marker'
@@ -68,6 +69,7 @@ NODE_PARAMS = [
             '/clock goes to every node: at 200 Hz it was 80 percent of the sends'),
     P.Param('seed', 0, int, None, 'seed of the IMU noise'),
     priority_param("the simulator's"),
+    TUNING_PARAM,
     P.Param('command_timeout', 1.0, float, P.non_negative,
             'a wheel speed command older than this (s of sim time) is replaced by a hold; 0: never'),
     P.Param('publish_tf', True, bool, None, 'broadcast world -> base_link from the ground truth'),
@@ -101,6 +103,7 @@ class Air2Sim(object):
         self._msgs = dict(Clock=Clock, Imu=Imu, JointState=JointState, Odometry=Odometry, TFMessage=TFMessage,
                           TransformStamped=TransformStamped, Marker=Marker)
         self.cfg = cfg
+        self.tuning = Tuning(cfg['transport_tuning'])
         self.use_sim_time = use_sim_time
         self.step_s = 1.0 / cfg['physics_rate']
         self.plant = Air2Plant(cfg['urdf'] or default_urdf_path(), cfg, self.step_s, gui=cfg['gui'])
@@ -126,16 +129,16 @@ class Air2Sim(object):
         self._pending = {}
         self._warn = {kind: WallThrottle(2.0) for kind in ('bad', 'clipped', 'timeout')}
 
-        self.joint_pub = sync_publisher('joint_states', JointState, SIMULATOR_STALL_GUARD)
-        self.imu_pub = sync_publisher('imu', Imu, SIMULATOR_STALL_GUARD)
-        self.truth_pub = sync_publisher(GROUND_TRUTH_TOPIC, Odometry, SIMULATOR_STALL_GUARD)
-        self.tf_pub = sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD) if cfg['publish_tf'] else None
+        self.joint_pub = publisher(self.tuning, 'joint_states', JointState, SIMULATOR_STALL_GUARD)
+        self.imu_pub = publisher(self.tuning, 'imu', Imu, SIMULATOR_STALL_GUARD)
+        self.truth_pub = publisher(self.tuning, GROUND_TRUTH_TOPIC, Odometry, SIMULATOR_STALL_GUARD)
+        self.tf_pub = publisher(self.tuning, '/tf', TFMessage, SIMULATOR_STALL_GUARD) if cfg['publish_tf'] else None
         self.marker_pub = rospy.Publisher(TANK_MARKER_TOPIC, Marker, queue_size=1, latch=True)
         self.clock_pub = None
-        self._set_rostime = None
+        self._set_time = None
         if use_sim_time:
-            self.clock_pub = sync_publisher('/clock', Clock, SIMULATOR_STALL_GUARD)
-            self._set_rostime = take_over_clock()
+            self.clock_pub = publisher(self.tuning, '/clock', Clock, SIMULATOR_STALL_GUARD)
+            self._set_time = take_over_clock(self.tuning)
         self.subscribers = []
         for i, wheel in enumerate(WHEELS):
             for kind, pattern in (('wheel', WHEEL_COMMAND), ('steer', STEER_COMMAND)):
@@ -180,8 +183,8 @@ class Air2Sim(object):
 
     def publish_clock(self):
         t = stamp(self.clock.now_ns)
-        if self._set_rostime is not None:
-            self._set_rostime(t)
+        if self._set_time is not None:
+            self._set_time(t)
         self.clock_pub.publish(self._msgs['Clock'](clock=t))
 
     def publish_joint_states(self, t):

@@ -10,6 +10,9 @@ of ROS time and float seconds of wall time, so the rules are tested without a ma
     How many more /clock messages until ROS time reaches ``due_ns`` (at least 1, at most ``most``).
 ``ClockPeriod``
     The /clock message period, estimated from the times seen and the bytes received between them.
+``JumpDetector``
+    The one test of a restart: a clock that goes back by more than ``JUMP_TOLERANCE_NS`` (one publisher's
+    /clock never goes back; a restarted simulator's starts again near 0).
 ``ClockPace``
     How fast this process's ROS time runs: ROS s per wall s over the last ``PACE_WINDOW_S`` of /clock
     messages as they were handled (``observe(wall, ros_ns)``), once ``PACE_MIN_S`` of them were seen
@@ -18,6 +21,7 @@ of ROS time and float seconds of wall time, so the rules are tested without a ma
 import collections
 
 NS = 1000000000
+JUMP_TOLERANCE_NS = 5000000   # 5 ms
 PACE_WINDOW_S = 2.0     # wall s of /clock messages the pace of ROS time is measured over
 PACE_MIN_S = 0.25       # wall s of them needed before the pace is trusted
 
@@ -85,6 +89,18 @@ class ClockPeriod(object):
         elif elapsed < 0 or bytes_received < last[1]:   # a jump back, a new connection: learn afresh
             self.period_ns = None
         return self.period_ns
+
+
+class JumpDetector(object):
+    def __init__(self, tolerance_ns=JUMP_TOLERANCE_NS):
+        self.tolerance_ns = tolerance_ns
+        self.latest_ns = None
+
+    def observe(self, now_ns):
+        """True when ``now_ns`` is a jump back from the latest time seen."""
+        jumped = self.latest_ns is not None and now_ns < self.latest_ns - self.tolerance_ns
+        self.latest_ns = now_ns
+        return jumped
 
 
 class ClockPace(object):

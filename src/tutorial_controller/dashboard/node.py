@@ -44,7 +44,7 @@ from tutorial_controller.dashboard import validation
 from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, BatchTimes, FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog, StepRecord, UnrolledPath, json_figures
 from tutorial_controller.params import Param, ParamError, one_of, positive
-from tutorial_controller.ros import rospy_internals
+from tutorial_controller.ros.tuning import TUNING_PARAM, Tuning, actions, readers
 from tutorial_controller.ros.node import bad_parameter, read_private
 from tutorial_controller.resources import package_file
 
@@ -70,7 +70,9 @@ PARAMS = [
     Param('port', 8080, int, port_number, 'TCP port; 0 = any free one'),
     Param('bind', '127.0.0.1', str, lambda v: None if v.strip() else 'must not be empty'),
     Param('window', 20.0, float, positive, 's of the servo plot'),
+    TUNING_PARAM,
 ]
+STATUS_FRESH_S = 2.0        # wall s: the server is up while its status (5 Hz) was heard within this
 SERVERS = {'pid': 'TutorialServer', 'fuzzy': 'FuzzyServer', 'air2': 'air2_server'}
 
 
@@ -99,18 +101,14 @@ class Lazy(object):
 class ActionSide(object):
     """The action's client and the goal log fed by its goal, status and result topics."""
 
-    def __init__(self, action, action_class, target_of):
+    def __init__(self, action, action_class, target_of, tuning):
         spec = action_class()
         self.name = rospy.resolve_name(action)
         self.client = actionlib.SimpleActionClient(action, action_class)
         # The client only sends and cancels; what the page shows comes from the server's topics below.
-        # Its feedback subscription would take every control step's feedback (100 Hz on the servo),
-        # which measured 2 % of a core with no page open: it goes (wait_for_server needs it, so the
-        # server's presence is judged by server_up instead).
-        try:
-            rospy_internals.drop_action_client_feedback(self.client)
-        except rospy_internals.InternalsMissing as error:
-            rospy_internals.report_missing(error)
+        # Tuned, its feedback subscription (every control step's feedback) goes.
+        actions.drop_feedback(tuning, self.client)
+        self._status_heard = None   # wall time of the last status message
         self.goals = GoalLog()
         self.changed = threading.Event()
         self._target_of = target_of
@@ -125,6 +123,7 @@ class ActionSide(object):
         self.changed.set()
 
     def _on_status(self, msg):
+        self._status_heard = time.monotonic()
         if self.goals.on_status([(s.goal_id.id, STATE_NAMES.get(s.status, str(s.status)), s.text)
                                  for s in msg.status_list]):
             self.changed.set()
@@ -135,19 +134,17 @@ class ActionSide(object):
             self.changed.set()
 
     def server_up(self):
-        """Whether the server's status was heard and it is connected to our goal topic."""
-        try:
-            return rospy_internals.action_server_heard(self.client)
-        except rospy_internals.InternalsMissing as error:
-            rospy_internals.report_missing(error)
-            return False
+        """Whether the server's status was heard lately."""
+        heard = self._status_heard
+        return heard is not None and time.monotonic() - heard < STATUS_FRESH_S
 
 
 class ServoSide(object):
     """The servo page: /control/error, the goals of pid_control or fuzzy_control, the PID's gains."""
     page = 'servo.html'
 
-    def __init__(self, settings, server):
+    def __init__(self, settings, server, tuning):
+        from geometry_msgs.msg import Vector3
         from tutorial_controller.servo.server import SERVO_PARAMS
         if settings['controller'] == 'pid':
             from tutorial_controller.msg import TutorialAction as action_class, TutorialGoal as goal_class
@@ -158,14 +155,15 @@ class ServoSide(object):
         default_limits = next(p.default for p in SERVO_PARAMS if p.name == 'position_limits')
         self.limits = tuple(float(v) for v in rospy.get_param(server + '/position_limits', default_limits))
         self._goal_class = goal_class
-        self.action = ActionSide(action, action_class, lambda goal: goal.position)
+        self.action = ActionSide(action, action_class, lambda goal: goal.position, tuning)
+        self._tuning = tuning
         self.samples = FrameBuffer(('setpoint', 'position', 'error'))
         self.step = StepRecord()
         # one /control/error per control step of the server: its rate times the samples of a batch
         rate = float(rospy.get_param(server + '/rate', 100.0))
         self.batch_times = BatchTimes(1.0 / rate if rate > 0 else 0.01)
-        # read raw: three float64s, unpacked here rather than through a genpy message at 100 Hz
-        self._error_sub = ('/control/error', rospy.AnyMsg, self._on_error, 50)
+        # tuned, read raw: three float64s, unpacked here rather than through a genpy message at 100 Hz
+        self._error_sub = ('/control/error', rospy.AnyMsg if tuning.enabled else Vector3, self._on_error, 50)
         self.lazy = Lazy(self.action.lazy + [self._error_sub])
         self.gains = Gains(server) if settings['controller'] == 'pid' else None
         self.config = {'page': 'servo', 'controller': settings['controller'], 'action': self.action.name,
@@ -176,11 +174,13 @@ class ServoSide(object):
         # Vector3 has no stamp: when its batch came, in ROS time (the clock is read without building a
         # rospy.Time where ROS time is the wall clock)
         t = time.time() if rospy.rostime.is_wallclock() else rospy.get_rostime().to_sec()
-        try:
-            values = VECTOR3.unpack(rospy_internals.raw_bytes(msg))   # Vector3: setpoint, position, error
-        except rospy_internals.InternalsMissing as error:
-            rospy_internals.report_missing(error)
-            return
+        if isinstance(msg, rospy.AnyMsg):
+            raw = readers.raw_bytes(self._tuning, msg)
+            if raw is None:
+                return
+            values = VECTOR3.unpack(raw)   # Vector3: setpoint, position, error
+        else:
+            values = (msg.x, msg.y, msg.z)
         self._keep(self.batch_times.add(t, values, time.monotonic()))
 
     def _keep(self, samples):
@@ -195,11 +195,8 @@ class ServoSide(object):
         if frame_count % int(FRAME_RATE_HZ) == 1:
             sub = self.lazy.subscriber(self._error_sub[0])
             if sub is not None:
-                try:
-                    rospy_internals.set_receive_batch(sub, ERROR_BATCH_MESSAGES * VECTOR3_MESSAGE_BYTES,
-                                                      ERROR_BATCH_TIMEOUT)
-                except rospy_internals.InternalsMissing as error:
-                    rospy_internals.report_missing(error)
+                readers.receive_batch(self._tuning, sub, ERROR_BATCH_MESSAGES * VECTOR3_MESSAGE_BYTES,
+                                      ERROR_BATCH_TIMEOUT)
 
     def goal(self, request):
         position = validation.setpoint(request.get('setpoint'), self.limits)
@@ -211,7 +208,7 @@ class Air2Side(object):
     """The AIR-2 page: the unrolled path, desired and obtained body velocities, mode and phase, cmd_vel."""
     page = 'air2.html'
 
-    def __init__(self, settings, server):
+    def __init__(self, settings, server, tuning):
         from nav_msgs.msg import Odometry
         from tutorial_controller.air2.switcher import Switcher
         from tutorial_controller.msg import MotionControlAction, MotionControlActionFeedback, MotionControlGoal
@@ -223,7 +220,7 @@ class Air2Side(object):
                                  server_param('max_linear_speed', 0.1), server_param('max_angular_speed', 0.2))
         self._goal_class = MotionControlGoal
         self.action = ActionSide('air2_control', MotionControlAction,
-                                 lambda goal: [goal.x_dot, goal.y_dot, goal.theta_dot])
+                                 lambda goal: [goal.x_dot, goal.y_dot, goal.theta_dot], tuning)
         self.samples = FrameBuffer(('x_dot', 'y_dot', 'theta_dot'))
         self.path = UnrolledPath(float(server_param('tank_radius', 7.5)))
         self._feedback_lock = threading.Lock()
@@ -481,7 +478,8 @@ def main():
     except ParamError as error:
         bad_parameter(error)
     server = settings['server'] or SERVERS[settings['controller']]
-    side = Air2Side(settings, server) if settings['controller'] == 'air2' else ServoSide(settings, server)
+    tuning = Tuning(settings['transport_tuning'])
+    side = (Air2Side if settings['controller'] == 'air2' else ServoSide)(settings, server, tuning)
     dashboard = Dashboard(settings, side)
     try:
         dashboard.listen()

@@ -1,6 +1,6 @@
 """What the page may ask for, checked before anything is sent (pure, no rospy).
 
-Every check is the server's own (``servo.logic.goal_problem``, the AIR-2 ``Switcher``, the ranges the
+Every check is the server's own (``servo.control.goal_problem``, the AIR-2 ``Switcher``, the ranges the
 dynamic_reconfigure server describes), so nothing leaves the dashboard that the server would reject. A
 problem raises ``InputError`` whose text is shown on the page. ``RateLimit`` turns a flood of clicks into a
 message instead of a flood of goals.
@@ -9,7 +9,7 @@ import math
 import time
 
 from tutorial_controller.air2.switcher import GoalError
-from tutorial_controller.servo.logic import goal_problem
+from tutorial_controller.servo.control import goal_problem
 
 
 class InputError(ValueError):

@@ -10,7 +10,7 @@ import threading
 import time
 
 from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
-from tutorial_controller.ros import rospy_internals
+from tutorial_controller.ros.tuning import Tuning, readers
 from tutorial_controller.lab.processes import Running, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
@@ -143,7 +143,7 @@ def feedback_stamp(msg):
     header = getattr(msg, 'header', None)
     if header is not None:
         return header.stamp.to_sec()
-    secs, nsecs = struct.unpack_from('<II', rospy_internals.raw_bytes(msg), 4)   # after header.seq
+    secs, nsecs = struct.unpack_from('<II', readers.raw_bytes(Tuning(True), msg), 4)   # after header.seq
     return secs + 1e-9 * nsecs
 
 

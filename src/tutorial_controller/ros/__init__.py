@@ -1,3 +1,3 @@
-"""rospy infrastructure and nothing else: the control-server base, the restartable action server, the
-control loop, the topic-to-goal client, node start-up, synchronous publishers, and (in ``rospy_internals``)
-every private rospy/actionlib attribute the package relies on. Imports no robot (servo/, air2/) and no lab/."""
+"""The rospy adapter and nothing else: the control server on the goal lifecycle, its step clock and action
+status, the topic-to-goal client, node start-up, real-time scheduling, and (in ``tuning``) every use of
+rospy's and actionlib's private internals. Imports no robot and nothing of ``lab``."""

@@ -1,11 +1,9 @@
 """What the two simulator nodes share on the ROS side: their ``main()`` (``run_simulator``), exact stamps
-from integer nanoseconds (``stamp``), the clock take-over of the node that makes /clock
-(``take_over_clock``) and a wall-clock throttle for warnings in a racing loop (``WallThrottle``).
+from integer nanoseconds (``stamp``) and a wall-clock throttle for warnings in a racing loop (``WallThrottle``).
 """
 import math
 import time
 
-from tutorial_controller.ros import rospy_internals
 
 
 class WallThrottle(object):
@@ -26,18 +24,6 @@ def stamp(ns):
     import rospy
     secs, nsecs = divmod(int(ns), 1000000000)
     return rospy.Time(secs, nsecs)
-
-
-def take_over_clock():
-    """For the node that publishes /clock: it need not also receive its own clock (at rtf 10 that is
-    10,000 messages a second to deserialize). Returns a function that sets this node's ROS time, or None
-    (with one logged error) when rospy's internals are not as expected: then the node receives its own
-    clock like any other."""
-    try:
-        return rospy_internals.take_over_clock()
-    except rospy_internals.InternalsMissing as error:
-        rospy_internals.report_missing(error)
-        return None
 
 
 def run_simulator(node_name, param_specs, sim_class, argv=None):

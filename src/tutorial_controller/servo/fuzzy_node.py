@@ -13,7 +13,7 @@ definition file (config/fuzzy/servo.yaml by default; a QtFuzzyLite ``.fll`` work
     original) or 'clamp' (the input is clamped to the range: scikit-fuzzy).
     ``~gain`` (float, the definition's law.gain: 1/90): ``u += out * gain``.
     ``~output_min`` / ``~output_max`` (float, the definition's law.limits: -pi / pi): clamp of ``u``.
-    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~joint_name``, ``~command_mode``
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~transport_tuning``, ``~joint_name``, ``~command_mode``
     (default 'position' here), ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
 Topics: see ``servo.server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).
@@ -26,7 +26,7 @@ from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, 
                                        package_definition_path)
 from tutorial_controller.params import Param, ParamError, one_of, ordered_limits, positive
 from tutorial_controller.ros.node import read_private, run_node
-from tutorial_controller.servo.logic import COMMAND_MODES
+from tutorial_controller.servo.control import COMMAND_MODES
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 DEFINITION_PARAMS = [

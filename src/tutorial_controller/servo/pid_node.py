@@ -10,7 +10,7 @@ and lets dynamic_reconfigure (cfg/Pid.cfg) change kp, ki and kd at run time with
     ``~tracking_gain`` (1.0): 1/s, back_calculation only.
     ``~derivative_on`` ('error'): 'error' (chapter) | 'measurement' (no derivative kick).
     ``~derivative_filter`` (0.0): s, derivative low-pass time constant; 0 = off.
-    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~joint_name``, ``~command_mode``,
+    Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~transport_tuning``, ``~joint_name``, ``~command_mode``,
     ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
 Topics: see ``servo.server``. Dynamic reconfigure: ``/TutorialServer/set_parameters`` (kp, ki, kd).

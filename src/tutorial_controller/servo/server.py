@@ -1,9 +1,11 @@
-"""Generic preemptible ActionLib servo server: any control law, any action with a ``position`` goal.
+"""The servo's preemptible ActionLib server: any control law, any action with a ``position`` goal.
 
-The chapter's ControllerServer, minus its control law: ``pid_server`` plugs in the PID law, the fuzzy
-server its fuzzy law. The law is any object with ``reset(measurement)`` and
-``update(setpoint, measurement, dt) -> command`` (see ``pid.py``); the server calls it under
-``server.lock``, which a law's owner also takes to change it at run time (dynamic_reconfigure).
+The chapter's ControllerServer, minus its control law: ``pid_node`` plugs in the PID law, ``fuzzy_node`` its
+fuzzy law (any object with ``reset(measurement)`` and ``update(setpoint, measurement, dt) -> command``, see
+``pid.py``). The servo's control (goal check, step, settle, safe command) is the pure
+``servo.control.ServoControl``; this module wires it to rospy on the package's control server
+(``ros.control_server``): the encoder's JointState into its readings, its commands onto ``/motor/servo``
+and ``/control/error``. A law's owner changes the law live under ``server.lock``.
 
 Usage (in a node)::
 
@@ -12,13 +14,12 @@ Usage (in a node)::
     server.start()
     rospy.spin()
 
-Goal switch within one control period: the stock ``SimpleActionServer`` execute-callback pattern waits up
-to 0.1 s after a callback returns before it takes the next goal. This server, on the package's
-control-server base (``ros.control_server``), takes goals in the goal callback instead: the replaced one
-ends PREEMPTED and the first command for the new setpoint is published right there; a control thread on
-ROS time runs the following steps. Every goal ends in a terminal state with a reason text, and every end leaves the servo
-safe (``~command_mode`` velocity: 0; position: hold the measured angle). A ROS time jump back (simulator
-restart) ends the active goal (ABORTED) and the server takes new goals on the new clock.
+A new goal takes over within one control period (the stock ``SimpleActionServer`` execute-callback pattern
+waits up to 0.1 s after a callback returns before it takes the next goal): the replaced one ends PREEMPTED
+and the new setpoint's first command goes out at once. Every goal ends in a terminal state with a reason
+text, and every end leaves the servo safe (``~command_mode`` velocity: 0; position: hold the measured
+angle). A ROS time jump back (simulator restart) ends the active goal (ABORTED) and the server takes new
+goals on the new clock.
 
 :ROS Parameters:
     ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
@@ -28,6 +29,8 @@ restart) ends the active goal (ABORTED) and the server takes new goals on the ne
     (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
     loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
     scheduling; 0: normal scheduling.
+    ``~transport_tuning`` (bool, true): rospy/actionlib transport tuning (``ros.tuning``); false: public API
+    only, the same behaviour at more CPU and latency.
     ``~joint_name`` (str, 'servo_joint'): joint to read in the JointState.
     ``~command_mode`` (str, 'velocity'): what /motor/servo means to the servo: 'velocity' (rad/s)
     or 'position' (rad); decides the safe command.
@@ -52,13 +55,10 @@ from std_msgs.msg import Float64
 
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
-from tutorial_controller.control.readings import Readings, Sensor
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
-from tutorial_controller.ros.publishers import CONTROLLER_STALL_GUARD, sync_publisher
-from tutorial_controller.servo.logic import COMMAND_MODES, goal_problem, safe_command
-from tutorial_controller.control.settle import SettleCheck
+from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
+from tutorial_controller.servo.control import COMMAND_MODES, ENCODER_TOPIC, ServoControl
 
-ENCODER_TOPIC = '/sensor/encoder/servo'
 SERVO_PARAMS = CONTROL_PARAMS + [
     Param('joint_name', 'servo_joint', str, lambda v: None if v else 'must not be empty'),
     Param('command_mode', 'velocity', str, one_of(*COMMAND_MODES)),
@@ -73,28 +73,21 @@ class ServoActionServer(ControlServer):
     """Runs ``law`` on the servo for each goal of ``action_name`` (see the module docstring)."""
 
     def __init__(self, action_name, action_class, law, settings):
-        joint = settings['joint_name']
-        ControlServer.__init__(self, action_name, action_class, settings['rate'], Readings(
-            [Sensor('position', 'reading of %s on %s' % (joint, ENCODER_TOPIC), 'encoder')]),
-            settings['liveness_timeout'], settings['realtime_priority'])
-        self.law = law
         self._settings = settings
-        self._limits = tuple(float(v) for v in settings['position_limits'])
-        self._settle = SettleCheck(settings['goal_tolerance'], settings['settle_time'])
-        self._joint_reader = JointStateReader([joint])
-        # Synchronous publishers (see ros.publishers.sync_publisher): a queued rospy publisher hands each
-        # message to a writer thread, which costs a GIL hand-over per message, CPU and delay. A stalled
-        # subscriber cannot block the control step (run under the action lock): its writes time out.
-        self._command_pub = sync_publisher('/motor/servo', Float64, CONTROLLER_STALL_GUARD)
-        self._error_pub = sync_publisher('/control/error', Vector3, CONTROLLER_STALL_GUARD)
-        self._sensor_sub = self.watch('position', rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state,
-                                                                   queue_size=1, tcp_nodelay=True))
+        control = ServoControl(law, settings, clock=lambda: rospy.get_rostime().to_sec())
+        ControlServer.__init__(self, action_name, action_class, control, self._send, settings,
+                               '%.0f Hz, %s commands' % (settings['rate'], settings['command_mode']))
+        self._joint_reader = JointStateReader([settings['joint_name']])
+        # A stalled subscriber cannot block the control step: tuned, its writes time out (the stall guard);
+        # plain, rospy's queued publishers write from threads of their own.
+        self._command_pub = publisher(self.tuning, '/motor/servo', Float64, CONTROLLER_STALL_GUARD)
+        self._error_pub = publisher(self.tuning, '/control/error', Vector3, CONTROLLER_STALL_GUARD)
+        encoder = rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state, queue_size=1, tcp_nodelay=True)
+        control.readings.watch('position', ReaderBehind(self.tuning, encoder).behind)
 
-    def ready_text(self):
-        return '%.0f Hz, %s commands' % (self._settings['rate'], self._settings['command_mode'])
-
-    def describe(self, goal):
-        return '%.6g' % goal.position
+    @property
+    def law(self):
+        return self.controller.law
 
     # --- encoder (its own thread; only the readings' leaf lock) -----------------------------------
     def _on_joint_state(self, msg):
@@ -102,44 +95,10 @@ class ServoActionServer(ControlServer):
         if problem:
             rospy.logwarn_throttle(WARN_PERIOD, '%s: %s' % (rospy.get_name(), problem))
             return
-        self.readings.put('position', position, rospy.get_rostime().to_sec())
+        self.controller.readings.put('position', position, rospy.get_rostime().to_sec())
 
-    # --- the control-server hooks -----------------------------------------------------------------
-    def accept(self, goal):
-        return goal_problem(goal.position, self._limits)
-
-    def measure(self, now):
-        values, problem = self.readings.fresh(now.to_sec(), self._settings['sensor_timeout'],
-                                              clock=lambda: rospy.get_rostime().to_sec())
-        return (None, problem) if problem else (values[0], None)
-
-    def begin(self, position):
-        self.law.reset(position)
-        self._settle.reset()
-
-    def step(self, now, position, dt):
-        setpoint = self.goal.position
-        command = self.law.update(setpoint, position, dt)
-        if not math.isfinite(command):
-            return 'abort', 'control law returned %r for setpoint %.6g, position %.6g' % (command, setpoint, position)
-        self._command_pub.publish(Float64(command))
-        error = setpoint - position
-        self._error_pub.publish(Vector3(setpoint, position, error))
-        feedback = self.feedback_class()
-        feedback.position = position
-        self.publish_feedback(feedback)
-        if self._settle.settled(error, now.to_sec()):
-            return 'succeed', 'error within %.4f rad for %.3f s' % (
-                self._settings['goal_tolerance'], self._settings['settle_time'])
-        return None
-
-    def restart(self, now):
-        """A new world (simulator restart): the law forgets the old one's state (the PID its integral)."""
-        restart = getattr(self.law, 'restart', None)
-        if restart is not None:
-            restart()
-
-    def safe_stop(self):
-        command = safe_command(self._settings['command_mode'], self.readings.latest('position'))
-        if command is not None:
-            self._command_pub.publish(Float64(command))
+    # --- the control thread -----------------------------------------------------------------------
+    def _send(self, output):
+        self._command_pub.publish(Float64(output.command))
+        if output.error is not None:
+            self._error_pub.publish(Vector3(*output.error))

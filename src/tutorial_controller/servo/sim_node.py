@@ -25,8 +25,9 @@ import time
 from tutorial_controller import params as P
 from tutorial_controller.sim.watchdog import CommandWatchdog, timeout_steps
 from tutorial_controller.ros.realtime import priority_param
-from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
-from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp, take_over_clock
+from tutorial_controller.ros.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
+from tutorial_controller.ros.tuning.clock import take_over_clock
+from tutorial_controller.ros.simulator import WallThrottle, run_simulator, stamp
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
 
@@ -50,6 +51,7 @@ PARAMS = [
     P.Param('clock_rate', 1000.0, float, P.positive, '/clock messages per simulated second (sim time only)'),
     P.Param('start_time', 0.0, float, P.non_negative, 'simulated time at start, s'),
     priority_param("the simulator's"),
+    TUNING_PARAM,
     P.Param('command_timeout', 0.2, float, P.non_negative,
             'a command older than this (s of sim time) is replaced by the safe one (velocity 0, or hold the '
             'measured angle); 0: never'),
@@ -71,6 +73,7 @@ class ServoSim(object):
         from std_msgs.msg import Float64
         self._rospy, self._Clock, self._JointState = rospy, Clock, JointState
         self.cfg = cfg
+        self.tuning = Tuning(cfg['transport_tuning'])
         self.use_sim_time = use_sim_time
         self.step_s = 1.0 / cfg['physics_rate']
         self.plant = ServoPlant(cfg['urdf'] or default_urdf_path(), command_mode=cfg['command_mode'],
@@ -100,13 +103,13 @@ class ServoSim(object):
         self.rejected = 0
         self.watchdog = CommandWatchdog(timeout_steps(cfg['command_timeout'], self.step_s))
 
-        self.encoder_pub = sync_publisher('/sensor/encoder/servo', JointState, SIMULATOR_STALL_GUARD)
+        self.encoder_pub = publisher(self.tuning, '/sensor/encoder/servo', JointState, SIMULATOR_STALL_GUARD)
         self.clock_pub = None
-        self._set_rostime = None
+        self._set_time = None
         if use_sim_time:
-            self.clock_pub = sync_publisher('/clock', Clock, SIMULATOR_STALL_GUARD)
+            self.clock_pub = publisher(self.tuning, '/clock', Clock, SIMULATOR_STALL_GUARD)
             self._clock_msg = Clock()
-            self._set_rostime = take_over_clock()
+            self._set_time = take_over_clock(self.tuning)
         self.command_sub = rospy.Subscriber('/motor/servo', Float64, self._on_command, queue_size=1,
                                             tcp_nodelay=True)
 
@@ -138,9 +141,9 @@ class ServoSim(object):
         t, position, velocity = sample
         if self._noise > 0:
             position += self._rng.gauss(0.0, self._noise)
-        if self._set_rostime is not None:
+        if self._set_time is not None:
             # this node's own ROS time (its log stamps), at the encoder's rate rather than the clock's
-            self._set_rostime(stamp(self.clock.now_ns))
+            self._set_time(stamp(self.clock.now_ns))
         msg = self._JointState()
         msg.header.stamp = t
         msg.name = [self.plant.joint_name]

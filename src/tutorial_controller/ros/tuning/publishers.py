@@ -1,13 +1,11 @@
-"""Synchronous publishers for the nodes that publish at control and simulation rates.
+"""Publishers for the nodes that publish at control and simulation rates.
 
-- ``sync_publisher(topic, msg_class, stall_guard=None)``: a synchronous publisher with TCP_NODELAY (and
-  optionally a ``StallGuard``) on every connection; ``make_synchronous(publisher, stall_guard)`` turns an
-  existing one (actionlib's feedback) into such a one.
+- ``publisher(tuning, topic, msg_class, stall_guard)``: tuned, a synchronous publisher with TCP_NODELAY and
+  the ``StallGuard`` on every connection; plain, a queued rospy publisher (its writer threads never block the
+  caller; it costs CPU and a thread hand-over per message). ``make_synchronous(tuning, publisher,
+  stall_guard)`` turns an existing queued one (actionlib's feedback and result) into a tuned one.
 - A guarded publisher that drops a connection asks the dropped subscriber to connect again
   (``Reconnector``): rospy subscribers do not do it by themselves.
-
-The connection tuning reaches into rospy (``rospy_internals``); where that is not possible the node logs
-one error naming the feature that is off, and messages still flow, only less promptly and unguarded.
 """
 import socket
 import struct
@@ -15,9 +13,10 @@ import threading
 import warnings
 import xmlrpc.client
 
-from tutorial_controller.ros import rospy_internals
+from tutorial_controller.ros.tuning.door import feature
 
-TUNING = 'synchronous publishers (TCP_NODELAY, stall guard)'
+SYNC = 'synchronous publishers (TCP_NODELAY, stall guard)'
+PLAIN_QUEUE_SIZE = 10   # messages a plain publisher's writer thread may hold per connection
 
 
 class StallGuard(object):
@@ -54,16 +53,20 @@ CONTROLLER_STALL_GUARD = StallGuard(send_timeout=0.05, send_buffer=65536)
 SIMULATOR_STALL_GUARD = StallGuard(send_timeout=0.0, send_buffer=262144)
 
 
-def _tune_connections(publisher_impl, stall_guard):
+def connection_sockets(publisher_impl):
+    """The sockets of a publisher's (or subscriber's) connections (rospy ``_TopicImpl.connections[i].socket``)."""
+    return [conn.socket for conn in list(publisher_impl.connections) if getattr(conn, 'socket', None) is not None]
+
+
+@feature(SYNC)
+def _tune_connections(tuner):
     """TCP_NODELAY (rospy sets it only when the subscriber asks, and rospy's own /clock subscriber does
     not: Nagle would then batch the clock), and the stall guard, on every connection of the publisher."""
     try:
-        for sock in rospy_internals.connection_sockets(publisher_impl, TUNING):
+        for sock in connection_sockets(tuner.impl):
             sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-            if stall_guard is not None:
-                stall_guard.apply(sock)
-    except rospy_internals.InternalsMissing as error:
-        rospy_internals.report_missing(error)
+            if tuner.stall_guard is not None:
+                tuner.stall_guard.apply(sock)
     except OSError:   # the connection closed meanwhile: rospy drops it
         pass
 
@@ -157,48 +160,48 @@ class _ConnectionTuner(object):
     """Tunes each new connection of a publisher (see ``_tune_connections``); with a stall guard it also
     brings back dropped subscribers (``Reconnector``)."""
 
-    def __init__(self, stall_guard, publisher_impl=None, topic=None):
-        self.stall_guard, self.impl = stall_guard, publisher_impl
+    def __init__(self, tuning, stall_guard, publisher_impl=None, topic=None):
+        self.tuning, self.stall_guard, self.impl = tuning, stall_guard, publisher_impl
         self.reconnector = Reconnector(topic) if stall_guard is not None and topic else None
 
     def peer_subscribe(self, topic_name, topic_publish, peer_publish):
         if self.impl is not None:
-            _tune_connections(self.impl, self.stall_guard)
+            _tune_connections(self)
 
     def peer_unsubscribe(self, topic_name, num_peers):
         if self.reconnector is not None:
             self.reconnector.dropped()
 
 
-def sync_publisher(topic, msg_class, stall_guard=None, reconnect=True):
-    """A synchronous publisher with TCP_NODELAY on each connection; with a ``stall_guard`` (and
-    ``reconnect``) a dropped subscriber is asked to connect again (``Reconnector``).
+def _queued(tuning, topic, msg_class, stall_guard=None, reconnect=True):
+    import rospy
+    return rospy.Publisher(topic, msg_class, queue_size=PLAIN_QUEUE_SIZE)
+
+
+@feature(SYNC, fallback=_queued)
+def publisher(tuning, topic, msg_class, stall_guard=None, reconnect=True):
+    """Tuned: a synchronous publisher with TCP_NODELAY on each connection; with a ``stall_guard`` (and
+    ``reconnect``) a dropped subscriber is asked to connect again (``Reconnector``). Plain: a queued one.
 
     Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
     connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
-    the loop five times the CPU of writing to the sockets directly (measured as fast as possible with one
-    100 Hz controller listening: 0.093 against 0.018 CPU s per simulated s, 5x against 32x real time). The
-    messages are small and rospy subscribers drain their sockets continuously, so a write does not block;
-    for the one that stops reading, the ``stall_guard``.
+    the loop five times the CPU of writing to the sockets directly (docs/benchmarks.md). The messages are
+    small and rospy subscribers drain their sockets continuously, so a write does not block; for the one
+    that stops reading, the ``stall_guard``.
     """
     import rospy
-    listener = _ConnectionTuner(stall_guard, topic=rospy.names.resolve_name(topic) if reconnect else None)
+    listener = _ConnectionTuner(tuning, stall_guard, topic=rospy.names.resolve_name(topic) if reconnect else None)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', SyntaxWarning)      # rospy's nudge towards queue_size
-        publisher = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
-    try:
-        listener.impl = rospy_internals.publisher_impl(publisher, TUNING)
-    except rospy_internals.InternalsMissing as error:
-        rospy_internals.report_missing(error)
-    return publisher
+        sync = rospy.Publisher(topic, msg_class, subscriber_listener=listener)
+    listener.impl = sync.impl
+    return sync
 
 
-def make_synchronous(publisher, stall_guard=None):
-    """Makes an existing (queued) publisher synchronous, as ``sync_publisher`` would have made it: for
-    connections made from now on."""
-    try:
-        impl = rospy_internals.publisher_impl(publisher, 'synchronous actionlib feedback')
-        rospy_internals.make_queue_synchronous(publisher, _ConnectionTuner(stall_guard, impl, publisher.resolved_name),
-                                               'synchronous actionlib feedback')
-    except rospy_internals.InternalsMissing as error:
-        rospy_internals.report_missing(error)
+@feature(SYNC)
+def make_synchronous(tuning, queued, stall_guard=None):
+    """An existing queued publisher (actionlib's) writes in the caller's thread from now on, with the
+    tuning of ``publisher`` on the connections made from now on."""
+    tuner = _ConnectionTuner(tuning, stall_guard, queued.impl, queued.resolved_name)
+    queued.impl.set_queue_size(None)
+    queued.impl.add_subscriber_listener(tuner)
