@@ -14,6 +14,7 @@
   <arg name="goal_tolerance" default="0.0" doc="fraction of the set-point; > 0: goals succeed once settled"/>
   <arg name="sensor_timeout" default="0.5" doc="s of sensor silence that aborts a goal (sim time)"/>
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>
@@ -26,6 +27,7 @@
   <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
 
   <include file="$(find tutorial_controller)/launch/air2_sim.launch">
+    <arg name="transport_tuning" value="$(arg transport_tuning)"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="gui" value="$(arg gui)"/>
@@ -42,6 +44,7 @@
   <group ns="$(arg ns)">
     <node pkg="tutorial_controller" type="air2_server" name="air2_server" output="$(arg output)"
           respawn="$(arg server_respawn)" respawn_delay="1">
+      <param name="transport_tuning" value="$(arg transport_tuning)"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2_control.yaml"/>
       <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
@@ -52,6 +55,7 @@
     <node if="$(arg client)" pkg="tutorial_controller" type="air2_client" name="air2_client"
           output="$(arg output)"/>
     <node if="$(arg dashboard)" pkg="tutorial_controller" type="dashboard" name="dashboard" output="$(arg output)">
+      <param name="transport_tuning" value="$(arg transport_tuning)"/>
       <param name="controller" value="air2"/>
       <param name="port" value="$(arg port)"/>
       <param name="bind" value="$(arg bind)"/>

@@ -24,6 +24,7 @@
   <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
   <arg name="realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -32,6 +33,7 @@
 
     <node pkg="tutorial_controller" type="air2_sim" name="air2_sim" output="$(arg output)"
           respawn="$(arg respawn)" respawn_delay="1">
+      <param name="transport_tuning" value="$(arg transport_tuning)"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
       <param name="gui" value="$(arg gui)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -51,6 +53,7 @@
 
     <node if="$(arg odometry)" pkg="tutorial_controller" type="air2_odometry" name="air2_odometry"
           output="$(arg output)">
+      <param name="transport_tuning" value="$(arg transport_tuning)"/>
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
     </node>
 

@@ -13,6 +13,7 @@
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn TutorialServer when it dies"/>
   <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>
@@ -25,6 +26,7 @@
   <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
+    <arg name="transport_tuning" value="$(arg transport_tuning)"/>
     <arg name="command_mode" value="velocity"/>
     <arg name="use_sim_time" value="$(arg use_sim_time)"/>
     <arg name="gui" value="$(arg gui)"/>
@@ -39,6 +41,7 @@
 
   <node pkg="tutorial_controller" type="TutorialServer" name="TutorialServer" output="$(arg output)"
         respawn="$(arg server_respawn)" respawn_delay="1">
+    <param name="transport_tuning" value="$(arg transport_tuning)"/>
     <param name="command_mode" value="velocity"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
@@ -51,6 +54,7 @@
         args="-O $(arg bag) /cmd_pos /control/error /motor/servo /sensor/encoder/servo /pid_control/goal /pid_control/result /pid_control/feedback /pid_control/status"/>
 
   <node if="$(arg dashboard)" pkg="tutorial_controller" type="dashboard" name="dashboard" output="$(arg output)">
+    <param name="transport_tuning" value="$(arg transport_tuning)"/>
     <param name="controller" value="pid"/>
     <param name="port" value="$(arg port)"/>
     <param name="bind" value="$(arg bind)"/>

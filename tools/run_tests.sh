@@ -2,12 +2,20 @@
 # Runs the whole suite: the unit tests (pytest, no master) and every test/rostest/*.test with rostest
 # (each starts its own master on a free port, so they run side by side), TEST_JOBS at a time (default 3:
 # a rostest mostly waits on simulated time, so three keep two cores busy). Longest first (by its
-# time-limit), so the last to finish are short. Ends with one line 'summary: N passed, N failed'.
-# Options: --unit-only, --rostest-only, or names of .test files to run only those. TEST_JOBS=1: one by one.
+# time-limit), so the last to finish are short. The scenarios of PLAIN run a second time with the nodes on
+# the public rospy/actionlib API only (transport_tuning:=false; jobs 'name@plain'). Ends with one line
+# 'summary: N passed, N failed'.
+# Options: --unit-only, --rostest-only, or names of .test files to run only those ('name.test@plain': the
+# plain run of one). TEST_JOBS=1: one by one.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${TEST_OUTPUT:-$root/output/test}
 jobs=${TEST_JOBS:-3}
+# the servo's and AIR-2's scenarios of goals, preemption, cancel, bad input, faults and restarts, run again
+# with transport_tuning:=false: the behaviour holds on the public API alone
+PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid_time_jump pid_liveness
+       pid_encoder_timeout pid_convergence fuzzy_preempt servo_sim_watchdog air2_control_preempt
+       air2_control_bad_input air2_control_time_jump)
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
 run_unit=1; run_ros=1; only=()
@@ -40,37 +48,43 @@ pytest_job() {   # $1: unit (test/unit) or install (test/install_space: a second
   echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/$name.times")" > "$out/$name.counts"
 }
 
-rostest_job() {
-  local name=$1 start=$(date +%s) results="$out/rostest/tutorial_controller"
+results_base() {   # $1: a job's name: where rostest writes its results (plain runs apart)
+  case "$1" in *@plain) echo "$out/rostest-plain" ;; *) echo "$out/rostest" ;; esac
+}
+rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tuning:=false)
+  local job=$1 name=${1%@plain} start=$(date +%s) base extra=()
+  base=$(results_base "$job")
+  local results="$base/tutorial_controller"
+  [ "$job" != "$name" ] && extra=(transport_tuning:=false)
   rm -f "$results/rostest-test_rostest_$name.xml"
   for tn in $(grep -o 'test-name="[^"]*"' "$root/test/rostest/$name.test" | cut -d'"' -f2); do
     rm -f "$results/rosunit-$tn.xml"
   done
-  "$root/tools/env.sh" rostest --results-base-dir="$out/rostest" tutorial_controller "$name.test" \
-    > "$out/$name.log" 2>&1
+  "$root/tools/env.sh" rostest --results-base-dir="$base" tutorial_controller "$name.test" ${extra[@]+"${extra[@]}"} \
+    > "$out/$job.log" 2>&1
   local rc=$? p f
   read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" --rostest "$root/test/rostest/$name.test" "$results")
   [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
-  times > "$out/$name.times"
-  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/$name.times")" > "$out/$name.counts"
+  times > "$out/$job.times"
+  echo "$p $f $(( $(date +%s) - start )) $(cpu_seconds "$out/$job.times")" > "$out/$job.counts"
 }
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
-    for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
+    for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
   else
     # longest first: the time-limit each scenario declares
-    mapfile -t -O ${#names[@]} names < <(cd "$root/test/rostest" && for t in *.test; do
-      limit=$(grep -o 'time-limit="[0-9.]*"' "$t" | head -1 | cut -d'"' -f2)
-      echo "${limit:-60} ${t%.test}"; done | sort -k1,1nr -k2,2 | cut -d' ' -f2)
+    mapfile -t -O ${#names[@]} names < <(cd "$root/test/rostest" && for t in *.test "${PLAIN[@]/%/.test@plain}"; do
+      limit=$(grep -o 'time-limit="[0-9.]*"' "${t%@plain}" | head -1 | cut -d'"' -f2)
+      job=${t/.test/}; echo "${limit:-60} $job"; done | sort -k1,1nr -k2,2 | cut -d' ' -f2)
   fi
 fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -80,6 +94,7 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   local name=$1 p=0 f=1 s='?' c='?'
   [ -f "$out/$name.counts" ] && read -r p f s c < "$out/$name.counts"
   local what="rostest $name"
+  [[ "$name" == *@plain ]] && what="rostest ${name%@plain} (transport_tuning:=false)"
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
@@ -111,8 +126,8 @@ done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
     unit|install) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
-    *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/$1.test" \
-         "$out/rostest/tutorial_controller" ;;
+    *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/${1%@plain}.test" \
+         "$(results_base "$1")/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'
 }
 for name in ${failures[@]+"${failures[@]}"}; do echo "FAILED: $name"; why "$name"; done
