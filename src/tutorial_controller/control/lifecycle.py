@@ -177,9 +177,10 @@ class GoalLifecycle(object):
         return actions
 
     # --- when to wake ----------------------------------------------------------------------------------
-    def next_step_ns(self):
-        """ROS time of the next step of the active goal (a waiting goal is taken there), or None."""
-        return self._schedule.due_ns
+    def wake_up_ns(self, status_due_ns=None):
+        """When the control thread is to wake next (ROS ns, or None): at the next step of the active goal (a
+        waiting goal is taken there), else at ``status_due_ns`` (``timing.StepSchedule.wake_up_ns``)."""
+        return self._schedule.wake_up_ns(status_due_ns)
 
     def waiting_for_step(self):
         """A goal waits for the next step of the grid (the flood rule)."""

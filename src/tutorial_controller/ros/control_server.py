@@ -118,11 +118,10 @@ class ControlServer(object):
     def _next_wake(self):
         """(ROS ns of the next wake-up or None, wall timeout): a goal's wake-ups are its steps only."""
         lifecycle = self._lifecycle
-        if lifecycle.active is not None:
-            return lifecycle.next_step_ns(), self._liveness_poll
-        if lifecycle.waiting_for_step() or self._events:
+        if self._events or (lifecycle.active is None and lifecycle.waiting_for_step()):
             return None, 0.0
-        return self._status.due_ns(), IDLE_POLL_S
+        timeout = self._liveness_poll if lifecycle.active is not None else IDLE_POLL_S
+        return lifecycle.wake_up_ns(self._status.due_ns()), timeout
 
     def _handle_events(self):
         lifecycle, actions = self._lifecycle, []
