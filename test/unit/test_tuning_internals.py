@@ -87,3 +87,27 @@ def test_rospy_reads_again_when_a_batched_read_times_out_empty():
     finally:
         reader.close()
         writer.close()
+
+
+def test_every_feature_is_named_in_one_table():
+    """The features the door's functions declare and those ``REQUIRED`` names are the ones ``FEATURES``
+    describes (the names ``TUTORIAL_CONTROLLER_TUNING_OFF`` takes)."""
+    import importlib
+    import inspect
+    from tutorial_controller.ros.tuning.door import FEATURES
+    declared = set()
+    for module in ('publishers', 'clock', 'readers', 'actions'):
+        source = inspect.getsource(importlib.import_module('tutorial_controller.ros.tuning.' + module))
+        module_globals = vars(importlib.import_module('tutorial_controller.ros.tuning.' + module))
+        import re
+        for constant in re.findall(r'@feature\((\w+)', source):
+            declared.add(module_globals[constant])
+    assert declared == set(FEATURES)
+    assert {entry.feature for entry in internals.REQUIRED} <= set(FEATURES)
+
+
+def test_the_environment_switches_features_off_one_by_one(monkeypatch):
+    from tutorial_controller.ros.tuning.door import FEATURES_OFF_ENV
+    monkeypatch.setenv(FEATURES_OFF_ENV, 'clock-batching, raw-reads')
+    tuning = Tuning(True)
+    assert not tuning.is_on('clock-batching') and not tuning.is_on('raw-reads') and tuning.is_on('sync-publishers')

@@ -37,15 +37,23 @@ def air2_launch_real_time_factor():
 
 
 def server_cpu_against_floor():
-    """Issue 13: CPU of a bare rospy /clock node (the floor), the stock execute-callback server,
-    TutorialServer and FuzzyServer side by side on one 1 kHz clock, no goal then a goal held; ratios
-    to the floor measured in the same window, against the targets."""
+    """CPU of a bare rospy /clock node (the floor), the stock execute-callback server, TutorialServer and
+    FuzzyServer, tuned and with ~transport_tuning false, side by side on one 1 kHz clock, no goal then a
+    goal held; ratios to the floor measured in the same window, against the targets."""
     from tutorial_controller.lab import cpu_bench
     return cpu_bench.run()
 
 
+def tuning_features():
+    """What each feature of the transport tuning buys a control server: TutorialServer tuned, plain, and
+    with one feature off at a time, side by side on one 1 kHz clock, no goal then a goal held."""
+    from tutorial_controller.lab import cpu_bench
+    return cpu_bench.tuning_features()
+
+
 BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
     ('server_cpu_against_floor', server_cpu_against_floor),
+    ('tuning_features', tuning_features),
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),
     ('air2_control_tick', air2_control_tick),
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),

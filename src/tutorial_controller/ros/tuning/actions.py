@@ -18,19 +18,17 @@ Server (``actionlib.ActionServer``, after ``start()``):
   would cancel every new goal stamped before the old time; its stamp is brought back to ``now``.
 
 Client (``actionlib.SimpleActionClient``): ``drop_feedback(tuning, client)`` unsubscribes its feedback (a
-server may send it every control step; the dashboard only sends goals), True when done; then
-``server_heard(tuning, client)`` says whether the server's status was heard and it listens to the goals
-(``wait_for_server`` needs the feedback subscription). Plain: ``server_heard`` gives None (ask
-``wait_for_server``).
+server may send it every control step; the dashboard only sends goals), True when done; the client can then
+no longer ``wait_for_server`` (its owner judges the server by the status it hears).
 """
 from tutorial_controller.ros.tuning.door import feature
 from tutorial_controller.ros.tuning.publishers import make_synchronous
 
-SYNC_RESULTS = 'synchronous actionlib feedback and results'
-STATUS_TIMER = 'the control thread sends the action status'
-STATUS_LIST = 'status messages bounded under a goal flood'
-LAST_CANCEL = 'goals after a time jump'
-CLIENT_FEEDBACK = "an action client without feedback"
+SYNC_RESULTS = 'sync-results'
+STATUS_TIMER = 'status-timer'
+STATUS_LIST = 'status-list'
+LAST_CANCEL = 'last-cancel'
+CLIENT_FEEDBACK = 'client-feedback'
 
 
 @feature(SYNC_RESULTS)
@@ -102,9 +100,3 @@ def forget_cancels_after(tuning, server, now):
 def drop_feedback(tuning, client):
     client.action_client.feedback_sub.unregister()
     return True
-
-
-@feature(CLIENT_FEEDBACK)
-def server_heard(tuning, client):
-    inner = client.action_client
-    return inner.last_status_msg is not None and bool(inner.pub_goal.get_num_connections())

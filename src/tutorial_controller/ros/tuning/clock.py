@@ -16,8 +16,8 @@ import socket
 from tutorial_controller.ros.tuning.door import feature
 from tutorial_controller.ros.tuning.publishers import connection_sockets
 
-BATCHING = 'one wake-up per control step on /clock'
-TAKE_OVER = "the simulator's clock take-over"
+BATCHING = 'clock-batching'
+TAKE_OVER = 'clock-take-over'
 CLOCK_MESSAGE_BYTES = 12           # a serialized rosgraph_msgs/Clock: 4-byte length + secs + nsecs
 
 

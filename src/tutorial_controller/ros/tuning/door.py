@@ -5,8 +5,12 @@ private attribute is a ``feature``: while the tuning is on and the feature works
 off, or once the feature's internals were found missing (another rospy or actionlib), its plain path runs
 instead (the ``fallback``). A missing internal is said once, in one error line naming the feature and the
 attribute, and the feature stays off for the rest of the run: never an exception out of this folder.
+
+To measure what one feature buys, the environment variable ``FEATURES_OFF_ENV`` (feature names, comma
+separated) switches features off one by one in a process (the benches use it).
 """
 import functools
+import os
 
 from tutorial_controller.params import Param
 
@@ -15,6 +19,21 @@ def _boolean(value):
     return None if isinstance(value, bool) else 'must be true or false'
 
 
+FEATURES_OFF_ENV = 'TUTORIAL_CONTROLLER_TUNING_OFF'
+# every feature of the tuning: its name (as in FEATURES_OFF_ENV and the error line) and what it does
+FEATURES = {
+    'sync-publishers': 'synchronous publishers with TCP_NODELAY and a stall guard',
+    'sync-results': "actionlib's feedback and results written synchronously",
+    'status-timer': "the control thread sends the action status in place of actionlib's timer",
+    'status-list': 'action status messages bounded under a goal flood',
+    'last-cancel': 'a cancel-all from before a jump back of ROS time forgotten',
+    'clock-batching': 'one wake-up per control step on /clock',
+    'clock-take-over': "the simulator's own clock",
+    'reader-behind': 'a sensor reading in flight is not silence',
+    'batched-reads': 'batched reads of a fast topic',
+    'raw-reads': 'raw reads of a topic (AnyMsg bytes)',
+    'client-feedback': 'an action client without feedback',
+}
 TUNING_PARAM = Param('transport_tuning', True, bool, _boolean,
                      "rospy/actionlib transport tuning (private internals); false: public API only")
 
@@ -24,7 +43,7 @@ class Tuning(object):
 
     def __init__(self, enabled=True, log_error=None):
         self.enabled = bool(enabled)
-        self._off = set()
+        self._off = {name.strip() for name in os.environ.get(FEATURES_OFF_ENV, '').split(',') if name.strip()}
         self._log_error = log_error
 
     def is_on(self, name):
@@ -36,8 +55,9 @@ class Tuning(object):
             return
         self._off.add(name)
         from tutorial_controller.ros.tuning.internals import ACTIONLIB_CHECKED, ROSPY_CHECKED
-        text = ('transport tuning "%s" is off: rospy/actionlib internals not as expected (%s; checked against '
-                'rospy %s, actionlib %s); running on the public API' % (name, error, ROSPY_CHECKED, ACTIONLIB_CHECKED))
+        text = ('transport tuning "%s" (%s) is off: rospy/actionlib internals not as expected (%s; checked against '
+                'rospy %s, actionlib %s); running on the public API' % (name, FEATURES.get(name, name), error,
+                                                                        ROSPY_CHECKED, ACTIONLIB_CHECKED))
         if self._log_error is not None:
             self._log_error(text)
         else:

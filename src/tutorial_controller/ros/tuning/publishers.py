@@ -15,7 +15,7 @@ import xmlrpc.client
 
 from tutorial_controller.ros.tuning.door import feature
 
-SYNC = 'synchronous publishers (TCP_NODELAY, stall guard)'
+SYNC = 'sync-publishers'
 PLAIN_QUEUE_SIZE = 10   # messages a plain publisher's writer thread may hold per connection
 
 

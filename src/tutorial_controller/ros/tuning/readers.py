@@ -24,9 +24,9 @@ from tutorial_controller.ros.tuning.clock import set_receive_options
 from tutorial_controller.ros.tuning.door import feature
 from tutorial_controller.ros.tuning.publishers import connection_sockets
 
-IN_FLIGHT = 'a sensor reading in flight is not silence'
-BATCHED_READS = 'batched reads of a fast topic'
-RAW = 'raw reads of a topic (AnyMsg bytes)'
+IN_FLIGHT = 'reader-behind'
+BATCHED_READS = 'batched-reads'
+RAW = 'raw-reads'
 
 
 class ReaderBehind(object):
