@@ -210,8 +210,8 @@ def drive(relay_path, out_path):
 # --- the report ----------------------------------------------------------------------------------------
 def stop_after_cut(encoder, cut_at, restored_at):
     """How the servo stopped, from the robot's readings (wall, stamp, position, velocity) between 1 s
-    before the cut and the link's return (``command_watchdog.stop_after_last_command``), or None."""
-    from tutorial_controller.sim.watchdog import stop_after_last_command
+    before the cut and the link's return (``lab.stop_trace.stop_after_last_command``), or None."""
+    from tutorial_controller.lab.stop_trace import stop_after_last_command
     return stop_after_last_command([r[1:] for r in encoder if cut_at - 1.0 <= r[0] <= restored_at])
 
 

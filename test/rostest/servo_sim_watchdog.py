@@ -16,7 +16,7 @@ import rostest
 from rostest_support import node_pid
 from servo_sim_support import SimProbe, wait_until
 from servo_test_support import ServoProbe
-from tutorial_controller.sim.watchdog import stop_after_last_command
+from tutorial_controller.lab.stop_trace import stop_after_last_command
 
 GOAL = 1.5             # rad: PID speed about 1.5 * error, below its +-pi clamp, so it changes every step
 KILL_AT = 0.3          # rad: kill the server once the servo is on its way

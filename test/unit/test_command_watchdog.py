@@ -47,7 +47,7 @@ def test_negative_is_refused():
 
 
 def test_the_stop_is_read_off_the_encoder():
-    from tutorial_controller.sim.watchdog import stop_after_last_command
+    from tutorial_controller.lab.stop_trace import stop_after_last_command
     commanded = [(0.01 * k, 0.02 * k, 2.0 - 0.02 * k) for k in range(10)]        # the PID's speed falls
     held = [(0.01 * k, 0.02 * k, 1.75) for k in range(10, 30)]                     # the last command, held
     braking = [(0.30, 0.6, 0.4)]
