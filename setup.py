@@ -1,10 +1,8 @@
 # Used by catkin_python_setup(); do not call directly.
-from setuptools import setup
+from setuptools import find_packages, setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.servo',
-              'tutorial_controller.air2', 'tutorial_controller.ros', 'tutorial_controller.lab',
-              'tutorial_controller.dashboard'],
+    packages=find_packages('src'),   # every folder of the package, so that the install space has them all
     package_dir={'': 'src'},
 ))
