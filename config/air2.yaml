@@ -1,5 +1,5 @@
 # AIR-2 and its tank: the physical values the URDF does not hold, with their reasons. No public
-# specification of AIR-2 exists, so these are chosen (issue 4); urdf/air2.urdf holds masses, geometry,
+# specification of AIR-2 exists, so these are chosen; urdf/air2.urdf holds masses, geometry,
 # joint limits, torques and speeds. Loaded as private params of air2_sim and air2_odometry
 # (launch/air2_sim.launch); the defaults in the code are the same values (test_air2_plant checks).
 
@@ -14,7 +14,7 @@ friction: 0.5
 
 # Magnetic adhesion per wheel: F = F0 / (1 + (gap/g0)^3), 0 beyond max gap.
 adhesion: true
-# Sizing (issue 4): friction must hold twice the weight on a vertical wall, mu * 4 * F0 >= 2 * m * g,
+# Sizing: friction must hold twice the weight on a vertical wall, mu * 4 * F0 >= 2 * m * g,
 # with m = 10 kg: F0 >= 2 * 10 * 9.81 / (0.5 * 4) = 98.1 N. 150 N gives mu * sum(N) = 300 N = 3.06 m g,
 # and the weight's peel-off moment about the lower wheel (10 kg * 9.81 * 0.05 m = 4.9 N m) is small
 # against the upper wheel's pull about it (150 N * 0.36 m = 54 N m).

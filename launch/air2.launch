@@ -1,5 +1,5 @@
 <launch>
-  <!-- AIR-2's scheduled fuzzy controllers (issue 5; docs/air2_control.md): the simulator with its encoder
+  <!-- AIR-2's scheduled fuzzy controllers (docs/air2_control.md): the simulator with its encoder
        odometry (launch/air2_sim.launch), the action server air2_control and the cmd_vel client, all in
        the robot's namespace. Then drive it, e.g. sideways at 5 cm/s:
          rostopic pub -1 /air2/cmd_vel geometry_msgs/Twist '{linear: {x: 0.0, y: 0.05}}'

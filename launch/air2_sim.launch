@@ -1,5 +1,5 @@
 <launch>
-  <!-- AIR-2 on its spherical LPG tank in PyBullet (issue 4; docs/air2_sim.md): the simulator, the encoder
+  <!-- AIR-2 on its spherical LPG tank in PyBullet (docs/air2_sim.md): the simulator, the encoder
        odometry and robot_state_publisher, all in the robot's namespace. launch/air2.launch includes it and
        adds the controllers. Physical values: config/air2.yaml. -->
   <arg name="ns" default="air2" doc="the robot's namespace"/>

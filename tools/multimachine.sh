@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The multi-machine check (issue 9), as root: two network namespaces stand for two machines, "robot"
+# The multi-machine check, as root: two network namespaces stand for two machines, "robot"
 # (master + servo_sim + a robot-local recorder) and "off-board" (TutorialServer + TutorialClient + the
 # driver), each with one end of a veth pair; the other ends meet in a third namespace where a user-space
 # relay (tools/multimachine_relay.py: delay, loss, cuts without netem) passes the frames across.

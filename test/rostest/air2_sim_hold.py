@@ -16,7 +16,7 @@ from air2_test_support import Air2Probe, yaw_between
 
 SETTLE_S = 1.0          # the start places the wheels 1 mm off the steel; adhesion pulls them in
 ATTACHED_BAND = 0.003   # m around the attached height (base at axle height, 2.1 mm inside the wheels' sphere)
-MAX_CREEP_M = 0.005     # over 60 s; issue 4 measured 1-2 mm in 10 s with a placeholder robot
+MAX_CREEP_M = 0.005     # m over 60 s
 MAX_TURN_DEG = 0.5
 FALL_DROP_M = 0.5
 FALL_GAP_M = 0.05

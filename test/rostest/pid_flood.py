@@ -1,29 +1,21 @@
 #!/usr/bin/env python3
-"""A goal flood cannot starve the control loop (issue 9): three action clients at 50 goals/s each and
+"""A goal flood cannot starve the control loop: three action clients at 50 goals/s each and
 /cmd_pos at 50/s (through TutorialClient), 200 goals/s for 10 s, in real time (rtf 1), a goal running
 before; then the same flood again. Judged on the server's own stamps (its per-step action feedback).
 
-Asserted for each flood, the issue's targets: every flood goal ends in a terminal state; at least 95 % of
+Asserted for each flood: every flood goal ends in a terminal state; at least 95 % of
 the control periods have a step; no gap between steps is over two periods; a goal sent after the flood
 gets its first step within one period of leaving this node (its stamp plus the wall time the send
 took). The stamps come from the 1 kHz /clock, so a gap or a take-over read from them is allowed one tick
 (1 ms) per stamp. And the server's RSS comes back to within
-MAX_RSS_GROWTH (the issue's 2 MB) of its level before the first flood, and grows by at most
-MAX_RSS_GROWTH_AGAIN in the second (a leak grows again by as much: before the goals were freed, 2 MB per
-flood for four floods).
+MAX_RSS_GROWTH (2 MB) of its level before the first flood, and grows by at most MAX_RSS_GROWTH_AGAIN in
+the second (a leak grows again by as much).
 
 A longer gap is excused only when the machine had no CPU for it: when one CPU's steal time (the
 hypervisor running something else, ``flood_support.StealMeter``) within the gap covers what the gap is
-over the bound, less one sampling tick. On the 2-core test VM under load that happened about once in ten
-floods (a 104 ms gap with 100 ms of steal on one CPU); on a machine without steal nothing is excused.
-Likewise the steps missed in a gap count as kept for the 95 % when one CPU's steal inside the gap covers
-all the time the gap lost (over one period). In a phase of heavy steal (2026-12-17: 20-30 ms stolen in
-each of 15 gaps of one flood) the share alone was 84-86 % with the server alone on an idle machine.
-
-Measured after the /clock wake-up fix (2026-12-17; 2 cores; the server on SCHED_RR, realtime_priority 10
-in the .test): 97.2-100 % of the periods, gaps 11-20 ms, take-over -9 to +4 ms, idle and under
-tools/load.sh. Before it: 89-99 %, gaps 19-50 ms; normally scheduled 55-85 %, gaps 40-120 ms; before the
-flood work 19 %, gaps of 0.3 s, take-over 1.7 s, results lost. The figures are printed on every run."""
+over the bound, less one sampling tick; on a machine without steal nothing is excused. Likewise the
+steps missed in a gap count as kept for the 95 % when one CPU's steal inside the gap covers all the time
+the gap lost (over one period). The figures are printed on every run (docs/benchmarks.md has them)."""
 import threading
 import time
 import unittest

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Falling behind the clock is not silence (issue 9): at 10x real time, with the default ~sensor_timeout
+"""Falling behind the clock is not silence: at 10x real time, with the default ~sensor_timeout
 (0.5 s of ROS time, 50 ms of wall time), goals through /cmd_pos every simulated second for 200 simulated
 seconds: none is ABORTED (before, 13 of 720 were: "encoder silent" while the encoder was fine). The
 simulator's achieved real-time factor is printed."""

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Liveness on the wall clock (issue 9): the simulator is killed (SIGKILL) mid-goal; its /clock stops, so
+"""Liveness on the wall clock: the simulator is killed (SIGKILL) mid-goal; its /clock stops, so
 no ROS-time timeout can fire. The goal ends ABORTED with the liveness reason within ~liveness_timeout
 (2 s) wall seconds, as the server measured it (the "for N wall s" of its reason), and the safe command
 (velocity 0) is the last command sent."""

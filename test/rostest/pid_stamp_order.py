@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A false time jump is impossible (issue 9): three clients whose clocks run 50 ms ahead, 50 ms behind and
+"""A false time jump is impossible: three clients whose clocks run 50 ms ahead, 50 ms behind and
 level with the server's send 20 goals/s each for 5 s. No goal ends "ROS time jumped back" (only the
 server's own clock going back is a restart); every goal ends in a terminal state; the goals stamped before
 the goal the server holds are canceled on arrival, as actionlib defines (their count is printed); the

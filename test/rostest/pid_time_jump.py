@@ -2,8 +2,8 @@
 """A simulator restart makes ROS time jump back: the goal that was running ends ABORTED with a reason and
 the servo is left safe; the server stays visible to new clients (actionlib status goes on) and takes
 new goals, which SimpleActionServer alone would drop as older than the goals before the jump. The PID's
-integral starts from zero in the new world (issue 9: it carried over, 18.8 % overshoot): the new goal's
-first command is kp * error exactly (its first step neither integrates nor differentiates)."""
+integral starts from zero in the new world (carried over, it overshoots): the new goal's first command
+is kp * error exactly (its first step neither integrates nor differentiates)."""
 import time
 import unittest
 

@@ -5,7 +5,7 @@ Each wheel is pulled toward the tank along the local surface normal with
     F(gap) = F0 / (1 + (gap / g0)^3)   for gap <= max_gap,   0 beyond,
 
 where ``gap`` is the air gap between the wheel's rim and the steel (a penetrating contact counts as 0).
-The sizing rule of issue 4: on a vertical wall the wheels' normal forces sum to the magnetic pull, and
+The sizing rule: on a vertical wall the wheels' normal forces sum to the magnetic pull, and
 friction must hold twice the weight, mu * 4 * F0 >= 2 * m * g.
 """
 

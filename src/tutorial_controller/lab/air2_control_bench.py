@@ -1,4 +1,4 @@
-"""Benchmark of AIR-2's scheduled fuzzy controllers (issue 5): ``run()`` returns a dict of what it measured.
+"""Benchmark of AIR-2's scheduled fuzzy controllers: ``run()`` returns a dict of what it measured.
 
 * ``tick_*``: the per-step compute of the server's pure controller (``ScheduledFuzzyControl.tick``: the
   switcher's check, the sequencer and the active motion controller's 8 fuzzy controllers; the other 16

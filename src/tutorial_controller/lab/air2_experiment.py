@@ -14,9 +14,9 @@ only, the controllers never see it) and the server's feedback, then writes to ``
   time spent re-orienting the wheels (phases stopping + steering), the modes the switcher chose, and the
   largest air gap to the tank. Ground truth comes at 50 Hz: a rise time of 0.00 means within one sample.
 
-The targets of issue 5 are checked and printed: steady-state error <= 5 % of each commanded component,
+The experiment's targets are checked and printed: steady-state error <= 5 % of each commanded component,
 the expected mode throughout every set-point, the robot attached (gap below ``~detach_gap``) all along.
-The components a set-point leaves at 0 are bounded too (issue 10): their mean over the last ``~ss_window``
+The components a set-point leaves at 0 are bounded too: their mean over the last ``~ss_window``
 s within ``DRIFT_LIMIT`` (sideways or forward drift, m/s) or ``SPIN_LIMIT`` (rad/s), so that a robot that
 drifts or spins while it holds another component does not pass.
 Exits 0 when every target is met, 1 otherwise.
@@ -346,7 +346,7 @@ def standalone(real_time_factor=4.0, hold=None):
     everything shut down. Returns True when every target is met."""
     import yaml
     from tutorial_controller.lab import processes
-    session = processes.RosSession('air2_experiment')
+    master = processes.RosSession('air2_experiment')
     # the 2 s sensor timeout: see launch/air2_experiment.launch
     launch = processes.start_launch('air2.launch', real_time_factor='%g' % real_time_factor, client='false',
                                sensor_timeout='2.0')
@@ -360,7 +360,7 @@ def standalone(real_time_factor=4.0, hold=None):
         rows, truth = experiment.run()
     finally:
         processes.stop_process(launch)
-        session.stop()
+        master.stop()
     return write_outputs(rows, truth, experiment.recorded_odometry, settings['output_dir'], settings['tank_radius'])
 
 
@@ -370,7 +370,7 @@ def main():
     ``--standalone [--rtf X] [--hold S]`` it starts its own master and air2.launch (for ``make demo``).
     Exits 0 only when every target is met."""
     import argparse
-    parser = argparse.ArgumentParser(description='AIR-2 five-set-point experiment (issue 5)')
+    parser = argparse.ArgumentParser(description='AIR-2 five-set-point experiment (the chapter\'s Figs. 22-25)')
     parser.add_argument('--standalone', action='store_true', help='start a master and air2.launch first')
     parser.add_argument('--rtf', type=float, default=4.0, help='real-time factor with --standalone')
     parser.add_argument('--hold', type=float, default=None, help='s per set-point with --standalone')

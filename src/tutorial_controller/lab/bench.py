@@ -67,7 +67,7 @@ def main(argv=None):
     unknown = [n for n in names if n not in known]
     if unknown:
         sys.exit('bench: unknown %s; known: %s' % (unknown, known))
-    session = RosSession('bench', use_sim_time=False)
+    master = RosSession('bench', use_sim_time=False)
     figures, failed = {}, False
     try:
         for name, bench in BENCHES:
@@ -82,7 +82,7 @@ def main(argv=None):
                 failed = True
     finally:
         rospy.signal_shutdown('bench done')
-        session.stop()
+        master.stop()
     text = json.dumps(figures, indent=2)
     print(text)
     out_dir = output_dir('bench')

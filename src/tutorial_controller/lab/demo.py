@@ -127,7 +127,7 @@ def main(argv=None):
     chosen = [e for e in EXPERIMENTS if not args.labels or e[0] in args.labels]
     if not chosen:
         parser.error('no experiment named %s; known: %s' % (args.labels, [e[0] for e in EXPERIMENTS]))
-    session = RosSession('demo')
+    master = RosSession('demo')
     ok = True
     try:
         for label, launch_file, setpoints, hold_s in chosen:
@@ -137,5 +137,5 @@ def main(argv=None):
         ok = False
     finally:
         rospy.signal_shutdown('demo done')
-        session.stop()
+        master.stop()
     sys.exit(0 if ok else 1)

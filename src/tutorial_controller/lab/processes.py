@@ -4,7 +4,7 @@ A driver's own patience is wall-clock (``wait_until``); everything it records is
 
 - ``RosSession(node_name, use_sim_time)``: a private master on a free port, this process a node of it.
 - ``start_launch(launch_file, **args)``: ``roslaunch tutorial_controller <file> arg:=value...``, headless
-  on sim time by default, on the session's master.
+  on sim time by default, on the RosSession's master.
 - ``launch_on_own_master(launch_file, **args)``: the same with roslaunch starting a master of its own on a
   free port; returns (process, env for the processes that talk to it).
 - ``stop_process(process)``: SIGINT to its process group (roslaunch stops its nodes), SIGKILL after a
