@@ -66,6 +66,15 @@ MUTANTS = [
            'err_sum = self.err_sum + error * dt',
            'err_sum = self.err_sum + error',
            ['test/unit/test_pid.py'], 'the integral sums errors, not error x dt'),
+    Mutant('pid-gain-change-into-the-integral', SRC + 'pid.py',
+           '        self.transfer = 0.0 if held is None else held - self._terms(error, self.err_sum, self.derivative)\n',
+           '        self.transfer = 0.0\n'
+           '        if held is not None and ki > 0:\n'
+           '            self.err_sum = (held - self._terms(error, 0.0, self.derivative)) / ki\n'
+           "            if self.anti_windup == 'clamp':\n"
+           '                self.err_sum = clamp(self.err_sum, self.output_min, self.output_max)\n',
+           ['test/unit/test_pid.py', 'pid_gain_transfer.test'],
+           'a gain change absorbed into the integral: it holds an offset that the slow integral unwinds'),
     Mutant('fuzzy-rule-consequent-swapped', 'config/fuzzy/servo.yaml',
            '  - [N, P, Z]\n',
            '  - [N, P, NS]\n',

@@ -28,6 +28,8 @@ Options beyond the chapter:
 - ``derivative_on``: ``'error'`` (chapter; a setpoint step kicks the output) or ``'measurement'``
   (``-dy/dt``: no derivative kick).
 - ``derivative_filter``: time constant (s) of a first-order low-pass on the derivative; 0 = none.
+- ``gain_transfer_time``: time constant (s) over which a gain change's step of the output fades in (see
+  ``set_gains``); 0 = the output steps to the new gains at once.
 """
 import math
 
@@ -51,29 +53,34 @@ class PidLaw(object):
 
     def __init__(self, kp=CHAPTER_GAINS['kp'], ki=CHAPTER_GAINS['ki'], kd=CHAPTER_GAINS['kd'],
                  output_min=-math.pi, output_max=math.pi,
-                 anti_windup='clamp', derivative_on='error', derivative_filter=0.0, tracking_gain=1.0):
+                 anti_windup='clamp', derivative_on='error', derivative_filter=0.0, tracking_gain=1.0,
+                 gain_transfer_time=0.5):
         ordered_limits(output_min, output_max)
         if anti_windup not in ANTI_WINDUP_MODES:
             raise ValueError('anti_windup must be one of %s' % ', '.join(ANTI_WINDUP_MODES))
         if derivative_on not in DERIVATIVE_SOURCES:
             raise ValueError('derivative_on must be one of %s' % ', '.join(DERIVATIVE_SOURCES))
-        if derivative_filter < 0 or tracking_gain < 0:
-            raise ValueError('derivative_filter and tracking_gain must be >= 0')
+        if derivative_filter < 0 or tracking_gain < 0 or not gain_transfer_time >= 0:
+            raise ValueError('derivative_filter, tracking_gain and gain_transfer_time must be >= 0')
         self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
         self.output_min, self.output_max = float(output_min), float(output_max)
         self.anti_windup = anti_windup
         self.derivative_on = derivative_on
         self.derivative_filter = float(derivative_filter)
         self.tracking_gain = float(tracking_gain)
+        self.gain_transfer_time = float(gain_transfer_time)
         # The chapter's Initialize: lastError = 0, errSum = 0.
         self.err_sum = 0.0
         self.last_error = 0.0
         self.last_measurement = None
         self.derivative = 0.0   # the (filtered) derivative used in the last output
         self.last_error_for_gains = None   # error of the last step, for bumpless gain changes
+        self.transfer = 0.0   # the part of the output a gain change still holds at the old gains' value
 
     def reset(self, measurement):
-        """Starts a goal: the next step differentiates from here and the integral carries over."""
+        """Starts a goal: the next step differentiates from here; the integral and a gain change's fading
+        transfer carry over (the command is continuous across a goal switch but for kp times the step of
+        the error)."""
         self.last_measurement = measurement
         self.derivative = 0.0
 
@@ -85,9 +92,13 @@ class PidLaw(object):
         self.last_measurement = None
         self.derivative = 0.0
         self.last_error_for_gains = None
+        self.transfer = 0.0
+
+    def _terms(self, error, err_sum, derivative):
+        return self.kp * error + self.ki * err_sum + self.kd * derivative
 
     def _output(self, error, err_sum, derivative):
-        return self.kp * error + self.ki * err_sum + self.kd * derivative
+        return self._terms(error, err_sum, derivative) + self.transfer
 
     def update(self, setpoint, measurement, dt):
         error = setpoint - measurement
@@ -106,6 +117,8 @@ class PidLaw(object):
             self.derivative += dt / (self.derivative_filter + dt) * (raw_derivative - self.derivative)
         else:
             self.derivative = raw_derivative
+        if self.transfer:
+            self.transfer *= math.exp(-dt / self.gain_transfer_time)
 
         err_sum = self.err_sum + error * dt
         if self.anti_windup == 'clamp':
@@ -126,18 +139,22 @@ class PidLaw(object):
         return output
 
     def set_gains(self, kp, ki, kd):
-        """Changes the gains without a bump: the integral absorbs the change of the P and D terms.
+        """Changes the gains without a bump: the output at the last error stays what it was, and the step
+        the new gains make fades in over ``gain_transfer_time`` (exponentially, over the steps that follow).
 
-        Exact while the new ki > 0 and the adjusted integral stays within the anti-windup clamp; with
-        ki = 0 there is no integral to absorb it and the output steps to the new P and D terms.
+        The integral is left alone. Absorbing the step into it (errSum += (old - new terms) / ki) would
+        leave it holding an offset that only the integral itself unwinds: with the chapter's ki 0.1, kp
+        1.5 -> 2.25 at an error of 0.3 rad moves errSum by 2.25 (to its clamp at larger errors), an
+        integral term of 0.23 that the new P term cancels only with the servo 0.1 rad off its goal, for a
+        time of the order of kp / ki = 22 s. The fading transfer is gone after a few time constants,
+        whatever ki is (0 included), and the law is then exactly the new gains' on the same errSum.
         """
         kp, ki, kd = float(kp), float(ki), float(kd)
         if min(kp, ki, kd) < 0 or not all(math.isfinite(g) for g in (kp, ki, kd)):
             raise ValueError('gains must be finite and >= 0, got kp=%r ki=%r kd=%r' % (kp, ki, kd))
         error = self.last_error_for_gains
-        if error is not None and ki > 0:
-            before = self._output(error, self.err_sum, self.derivative)
-            self.err_sum = (before - kp * error - kd * self.derivative) / ki
-            if self.anti_windup == 'clamp':
-                self.err_sum = clamp(self.err_sum, self.output_min, self.output_max)
+        held = None
+        if error is not None and self.gain_transfer_time > 0:
+            held = clamp(self._output(error, self.err_sum, self.derivative), self.output_min, self.output_max)
         self.kp, self.ki, self.kd = kp, ki, kd
+        self.transfer = 0.0 if held is None else held - self._terms(error, self.err_sum, self.derivative)

@@ -143,18 +143,106 @@ def test_derivative_filter_smooths_a_kick():
     assert law.update(1.0, 0.0, 0.01) == pytest.approx(9.0)   # raw 0: decays by alpha
 
 
-def test_gain_change_is_bumpless():
-    law = PidLaw(kp=1.5, ki=0.1, kd=0.0)
+def law_on_the_way(**options):
+    """A law 0.5 s into a step with the servo held at 0.6 (error 0.4 every step)."""
+    law = PidLaw(kp=1.5, ki=0.1, kd=0.0, **options)
     law.reset(0.0)
     for _ in range(50):
         law.update(1.0, 0.6, 0.01)
+    return law
+
+
+def test_gain_change_is_bumpless():
+    law = law_on_the_way()
     before = law.update(1.0, 0.6, 0.01)
     law.set_gains(3.0, 0.5, 0.0)
     after = law.update(1.0, 0.6, 0.0)   # same error, no time elapsed: no bump allowed
     assert after == pytest.approx(before)
-    # and the new gains act from here on: the next steps change by the new ki*e*dt
-    nxt = law.update(1.0, 0.6, 0.01)
-    assert nxt - after == pytest.approx(0.5 * 0.4 * 0.01)
+
+
+def test_gain_change_fades_in_and_leaves_the_integral_alone():
+    law = law_on_the_way(gain_transfer_time=0.5)
+    before = law.update(1.0, 0.6, 0.01)
+    err_sum = law.err_sum
+    law.set_gains(3.0, 0.5, 0.0)
+    assert law.err_sum == err_sum
+    new_gains = lambda: 3.0 * 0.4 + 0.5 * law.err_sum   # noqa: E731 (the law with the new gains, no transfer)
+    held = before - new_gains()
+    # each step takes exp(-dt / 0.5) of what is left of the step the new gains make
+    step = law.update(1.0, 0.6, 0.01)
+    assert step - new_gains() == pytest.approx(held * math.exp(-0.01 / 0.5))
+    for _ in range(300):   # 3 s: six time constants
+        out = law.update(1.0, 0.6, 0.01)
+    assert out - new_gains() == pytest.approx(held * math.exp(-3.01 / 0.5))
+    assert abs(out - new_gains()) < 0.01 * abs(held)
+
+
+def test_a_large_gain_change_does_not_pin_the_integral():
+    # Absorbed into errSum, kp 1.5 -> 2.25 at an error of -1 would need errSum += 7.5: past its clamp.
+    law = PidLaw(kp=1.5, ki=0.1)
+    law.reset(0.0)
+    law.update(-1.0, 0.0, 0.01)
+    err_sum = law.err_sum
+    before = law.update(-1.0, 0.0, 0.0)
+    law.set_gains(2.25, 0.1, 0.0)
+    assert law.err_sum == err_sum
+    assert law.update(-1.0, 0.0, 0.0) == pytest.approx(before)
+
+
+def test_gain_change_with_ki_zero_is_bumpless_too():
+    law = law_on_the_way()
+    before = law.update(1.0, 0.6, 0.01)
+    law.set_gains(3.0, 0.0, 0.0)
+    assert law.update(1.0, 0.6, 0.0) == pytest.approx(before)
+
+
+def test_gain_change_of_a_saturated_output_holds_the_limit():
+    law = PidLaw(kp=10.0, ki=0.1, output_min=-1.0, output_max=1.0)
+    law.reset(0.0)
+    assert law.update(1.0, 0.0, 0.01) == 1.0   # raw 10
+    law.set_gains(5.0, 0.1, 0.0)               # raw 5: saturated still, nothing to fade
+    assert law.update(1.0, 0.0, 0.0) == 1.0
+    law.set_gains(0.5, 0.1, 0.0)               # raw 0.5: fades in from the limit the servo got, not from 5
+    assert law.update(1.0, 0.0, 0.0) == pytest.approx(1.0)
+    assert law.update(1.0, 0.0, 0.01) < 1.0
+
+
+def test_gain_transfer_time_zero_is_a_plain_change():
+    law = law_on_the_way(gain_transfer_time=0.0)
+    before = law.update(1.0, 0.6, 0.01)
+    law.set_gains(3.0, 0.1, 0.0)
+    assert law.update(1.0, 0.6, 0.0) == pytest.approx(before + 1.5 * 0.4)
+
+
+def test_a_restart_drops_a_gain_change_still_fading():
+    law = law_on_the_way()
+    law.set_gains(3.0, 0.5, 0.0)
+    law.restart()
+    law.reset(0.0)
+    assert law.update(1.0, 0.0, 0.0) == pytest.approx(3.0)   # kp * e alone
+
+
+def servo_move(until, change_at=None, new_kp=2.25, goal=-0.5, period=0.01):
+    """The chapter's PID on a servo driven by speed (an integrator, the command held for a period), from
+    0 to ``goal``, kp changed ``change_at`` s into the move (None: never). Returns the error ``until`` s
+    into the move and the largest step of the command after the first."""
+    law, position, commands = PidLaw(), 0.0, []
+    law.reset(position)
+    for k in range(int(round(until / period)) + 1):
+        if change_at is not None and k == int(round(change_at / period)):
+            law.set_gains(new_kp, law.ki, law.kd)
+        commands.append(law.update(goal, position, period if k else 0.0))
+        position += commands[-1] * period
+    return goal - position, max(abs(b - a) for a, b in zip(commands[1:], commands[2:]))
+
+
+def test_a_kp_change_early_in_a_move_leaves_no_lasting_offset():
+    # kp 1.5 -> 2.25 0.33 s into a move to -0.5 (the error about -0.3): 4 s later the servo stands as
+    # close to its goal as without the change, and no command step is a bump (a plain change: 0.23)
+    changed, step = servo_move(4.33, change_at=0.33)
+    unchanged, _ = servo_move(4.33)
+    assert abs(changed) <= abs(unchanged) + 0.02, (changed, unchanged)
+    assert step < 0.05
 
 
 def test_gain_change_rejects_nonsense():
@@ -166,7 +254,9 @@ def test_gain_change_rejects_nonsense():
 
 
 @pytest.mark.parametrize('kwargs', [dict(anti_windup='nope'), dict(derivative_on='x'),
-                                    dict(derivative_filter=-1.0), dict(output_min=2.0, output_max=-2.0)])
+                                    dict(derivative_filter=-1.0), dict(gain_transfer_time=-0.5),
+                                    dict(gain_transfer_time=float('nan')),
+                                    dict(output_min=2.0, output_max=-2.0)])
 def test_constructor_rejects_nonsense(kwargs):
     with pytest.raises(ValueError):
         PidLaw(**kwargs)

@@ -10,6 +10,7 @@ and lets dynamic_reconfigure (cfg/Pid.cfg) change kp, ki and kd at run time with
     ``~tracking_gain`` (1.0): 1/s, back_calculation only.
     ``~derivative_on`` ('error'): 'error' (chapter) | 'measurement' (no derivative kick).
     ``~derivative_filter`` (0.0): s, derivative low-pass time constant; 0 = off.
+    ``~gain_transfer_time`` (0.5): s, time constant over which a live gain change fades in; 0 = at once.
     Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~joint_name``, ``~command_mode``,
     ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
@@ -39,6 +40,7 @@ PID_PARAMS = [
     Param('tracking_gain', 1.0, float, non_negative),
     Param('derivative_on', 'error', str, one_of(*DERIVATIVE_SOURCES)),
     Param('derivative_filter', 0.0, float, non_negative),
+    Param('gain_transfer_time', 0.5, float, non_negative),
 ]
 
 
@@ -55,7 +57,8 @@ def make_law(settings):
     return PidLaw(kp=settings['kp'], ki=settings['ki'], kd=settings['kd'],
                   output_min=settings['output_min'], output_max=settings['output_max'],
                   anti_windup=settings['anti_windup'], derivative_on=settings['derivative_on'],
-                  derivative_filter=settings['derivative_filter'], tracking_gain=settings['tracking_gain'])
+                  derivative_filter=settings['derivative_filter'], tracking_gain=settings['tracking_gain'],
+                  gain_transfer_time=settings['gain_transfer_time'])
 
 
 class PidServer(object):
