@@ -155,6 +155,11 @@ MUTANTS = [
            "            self._clock.take_jump()   # this one\n            rospy.logwarn('%s: ROS time moved backwards",
            "            self._clock.take_jump()   # this one\n            return\n            rospy.logwarn('%s: ROS time moved backwards",
            ['pid_time_jump.test'], 'a simulator restart neither ends the goal nor lets new goals in'),
+    Mutant('time-jump-old-readings-kept', SRC + 'ros/control_server.py',
+           '            self.readings.drop_after(now.to_sec())\n',
+           '',
+           ['pid_restart_before_reading.test'], "a jump back keeps the old world's readings: a goal sent before "
+           "the new simulator's first reading starts from the old world's position"),
     Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'ros/control_loop.py',
            "            self._due = due_ns\n",
            "            self._due = due_ns\n"
