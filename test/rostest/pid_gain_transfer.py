@@ -3,11 +3,12 @@
 
 The goal -0.5 runs twice from the same start (the servo at 0, the integral at 0): once on the chapter's
 gains, then, after a simulator restart (a new world: the server's integral starts from zero), with kp
-1.5 -> 2.25 set 0.33 s into the move. Absorbing ``dkp * e`` into the integral (ki 0.1) would leave it
-holding an offset that the slow integral takes tens of seconds to unwind: the servo creeps. Required: 4 s
-after the change the error is no larger than the unchanged run's at the same time into the move, plus
-0.02 rad; and no command step around the change exceeds pid_reconfigure's bound. Times are the server's
-own: its feedback stamps and the stamp of its log line that reports the new gains.
+1.5 -> 2.25 set 0.33 s into the move (in another new world if it landed too late to be the case).
+Absorbing ``dkp * e`` into the integral (ki 0.1) would leave it holding an offset that the slow integral
+takes tens of seconds to unwind: the servo creeps. Required: 4 s after the change the error is no larger
+than the unchanged run's at the same time into the move, plus 0.02 rad; and no command step around the
+change exceeds pid_reconfigure's bound. Times are the server's own: its feedback stamps and the stamp of
+its log line that reports the new gains.
 """
 import time
 import unittest
@@ -24,9 +25,13 @@ from tutorial_controller.pid import CHAPTER_GAINS
 GOAL = -0.5
 NEW_KP = 2.25
 CHANGE_AFTER = 0.33   # s of ROS time into the move
-CHANGE_WINDOW = (0.25, 0.6)   # where the change must land to be the case (the error still over 0.2 rad)
+# the case: the error at the change still this large (until about 0.6 s into the move), where absorbing
+# dkp * e into the integral leaves an offset beyond the tolerance 4 s later (0.047 rad and more)
+LARGE_ERROR = 0.2     # rad
 LOOK_AFTER = 4.0      # s after the change
+RUN_FOR = 4.8         # s of each move: past the latest change that is the case, plus LOOK_AFTER
 TOLERANCE = 0.02      # rad
+ATTEMPTS = 3          # a change this process made too late (a loaded machine) is tried again, in a new world
 
 
 class GainTransfer(unittest.TestCase):
@@ -58,6 +63,14 @@ class GainTransfer(unittest.TestCase):
     def error_at(run, t):
         return GOAL - min(run, key=lambda s: abs(s[0] - t))[1]
 
+    def new_world(self, probe):
+        """Kills the simulator; roslaunch respawns it: its clock from 0, the servo at 0, and the server
+        starts its integral from zero."""
+        before = rospy.get_rostime().to_sec()
+        rosnode.kill_nodes(['/servo_sim'])
+        self.assertTrue(wait_until(lambda: 0 < rospy.get_rostime().to_sec() < before, 30), 'time never jumped back')
+        self.assertTrue(probe.wait_for_encoder(), 'no reading of the new simulator reached the server')
+
     def test_kp_change_early_in_a_move(self):
         probe, log = ServoProbe(), LogWatch()
         self.assertTrue(probe.wait_for_server() and probe.wait_for_encoder())
@@ -65,24 +78,26 @@ class GainTransfer(unittest.TestCase):
         reconfigure = Client('/TutorialServer', timeout=30)
         self.assertEqual(reconfigure.get_configuration(timeout=10)['kp'], CHAPTER_GAINS['kp'])
 
-        unchanged, _ = self.run_goal(probe, CHANGE_WINDOW[1] + LOOK_AFTER + 0.1)
-
-        before = rospy.get_rostime().to_sec()
-        rosnode.kill_nodes(['/servo_sim'])   # roslaunch respawns it: its clock from 0, the servo at 0
-        self.assertTrue(wait_until(lambda: 0 < rospy.get_rostime().to_sec() < before, 30), 'time never jumped back')
-        self.assertTrue(probe.wait_for_encoder(), 'no reading of the new simulator reached the server')
+        unchanged, _ = self.run_goal(probe, RUN_FOR)
 
         def change(start):
             self.assertTrue(wait_until(lambda: rospy.get_rostime().to_sec() >= start + CHANGE_AFTER, 10))
             self.assertEqual(reconfigure.update_configuration({'kp': NEW_KP})['kp'], NEW_KP)
-        changed, start = self.run_goal(probe, CHANGE_WINDOW[1] + LOOK_AFTER + 0.1, change)
+        for attempt in range(1, ATTEMPTS + 1):
+            self.new_world(probe)
+            said = len(log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP))
+            changed, start = self.run_goal(probe, RUN_FOR, change)
+            self.assertTrue(wait_until(lambda: len(log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP)) > said, 10),
+                            'the server never said it took kp %g' % NEW_KP)
+            change_at = log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP)[said][3] - start
+            error_at_change = self.error_at([s for s in changed if s[0] <= change_at], change_at)
+            if abs(error_at_change) >= LARGE_ERROR and change_at + LOOK_AFTER <= RUN_FOR - 0.05:
+                break
+            print('attempt %d: the change landed %.3f s into the move (error %.4f), too late to be the case' % (
+                attempt, change_at, error_at_change))
+            self.assertEqual(reconfigure.update_configuration({'kp': CHAPTER_GAINS['kp']})['kp'], CHAPTER_GAINS['kp'])
+        self.assertGreaterEqual(abs(error_at_change), LARGE_ERROR, 'no change landed early enough in %d moves' % ATTEMPTS)
 
-        self.assertTrue(log.wait_said('/TutorialServer', 'gains kp %.4g' % NEW_KP))
-        change_at = log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP)[-1][3] - start
-        self.assertTrue(CHANGE_WINDOW[0] <= change_at <= CHANGE_WINDOW[1],
-                        'the change landed %.3f s into the move, not near %.2f s' % (change_at, CHANGE_AFTER))
-
-        error_at_change = self.error_at([s for s in changed if s[0] <= change_at], change_at)
         around = [s for s in changed if change_at - 0.1 <= s[0] <= change_at + 0.1]
         jumps = [(abs(b[2] - a[2]), b[0] - a[0]) for a, b in zip(around, around[1:])]
         bound = max(0.1, 0.5 * (NEW_KP - CHAPTER_GAINS['kp']) * abs(error_at_change))
@@ -95,7 +110,6 @@ class GainTransfer(unittest.TestCase):
         self.assertLess(bump, bound, 'a bump at the gain change: %r' % jumps)
         self.assertLessEqual(abs(late), abs(base) + TOLERANCE,
                              'error %.4f %.1f s after the change, %.4f without it' % (late, LOOK_AFTER, base))
-
 
 if __name__ == '__main__':
     rospy.init_node('pid_gain_transfer_test')
