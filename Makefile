@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench mutants clean multimachine
+.PHONY: setup viz-setup build demo test unit rostest py38 bench mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -28,6 +28,11 @@ unit: build
 rostest: build
 	@bash tools/run_tests.sh --rostest-only
 
+# Noetic's Python: .venv38 from a Python 3.8 interpreter (pyenv's), then every module compiled with it, the
+# stdlib APIs checked against 3.8, and the unit tests that need no ROS run with it (part of `make test`).
+py38:
+	@bash tools/py38.sh
+
 bench: build
 	@tools/env.sh rosrun tutorial_controller bench
 
@@ -37,7 +42,7 @@ mutants: build
 	@/usr/bin/python3 tools/mutants.py
 
 clean:
-	rm -rf .ws output
+	rm -rf .ws .venv38 output
 
 # The multi-machine check (root: network namespaces; 2-4 min; not part of `make test`):
 # tools/multimachine.sh, report in output/multimachine/report.txt.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the whole suite: the unit tests (pytest, no master) and every test/rostest/*.test with rostest
+# Runs the whole suite: the unit tests (pytest, no master), the Python 3.8 check (tools/py38.sh) and every
+# test/rostest/*.test with rostest
 # (each starts its own master on a free port, so they run side by side), TEST_JOBS at a time (default 3:
 # a rostest mostly waits on simulated time, so three keep two cores busy). Longest first (by its
 # time-limit), so the last to finish are short. Ends with one line 'summary: N passed, N failed'.
@@ -28,11 +29,15 @@ cpu_seconds() {   # $1: `times` output (this job's shell, then its children): th
 import re, sys
 print("%.1f" % sum(float(m) * 60 + float(s) for m, s in re.findall(r"(\d+)m([\d.]+)s", sys.stdin.read())))'
 }
-pytest_job() {   # $1: unit (test/unit) or install (test/install_space: a second catkin build)
+pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second catkin build) or py38
   local name=$1 start=$(date +%s) dir=unit
   [ "$name" = install ] && dir=install_space
-  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
-    --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
+  if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
+    bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
+  else
+    "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+      --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
+  fi
   local rc=$? p=0 f=1
   [ -f "$out/$name.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/$name.xml")
   [ $rc -ne 0 ] && [ "$f" -eq 0 ] && f=1
@@ -56,7 +61,7 @@ rostest_job() {
 }
 
 names=()
-[ $run_unit -eq 1 ] && names+=(unit)
+[ $run_unit -eq 1 ] && names+=(unit py38)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
@@ -70,7 +75,7 @@ fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ ! -f "$root/test/rostest/$name.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -82,6 +87,7 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   local what="rostest $name"
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
+  [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -96,7 +102,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  case "$name" in unit|install) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|py38) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -110,7 +116,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|py38) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/$1.test" \
          "$out/rostest/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'
