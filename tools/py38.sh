@@ -19,20 +19,24 @@ find_38() {
   return 1
 }
 
-if ! is_38 "$venv/bin/python"; then
-  python=$(find_38) || { echo "py38: no Python 3.8 interpreter (looked at PY38, pyenv's versions/3.8*, python3.8 on PATH)" >&2; exit 2; }
-  start=$(date +%s.%N)
-  rm -rf "$venv"
-  "$python" -m venv "$venv"
-  echo "py38: made $venv from $python in $(/usr/bin/python3 -c "import sys; print('%.1f' % ($(date +%s.%N) - $start))") s"
-fi
+since() { /usr/bin/python3 -c "import time; print('%.1f' % (time.time() - $1))"; }
 stamp="$venv/.requirements.sha256"
 want=$(sha256sum "$requirements" | cut -d' ' -f1)
-if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+if ! is_38 "$venv/bin/python" || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  python=$(find_38) || { echo "py38: no Python 3.8 interpreter (looked at PY38, pyenv's versions/3.8*, python3.8 on PATH)" >&2; exit 2; }
   start=$(date +%s.%N)
-  "$venv/bin/pip" install -q --disable-pip-version-check -r "$requirements"
+  if ! is_38 "$venv/bin/python"; then
+    rm -rf "$venv"
+    "$python" -m venv --without-pip "$venv"   # the interpreter's own pip installs into it (ensurepip costs more)
+  fi
+  if "$python" -m pip --python "$venv/bin/python" --version > /dev/null 2>&1; then   # pip >= 22.3
+    "$python" -m pip --python "$venv/bin/python" install -q --disable-pip-version-check -r "$requirements"
+  else
+    "$venv/bin/python" -m pip --version > /dev/null 2>&1 || "$venv/bin/python" -m ensurepip -q
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$requirements"
+  fi
   echo "$want" > "$stamp"
-  echo "py38: installed tools/py38-requirements.txt in $(/usr/bin/python3 -c "import sys; print('%.1f' % ($(date +%s.%N) - $start))") s"
+  echo "py38: $venv from $python with tools/py38-requirements.txt in $(since "$start") s"
 fi
 
 left_out=()
