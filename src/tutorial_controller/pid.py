@@ -60,8 +60,10 @@ class PidLaw(object):
             raise ValueError('anti_windup must be one of %s' % ', '.join(ANTI_WINDUP_MODES))
         if derivative_on not in DERIVATIVE_SOURCES:
             raise ValueError('derivative_on must be one of %s' % ', '.join(DERIVATIVE_SOURCES))
-        if derivative_filter < 0 or tracking_gain < 0 or not gain_transfer_time >= 0:
-            raise ValueError('derivative_filter, tracking_gain and gain_transfer_time must be >= 0')
+        if derivative_filter < 0 or tracking_gain < 0:
+            raise ValueError('derivative_filter and tracking_gain must be >= 0')
+        if not 0 <= gain_transfer_time < math.inf:
+            raise ValueError('gain_transfer_time must be finite and >= 0, got %r' % (gain_transfer_time,))
         self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
         self.output_min, self.output_max = float(output_min), float(output_max)
         self.anti_windup = anti_windup

@@ -255,7 +255,7 @@ def test_gain_change_rejects_nonsense():
 
 @pytest.mark.parametrize('kwargs', [dict(anti_windup='nope'), dict(derivative_on='x'),
                                     dict(derivative_filter=-1.0), dict(gain_transfer_time=-0.5),
-                                    dict(gain_transfer_time=float('nan')),
+                                    dict(gain_transfer_time=float('nan')), dict(gain_transfer_time=math.inf),
                                     dict(output_min=2.0, output_max=-2.0)])
 def test_constructor_rejects_nonsense(kwargs):
     with pytest.raises(ValueError):
