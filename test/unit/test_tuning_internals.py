@@ -111,3 +111,8 @@ def test_the_environment_switches_features_off_one_by_one(monkeypatch):
     monkeypatch.setenv(FEATURES_OFF_ENV, 'clock-batching, raw-reads')
     tuning = Tuning(True)
     assert not tuning.is_on('clock-batching') and not tuning.is_on('raw-reads') and tuning.is_on('sync-publishers')
+
+
+def test_every_internal_was_read_in_noetic():
+    """Each entry says whether Noetic's rospy/actionlib have it: a new one must be looked up there first."""
+    assert [entry for entry in internals.REQUIRED if entry.noetic is None] == []
