@@ -7,7 +7,10 @@ const Dash = {
   received: 0,   // messages from the node, for the bench
   on(type, fn) { this.handlers[type] = fn; },
   connect() {
-    const ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws');
+    // a dashboard bound wider than loopback needs its token: the one the page was opened with
+    const token = new URLSearchParams(location.search).get('token');
+    const ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws' +
+      (token ? '?token=' + encodeURIComponent(token) : ''));
     this.ws = ws;
     ws.onopen = () => this.status(true);
     ws.onclose = () => {

@@ -20,6 +20,9 @@ PACKAGE = 'tutorial_controller'
 # pure: no rospy, directly or through the package's own modules
 PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.joint_state',
         'tutorial_controller.control', 'tutorial_controller.sim', 'tutorial_controller.dashboard.step_metrics',
+        'tutorial_controller.dashboard.frames', 'tutorial_controller.dashboard.model',
+        'tutorial_controller.dashboard.validation', 'tutorial_controller.dashboard.panels',
+        'tutorial_controller.dashboard.side', 'tutorial_controller.dashboard.access',
         'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
         'tutorial_controller.servo.control', 'tutorial_controller.air2.kinematics',
         'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',

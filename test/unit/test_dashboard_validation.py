@@ -64,9 +64,3 @@ def test_rate_limit_turns_a_flood_into_a_message():
     now[0] += 1.0
     limit.check('goal')   # a second later it goes again
 
-
-@pytest.mark.parametrize('address,wide', [('127.0.0.1', False), ('127.0.1.1', False), ('localhost', False),
-                                          ('::1', False), ('0.0.0.0', True), ('', True), ('192.168.1.5', True),
-                                          ('::', True)])
-def test_wider_than_loopback(address, wide):
-    assert v.wider_than_loopback(address) is wide

@@ -32,6 +32,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.air2.sim_node': lambda m: m.NODE_PARAMS + m.PHYSICAL_PARAMS,
     'tutorial_controller.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
+    'tutorial_controller.dashboard.node': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
 MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')

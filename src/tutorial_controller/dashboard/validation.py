@@ -65,11 +65,6 @@ def cmd_vel(x_dot, y_dot, theta_dot, switcher):
     return values
 
 
-def wider_than_loopback(address):
-    """Whether a listening address reaches beyond this machine ('' and 0.0.0.0: every interface)."""
-    return not (address in ('localhost', '::1') or address.startswith('127.'))
-
-
 class RateLimit(object):
     """At most ``count`` requests in any ``period`` seconds (wall clock: a person's clicks, not ROS time)."""
 

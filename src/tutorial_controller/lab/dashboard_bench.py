@@ -1,9 +1,9 @@
-"""What the dashboard costs (issue 12), as figures for ``bench`` (not a timed test): the dashboard node's
+"""What the dashboard costs, as figures for ``bench`` (not a timed test): the dashboard node's
 CPU at the servo's 100 Hz with no page open, with one headless browser on the page, and with none again;
 TutorialServer's command period and CPU in the same three windows, side by side, so that the page's effect
 on the controller is a difference measured in one run. Also the frames and points a second the page got.
 
-The browser is Debian's chromium driven by Playwright (``headless_chromium``; the browser tests use it too),
+The browser is Debian's chromium driven by Playwright (``HeadlessChromium``; the browser tests use it too),
 never a browser of Playwright's own download.
 """
 import os
