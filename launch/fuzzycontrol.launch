@@ -26,7 +26,8 @@
   <arg name="rviz" default="false" doc="show the servo in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="dashboard" default="false" doc="serve the browser dashboard (node dashboard) on http://localhost:port/"/>
   <arg name="port" default="8080" doc="dashboard: TCP port (0: any free one; the node sets ~url)"/>
-  <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: anyone who reaches it drives the robot)"/>
+  <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: the page needs a token)"/>
+  <arg name="token" default="" doc="dashboard: the token its page needs (at least 8 characters); empty: none on loopback, a random one printed to the log when bound wider"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
     <arg name="transport_tuning" value="$(arg transport_tuning)"/>
@@ -64,5 +65,6 @@
     <param name="controller" value="fuzzy"/>
     <param name="port" value="$(arg port)"/>
     <param name="bind" value="$(arg bind)"/>
+    <param name="token" type="str" value="$(arg token)"/>
   </node>
 </launch>

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""The AIR-2 page of the dashboard in Debian's chromium against air2.launch (issue 12): x_dot 0.05 sent
+"""The AIR-2 page of the dashboard in Debian's chromium against air2.launch, bound to every interface
+(reached through loopback only), so that it needs its token: without it (or with a wrong one) the page,
+its files and its WebSocket are refused; opened with the token printed in its address, x_dot 0.05 sent
 from the page runs in linear mode (the page says so, as the server's feedback does) and the unrolled path
 grows; beyond the server's speed limits, or not a number: a message and no goal; STOP cancels the goal."""
 import threading
 import time
 import unittest
+from urllib.parse import parse_qs, quote, urlsplit
 
 import rospy
 import rostest
@@ -15,6 +18,12 @@ from dashboard_support import GOAL_STATE, Browser, dashboard_url, screenshot, wa
 from rostest_support import wait_until
 from tutorial_controller.msg import MotionControlActionFeedback, MotionControlActionGoal, MotionControlActionResult
 
+# what becomes of a WebSocket opened from the page's origin
+SOCKET_OUTCOME = '''(url) => new Promise((resolve) => {
+    const socket = new WebSocket(url);
+    socket.onopen = () => { socket.close(); resolve('open'); };
+    socket.onclose = () => resolve('refused');
+})'''
 PATH_EXTENT = '''() => path.length > 1 ? Math.hypot(path[path.length - 1][0] - path[0][0],
                                                     path[path.length - 1][1] - path[0][1]) : 0'''
 
@@ -48,9 +57,11 @@ class Air2Page(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.events = ServerEvents()
-        cls.url = dashboard_url('dashboard/url')
+        served = urlsplit(dashboard_url('dashboard/url'))   # http://<this host>:<port>/?token=...
+        cls.token = parse_qs(served.query).get('token', [''])[0]
+        cls.base = 'http://127.0.0.1:%d/' % served.port
         cls.browser = Browser()
-        cls.page = cls.browser.page(cls.url)
+        cls.page = cls.browser.page(cls.base + '?token=' + quote(cls.token))
 
     @classmethod
     def tearDownClass(cls):
@@ -61,6 +72,30 @@ class Air2Page(unittest.TestCase):
         self.page.fill('#y_dot', y_dot)
         self.page.fill('#theta_dot', theta_dot)
         self.page.click('#send')
+
+    def test_0_without_the_token_page_files_and_socket_are_refused(self):
+        self.assertGreaterEqual(len(self.token), 32, 'no generated token in ~url')
+        self.assertIn('connected', self.page.get_attribute('#conn', 'class'))   # the page opened with it
+        self.browser.context.clear_cookies()   # what the admitted page left: a stranger has none
+        stranger = self.browser.context.new_page()
+        try:
+            for query in ('', '?token=', '?token=' + self.token[:-1], '?token=' + self.token + 'x'):
+                response = stranger.goto(self.base + query)
+                self.assertEqual(response.status, 403, query)
+                self.assertIn('needs its token', stranger.inner_text('body'), query)
+            # the page's files, asked over HTTP (the browser's cache keeps those the admitted page loaded)
+            for path in ('static/air2.js', 'static/dashboard.js?token=wrong'):
+                response = self.browser.context.request.get(self.base + path)
+                self.assertEqual(response.status, 403, path)
+                self.assertIn('needs its token', response.text(), path)
+            socket = 'ws://127.0.0.1:%d/ws' % urlsplit(self.base).port
+            for query in ('', '?token=', '?token=wrong-token-here'):
+                self.assertEqual(stranger.evaluate(SOCKET_OUTCOME, socket + query), 'refused', query)
+            # the same socket with the token opens: what refused the others was the token alone
+            self.assertEqual(stranger.evaluate(SOCKET_OUTCOME, socket + '?token=' + quote(self.token)), 'open')
+        finally:
+            stranger.close()
+        self.assertEqual(self.page.get_attribute('#conn', 'class'), 'connected')
 
     def test_1_x_dot_runs_linear_and_the_path_grows(self):
         page = self.page

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""The servo page of the dashboard in Debian's chromium against tutorial.launch (issue 12): the plot
-receives points; a goal sent from the page goes ACTIVE and the position reaches it; a second goal
-preempts the first; kp changed on the page is what the server reports (and ``dynparam get`` says);
-text, NaN, out-of-limits and a flood of clicks get a message and send nothing the server would reject;
-two tabs at once; a simulator restart shows the abort reason and the page keeps working; a dashboard
-that goes away shows as disconnected. Every check is judged by what the server published (its goal,
-result and /control/error topics), the page by conditions waited for with generous timeouts."""
+"""The servo page of the dashboard in Debian's chromium against tutorial.launch, on loopback (no token
+needed): the plot receives points; a goal sent from the page goes ACTIVE and the position reaches it; a
+second goal preempts the first; kp changed on the page is what the server reports (and ``dynparam get``
+says); text, NaN, out-of-limits and a flood of clicks get a message and send nothing the server would
+reject; two tabs at once; a simulator restart shows the abort reason and the page keeps working; a
+dashboard that goes away shows as disconnected. Every check is judged by what the server published (its
+goal, result and /control/error topics), the page by conditions waited for with generous timeouts."""
 import subprocess
 import threading
 import time
@@ -78,6 +78,7 @@ class ServoPage(unittest.TestCase):
         self.page.click('#send')
 
     def test_1_goal_active_plot_points_position_reached(self):
+        self.assertNotIn('token', self.url, 'on loopback the page needs no token')
         page = self.page
         wait_for(page, "() => document.getElementById('server').textContent === 'up'")
         # the server takes a goal only once it reads the encoder: until then it aborts "no reading yet"
@@ -168,7 +169,7 @@ class ServoPage(unittest.TestCase):
         status, text = self.events.result(active)
         self.assertEqual(status, GoalStatus.ABORTED, text)
         # the server's reason: the jump back, or, when the respawn takes longer than ~liveness_timeout
-        # (2 wall s; seen under load), ROS time or the encoder making no progress; the page shows what it gave
+        # (2 wall s), ROS time or the encoder making no progress; the page shows what it gave
         self.assertTrue('ROS time jumped back' in text or '~liveness_timeout' in text, text)
         wait_for(page, GOAL_STATE, ['-0.500', 'ABORTED', text], timeout_ms=90000)
         # the page goes on with the new simulation, once the server has it: its clock's jump handled (a
