@@ -110,6 +110,14 @@ def test_servo_sim_docs_table_matches_the_specs():
     assert check_mentions(table, PARAMS, 'docs/servo_sim.md') == []
 
 
+def test_dashboard_docs_table_matches_the_specs():
+    from tutorial_controller.dashboard.node import PARAMS
+    text = open(os.path.join(ROOT, 'docs', 'dashboard.md')).read()
+    rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
+    table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
+    assert check_mentions(table, PARAMS, 'docs/dashboard.md') == []
+
+
 def test_pid_cfg_defaults_and_bounds_are_the_specs():
     from tutorial_controller.servo.pid_node import GAIN_MAX, NODE_PARAMS
     specs = {spec.name: spec for spec in NODE_PARAMS}
