@@ -84,6 +84,7 @@ class Dashboard(object):
         import tornado.web
         self.side, self.access, self.bind, self.port = side, access, bind, port
         self.cookie = None   # the token's cookie, named once the port is known
+        self.http_server = None
         self.loop = tornado.ioloop.IOLoop.current()
         self.clients = set()
         self.limit = validation.RateLimit()
