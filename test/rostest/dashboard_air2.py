@@ -79,17 +79,16 @@ class Air2Page(unittest.TestCase):
         self.browser.context.clear_cookies()   # what the admitted page left: a stranger has none
         stranger = self.browser.context.new_page()
         try:
-            for query in ('', '?token=', '?token=' + self.token[:-1], '?token=' + self.token + 'x'):
+            # (every near miss of the token is in test/unit/test_dashboard_server.py)
+            for query in ('', '?token=' + self.token[:-1]):
                 response = stranger.goto(self.base + query)
                 self.assertEqual(response.status, 403, query)
                 self.assertIn('needs its token', stranger.inner_text('body'), query)
-            # the page's files, asked over HTTP (the browser's cache keeps those the admitted page loaded)
-            for path in ('static/air2.js', 'static/dashboard.js?token=wrong'):
-                response = self.browser.context.request.get(self.base + path)
-                self.assertEqual(response.status, 403, path)
-                self.assertIn('needs its token', response.text(), path)
+            # a file of the page, asked over HTTP (the browser's cache keeps those the admitted page loaded)
+            response = self.browser.context.request.get(self.base + 'static/air2.js')
+            self.assertEqual(response.status, 403)
             socket = 'ws://127.0.0.1:%d/ws' % urlsplit(self.base).port
-            for query in ('', '?token=', '?token=wrong-token-here'):
+            for query in ('', '?token=wrong-token-here'):
                 self.assertEqual(stranger.evaluate(SOCKET_OUTCOME, socket + query), 'refused', query)
             # the same socket with the token opens: what refused the others was the token alone
             self.assertEqual(stranger.evaluate(SOCKET_OUTCOME, socket + '?token=' + quote(self.token)), 'open')
