@@ -39,12 +39,12 @@ class RecordingSide(Side):
     page = 'servo.html'
 
     def __init__(self):
-        self.sent, self.held = [], Held()
+        self.sent = []
         self.loop_thread = threading.current_thread()
         requests = {'goal': Request(self.goal, limit='goal'), 'cancel': Request(self.cancel),
                     'gain': Request(self.gain, limit='gain change', blocking=True)}
         super(RecordingSide, self).__init__({'page': 'servo', 'limits': [-1.0, 1.0]}, FrameBuffer(('position',)),
-                                            [Goals(GoalLog(), threading.Event(), lambda: True)], requests, self.held)
+                                            [Goals(GoalLog(), threading.Event(), lambda: True)], requests, Held())
 
     def goal(self, request):
         position = number(request.get('setpoint'), 'set-point')

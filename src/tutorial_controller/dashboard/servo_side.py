@@ -46,7 +46,7 @@ class ServoSide(Side):
         # tuned, read raw: three float64s, unpacked here rather than through a genpy message at 100 Hz
         error = (Subscription(ERROR_TOPIC, rospy.AnyMsg, self._on_raw_error, 50) if raw_reads(tuning)
                  else Subscription(ERROR_TOPIC, Vector3, self._on_error, 50))
-        self._held = HeldSubscriptions(self.action.subscriptions + [error])
+        held = HeldSubscriptions(self.action.subscriptions + [error])
         panels = [self.action.panel(), StepFigures(self.step)]
         requests = {'goal': Request(self.goal, limit='goal'), 'cancel': Request(self.action.cancel)}
         if gains:
@@ -57,7 +57,7 @@ class ServoSide(Side):
                   'server': rospy.resolve_name(server), 'limits': self.limits, 'window': settings['window'],
                   'gains': gains}
         super(ServoSide, self).__init__(config, FrameBuffer(('setpoint', 'position', 'error')), panels, requests,
-                                        self._held)
+                                        held)
 
     def _on_raw_error(self, msg):
         raw = readers.raw_bytes(self._tuning, msg)
@@ -83,7 +83,7 @@ class ServoSide(Side):
         a new socket) the batched reads."""
         self._keep(self.batch_times.flush(time.monotonic()))
         if count % int(FRAME_RATE_HZ) == 1:
-            sub = self._held.subscriber(ERROR_TOPIC)
+            sub = self.held.subscriber(ERROR_TOPIC)
             if sub is not None:
                 readers.receive_batch(self._tuning, sub, ERROR_BATCH_MESSAGES * VECTOR3_MESSAGE_BYTES,
                                       ERROR_BATCH_TIMEOUT)

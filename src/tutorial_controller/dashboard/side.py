@@ -43,15 +43,15 @@ class Side(object):
         self.samples = samples
         self.panels = list(panels)
         self.requests = dict(requests)
-        self._held = held
+        self.held = held
 
     def start(self):
-        if self._held is not None:
-            self._held.start()
+        if self.held is not None:
+            self.held.start()
 
     def stop(self):
-        if self._held is not None:
-            self._held.stop()
+        if self.held is not None:
+            self.held.stop()
 
     def opening(self):
         messages = [dict(self.config, type='hello'),
