@@ -32,6 +32,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.air2.sim_node': lambda m: m.NODE_PARAMS + m.PHYSICAL_PARAMS,
     'tutorial_controller.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
+    'tutorial_controller.dashboard.node': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
 MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
@@ -107,6 +108,14 @@ def test_servo_sim_docs_table_matches_the_specs():
     rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
     table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
     assert check_mentions(table, PARAMS, 'docs/servo_sim.md') == []
+
+
+def test_dashboard_docs_table_matches_the_specs():
+    from tutorial_controller.dashboard.node import PARAMS
+    text = open(os.path.join(ROOT, 'docs', 'dashboard.md')).read()
+    rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
+    table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
+    assert check_mentions(table, PARAMS, 'docs/dashboard.md') == []
 
 
 def test_pid_cfg_defaults_and_bounds_are_the_specs():
