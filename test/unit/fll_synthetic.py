@@ -1,8 +1,8 @@
 """A synthetic FLL engine that exercises what the Debian examples do not: every T-norm and S-norm in every
 role, every defuzzifier, every hedge, weights, heights, lock-range, lock-previous, a finite default, Linear
 and Function terms (test_fll_engine runs it against the fuzzylite program)."""
-from tutorial_controller.fuzzy.engine import INTEGRAL_DEFUZZIFIERS
-from tutorial_controller.fuzzy.fl_ops import SNORMS, TNORMS
+from tutorial_controller.fuzzy.model import INTEGRAL_DEFUZZIFIERS
+from tutorial_controller.fuzzy.norms import SNORMS, TNORMS
 
 T = sorted(TNORMS)
 S = sorted(SNORMS)

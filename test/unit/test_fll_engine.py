@@ -9,9 +9,11 @@ import numpy as np
 import pytest
 
 from fll_synthetic import S, T, synthetic_fll
-from tutorial_controller.fuzzy import IncrementalFuzzyLaw, compile_definition, fl_expression, fl_ops
-from tutorial_controller.fuzzy.fll import run_fuzzylite_file
-from tutorial_controller.fuzzy.fll_reader import read_fll
+from tutorial_controller.fuzzy import IncrementalFuzzyLaw, compile_definition, hedges, norms
+from tutorial_controller.fuzzy.function import Formula
+from tutorial_controller.fuzzy.numeric import ARITHMETIC_ERRORS, IEEE
+from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
+from tutorial_controller.fuzzy import read_fll
 
 TOLERANCE = 1e-6
 assert shutil.which('fuzzylite'), 'the fuzzylite command is missing: run bash tools/setup.sh'
@@ -51,18 +53,18 @@ def test_synthetic_engine_matches_fuzzylite_on_1089_points(reference):
 _REPLACEMENTS = {'Minimum': (lambda a, b: a * b,) * 2, 'Maximum': (lambda a, b: a + b - a * b,) * 2}
 
 
-@pytest.mark.parametrize('name', T + S + sorted(fl_ops.HEDGES))
+@pytest.mark.parametrize('name', T + S + sorted(hedges.HEDGES))
 def test_each_norm_and_hedge_matters_in_the_comparison(reference, monkeypatch, name):
     """Replaced by another formula, the feature makes the comparison fail: it is really exercised."""
     definition, rows = reference
-    if name in fl_ops.HEDGES:
-        monkeypatch.setitem(fl_ops.HEDGES, name, lambda x: min(1.0, x * 1.5) if name != 'any' else 0.5)
+    if name in hedges.HEDGES:
+        monkeypatch.setitem(hedges.HEDGES, name, lambda x: min(1.0, x * 1.5) if name != 'any' else 0.5)
     else:
-        table = fl_ops.TNORMS if name in fl_ops.TNORMS else fl_ops.SNORMS
-        default = (fl_ops.TNORMS['Minimum'], np.minimum) if table is fl_ops.TNORMS else (fl_ops.SNORMS['Maximum'], np.maximum)
+        table = norms.TNORMS if name in norms.TNORMS else norms.SNORMS
+        default = (norms.TNORMS['Minimum'], np.minimum) if table is norms.TNORMS else (norms.SNORMS['Maximum'], np.maximum)
         scalar, array = _REPLACEMENTS.get(name, default)
         monkeypatch.setitem(table, name, scalar)
-        monkeypatch.setitem(fl_ops.ARRAY_NORMS, name, array)
+        monkeypatch.setitem(norms.ARRAY_NORMS, name, array)
     subset = list(range(0, len(POINTS), 25))
     worst = worst_difference(definition, [rows[i] for i in subset], [POINTS[i] for i in subset])
     assert worst > 1e-4, '%s replaced: max difference %.3g, the comparison does not see it' % (name, worst)
@@ -80,19 +82,24 @@ def test_lock_previous_keeps_the_last_output_and_reset_forgets_it():
 
 
 @pytest.mark.parametrize('formula, x, expected', [
-    ('2 ^ 3 ^ 2', 0, 512.0), ('1 + 2 * 3', 0, 7.0), ('(1 + 2) * 3', 0, 9.0), ('~x ^ 2', 3, -9.0),
+    ('2 ^ 3 ^ 2', 0, 512.0), ('1 + 2 * 3', 0, 7.0), ('(1 + 2) * 3', 0, 9.0), ('~x ^ 2', 3, 9.0), ('~x ^ 3', 2, -8.0), ('max(x, 2) + min(x, 2)', 3, 5.0), ('cosh(1013)', 0, math.inf), ('pow(0, ~1)', 0, math.inf),
     ('10 % 4 + x / 2', 3, 3.5), ('fabs(x - 5) + pow(2, 3)', 1, 12.0), ('1 and 0 or 1', 0, 1.0),
     ('!eq(x, 1)', 1, 0.0), ('sin(x) / x', 0, math.nan)])
 def test_function_formulas(formula, x, expected):
-    value = fl_expression.parse(formula, {'x'})({'x': float(x)})
+    formula = Formula(formula, {'x'})
+    try:
+        value = formula.fast({'x': float(x)})
+    except ARITHMETIC_ERRORS:   # the evaluator's rerun: C's result
+        with IEEE():
+            value = float(formula.ieee({'x': float(x)}))
     assert (math.isnan(value) and math.isnan(expected)) or value == pytest.approx(expected)
 
 
 @pytest.mark.parametrize('formula', ["__import__('os')", 'x.__class__', 'open(x)', 'lambda: 1', 'y + 1',
-                                     '-x', '1 +', 'pow(x)'])
+                                     '-x', '1 +', 'pow(x)', '1e-3 * x', 'expm1(x)'])
 def test_function_formulas_outside_the_grammar_are_refused(formula):
     with pytest.raises(ValueError):
-        fl_expression.parse(formula, {'x'})
+        Formula(formula, {'x'})
 
 
 def _servo_like(extra=''):

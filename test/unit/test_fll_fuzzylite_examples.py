@@ -16,7 +16,7 @@ import subprocess
 import numpy as np
 
 from tutorial_controller.fuzzy import compile_definition, load_definition
-from tutorial_controller.fuzzy.fll import run_fuzzylite_file
+from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
 
 TOLERANCE = 1e-6
 MIN_POINTS = 1000

@@ -3,33 +3,39 @@ import copy
 import os
 
 import pytest
+import yaml
 
+from tutorial_controller.fuzzy.formats.yaml_format import definition_from_dict
 from tutorial_controller.fuzzy import FuzzyDefinition, load_definition
 
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
 SERVO = load_definition(SERVO_YAML)
+with open(SERVO_YAML) as _stream:
+    RAW = yaml.safe_load(_stream)
 
 
 def test_servo_file_is_the_chapters_controller():
     assert [v.name for v in SERVO.inputs] == ['e', 'ce']
     assert (SERVO.inputs[0].low, SERVO.inputs[0].high) == (-7.0, 7.0)
-    assert SERVO.inputs[1].terms['N'].trapezoid == (-7.0, -7.0, -1.75, 0.0)
-    assert SERVO.inputs[1].terms['Z'].trapezoid == (-1.75, 0.0, 0.0, 1.75)
+    assert SERVO.inputs[1].terms['N'].kind == 'Trapezoid' and SERVO.inputs[1].terms['N'].params == (-7.0, -7.0, -1.75, 0.0)
+    assert SERVO.inputs[1].terms['Z'].kind == 'Triangle' and SERVO.inputs[1].terms['Z'].params == (-1.75, 0.0, 1.75)
     assert SERVO.output.term_names == ['NB', 'NS', 'Z', 'PS', 'PB']
     assert (SERVO.output.low, SERVO.output.high, SERVO.default) == (-3.5, 3.5, 0.0)
-    assert len(SERVO.rules) == 9 and SERVO.resolution == 200 and SERVO.out_of_range == 'zero'
+    assert len(SERVO.engine.blocks[0].rules) == 9 and SERVO.output.defuzzifier == ('Centroid', 200)
+    assert SERVO.out_of_range == 'zero' and not SERVO.is_general
     assert SERVO.law_gain == pytest.approx(1 / 90.0)
 
 
 def test_digest_follows_content_not_identity():
-    same = FuzzyDefinition.from_dict(SERVO.to_dict())
+    same = definition_from_dict(copy.deepcopy(RAW))
     assert same.digest == SERVO.digest
     assert SERVO.with_out_of_range('clamp').digest != SERVO.digest
     assert SERVO.out_of_range == 'zero'   # with_out_of_range returns a new definition
 
 
 def broken(change):
-    raw = copy.deepcopy(SERVO.to_dict())
+    raw = copy.deepcopy(RAW)
+    raw.setdefault('law', {})
     change(raw)
     return raw
 
@@ -54,7 +60,7 @@ def broken(change):
 ])
 def test_nonsense_is_rejected_with_a_reason(change, message):
     with pytest.raises(ValueError, match=message):
-        FuzzyDefinition.from_dict(broken(change))
+        definition_from_dict(broken(change))
 
 
 def test_a_file_error_names_the_file(tmp_path):

@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 import yaml
 
-from tutorial_controller.fuzzy import CompiledController, build_skfuzzy, compile_definition, load_definition
+import copy
+
+from tutorial_controller.fuzzy.formats.yaml_format import definition_from_dict
+from tutorial_controller.fuzzy import CompiledController, compile_definition, load_definition
+from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
 
 pytestmark = pytest.mark.filterwarnings('ignore::DeprecationWarning')   # skfuzzy's np.maximum call
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
@@ -110,7 +115,7 @@ def test_each_rule_firing_alone(e_term, ce_term):
     assert [names[i] for i, s in enumerate(strengths) if s > 0] == [expected]
     assert strengths[names.index(expected)] == 1.0
     out = controller.evaluate(ONLY[e_term], ONLY[ce_term])
-    assert out == pytest.approx(sampled_centroid(SERVO.output.terms[expected].vertices), abs=1e-12)
+    assert out == pytest.approx(sampled_centroid(SERVO.output.terms[expected].params), abs=1e-12)
 
 
 def test_a_fully_fired_big_term_has_fuzzylites_sampled_centroid():
@@ -165,9 +170,36 @@ def test_clamp_mode_evaluates_at_the_range_end():
     assert controller.evaluate(-8.0, 0.0) == pytest.approx(-1.75)
 
 
-def test_nan_input_is_an_error_not_a_silent_zero():
-    with pytest.raises(ValueError, match='NaN'):
-        compile_definition(SERVO).evaluate(float('nan'), 0.0)
+def test_a_nan_input_gives_what_the_general_engine_gives():
+    """fuzzylite's Minimum skips NaN: with e NaN the rules fire on ce alone (the servers hold on NaN)."""
+    value = compile_definition(SERVO).evaluate(float('nan'), 0.0)
+    assert value == GeneralController(SERVO).evaluate(float('nan'), 0.0) and math.isfinite(value)
+
+
+def _near_breakpoints(definition):
+    """Every vertex of every input term, and points 1e-7 .. 1e-5 either side of it (where fuzzylite's
+    1e-6 tolerance decides), plus a grid over and beyond each range."""
+    axes = []
+    for variable in definition.inputs:
+        values = set(np.linspace(variable.low - 1.0, variable.high + 1.0, 23).tolist())
+        for term in variable.terms.values():
+            for vertex in term.params:
+                for offset in (0.0, 1e-7, 5e-7, 9.9e-7, 1e-6, 1.01e-6, 2e-6, 1e-5):
+                    values.update((vertex - offset, vertex + offset))
+        axes.append(sorted(values))
+    return axes
+
+
+@pytest.mark.parametrize('definition', [SERVO, SERVO_CLAMP], ids=['zero', 'clamp'])
+def test_the_fast_path_is_bit_identical_to_the_general_engine(definition):
+    fast, general = compile_definition(definition), GeneralController(definition)
+    assert isinstance(fast, CompiledController)
+    first, second = _near_breakpoints(definition)
+    points = [(e, ce) for e in first for ce in second[::3]] + [(e, ce) for e in first[::3] for ce in second]
+    assert len(points) > 5000
+    different = [(p, fast.evaluate(*p), general.evaluate(*p)) for p in points
+                 if repr(fast.evaluate(*p)) != repr(general.evaluate(*p))]
+    assert not different, different[:5]
 
 
 def test_compiled_matches_scikit_fuzzy_compute_in_clamp_mode():
@@ -219,18 +251,18 @@ def test_compile_is_cached_by_digest_and_thread_safe():
 
 
 def test_product_and_three_inputs_take_the_generic_path():
-    raw = SERVO.to_dict()
+    raw = copy.deepcopy(SERVO_RAW)
     raw['and'] = 'product'
-    product = compile_definition(type(SERVO).from_dict(raw))
+    product = compile_definition(definition_from_dict(raw))
     mu_e, mu_ce = 0.5, 0.75   # e = -0.875: N 0.5, Z 0.5; ce = 0.4375: Z 0.75, P 0.25
     strengths = product.firing_strengths(-0.875, 0.4375)
     names = SERVO.output.term_names
     assert strengths[names.index('NS')] == pytest.approx(mu_e * mu_ce)
-    raw = SERVO.to_dict()
+    raw = copy.deepcopy(SERVO_RAW)
     raw['inputs'].append({'name': 'bias', 'range': [-1, 1],
                           'terms': {'whole': ['trapezoid', -1, -1, 1, 1]}})
     raw['rules'] = [row[:2] + ['whole', row[2]] for row in raw['rules']]
-    three = CompiledController(type(SERVO).from_dict(raw))
+    three = CompiledController(definition_from_dict(raw))
     servo = compile_definition(SERVO)
     for e, ce in [(0.5, 0.3), (-2.0, 1.0), (3.0, -0.2)]:
         assert three.evaluate(e, ce, 0.0) == pytest.approx(servo.evaluate(e, ce), abs=1e-12)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tutorial_controller.fuzzy import compile_definition, load_definition, to_fll
-from tutorial_controller.fuzzy.fll import run_fuzzylite
+from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite
 
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')
 SERVO = load_definition(SERVO_YAML)

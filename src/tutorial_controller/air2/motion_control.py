@@ -30,8 +30,8 @@ import math
 
 from tutorial_controller.air2 import sequencer as seq
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP
-from tutorial_controller.fuzzy.compiled import compile_definition
-from tutorial_controller.fuzzy.files import load_definition
+from tutorial_controller.fuzzy import compile_definition
+from tutorial_controller.fuzzy import load_definition
 from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 
 MOTION_MODES = (LINEAR, ORIENTATION, FREE)

@@ -1,25 +1,25 @@
-"""Fuzzy controllers defined with scikit-fuzzy from YAML and evaluated fast (pure Python, no rospy).
+"""Fuzzy controllers: one engine model evaluated as fuzzylite 6.0 does, read from YAML, FLL, FIS or FCL
+(pure Python, no rospy).
 
-Typical use (one compiled controller per definition; share it freely, it is stateless)::
+Typical use (one compiled controller per definition; a fast-path one is stateless and shared)::
 
     from tutorial_controller.fuzzy import load_definition, compile_definition
-    definition = load_definition('config/fuzzy/servo.yaml')       # or FuzzyDefinition.from_dict(d)
+    definition = load_definition('config/fuzzy/servo.yaml')       # .yaml .yml .fll .fis .fcl
     controller = compile_definition(definition)                    # cached by definition.digest
     out = controller.evaluate(e, ce)                              # one float, a few microseconds
     law = IncrementalFuzzyLaw(controller)                          # the chapter's u += out/90 servo law
 
-Modules: ``definition`` (YAML format, validation, ``build_skfuzzy``), ``membership`` (shapes),
-``compiled`` (exact fast evaluation, ``evaluate_reference``), ``fll`` (``to_fll`` export), ``law``;
-``files`` (``load_definition`` dispatches on the extension), ``fll_reader`` (``.fll`` files, what QtFuzzyLite saves) and
-the general engine for FLL beyond the YAML format: ``engine`` (fuzzylite 6.0's inference), ``fl_terms``,
-``fl_ops`` (tolerant comparisons, norms, hedges), ``fl_expression`` (safe Function formulas).
+Modules: ``model`` (the engine: variables, rule blocks; ``build_engine``), ``terms`` (the term library),
+``norms``, ``hedges``, ``function`` (Function formulas), ``rules`` (rule text), ``numeric`` (fuzzylite's
+tolerant comparisons, C's arithmetic), ``defuzzifiers``, ``engine`` (the general evaluator),
+``compiled`` (the fast path, an optimiser of the model), ``definition`` (an engine with the law's
+defaults), ``formats`` (readers and writers: ``yaml_format``, ``fll``, ``fis``, ``fcl``), ``law``.
 """
-from tutorial_controller.fuzzy.compiled import CompiledController, compile_definition, evaluate_reference
-from tutorial_controller.fuzzy.definition import OUT_OF_RANGE_MODES, FuzzyDefinition, build_skfuzzy, package_definition_path
-from tutorial_controller.fuzzy.files import load_definition
-from tutorial_controller.fuzzy.fll import to_fll
+from tutorial_controller.fuzzy.compiled import CompiledController, compile_definition
+from tutorial_controller.fuzzy.definition import OUT_OF_RANGE_MODES, FuzzyDefinition, package_definition_path
+from tutorial_controller.fuzzy.formats import load_definition
+from tutorial_controller.fuzzy.formats.fll import read_fll, to_fll
 from tutorial_controller.fuzzy.law import IncrementalFuzzyLaw
 
 __all__ = ['CompiledController', 'FuzzyDefinition', 'IncrementalFuzzyLaw', 'OUT_OF_RANGE_MODES',
-           'build_skfuzzy', 'compile_definition', 'evaluate_reference', 'load_definition',
-           'package_definition_path', 'to_fll']
+           'compile_definition', 'load_definition', 'package_definition_path', 'read_fll', 'to_fll']

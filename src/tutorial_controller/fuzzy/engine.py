@@ -1,524 +1,255 @@
-"""The general fuzzy engine: fuzzylite 6.0's inference, reimplemented for what FLL files use (pure, no rospy).
+"""The general evaluator: fuzzylite 6.0's ``Engine::process`` over the engine model (pure, no rospy).
 
-``build_engine(spec)`` validates an engine description (the JSON-able dict ``fll_reader`` makes from an
-FLL file; see ``FuzzyDefinition`` for where it lives) into an ``Engine``; problems raise ``EngineError``
-with ``where``, the path of the offending item (e.g. ``('rule_blocks', 0, 'rules', 3)``), which the reader
-turns into a file line. ``GeneralController(engine)`` evaluates it the way fuzzylite's ``Engine::process``
-does:
+``GeneralController(definition)`` evaluates ``definition.engine`` as fuzzylite does:
 
-1. inputs take their values (bounded to the range if ``lock-range``);
+1. inputs take their values (bounded to the range with ``lock-range``; NaN is a value like any other);
 2. every enabled rule block fires its rules in order (activation General): degree = weight * antecedent
-   (conjunction for ``and``, disjunction for ``or``, hedges applied from the term outwards; a proposition
-   on an output variable reads that output's activation so far, which chains rules); a rule with degree
-   > 0 (fuzzylite's tolerant ``>``) adds (term, degree, implication) to each output it concludes;
-3. every enabled output is defuzzified in order: integral defuzzifiers (Centroid, Bisector,
-   MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum) sample the aggregated implication at ``resolution``
-   points, weighted ones (WeightedAverage, WeightedSum; TakagiSugeno, Tsukamoto or Automatic) combine the
-   terms' values; with nothing fired the output is its previous value (``lock-previous``) or its default;
-   ``lock-range`` bounds it.
+   (conjunction for ``and``, disjunction for ``or``, hedges from the term outwards, a disabled variable's
+   proposition 0; a proposition on an output reads that output's activation so far); a rule whose degree
+   is > 0 by fuzzylite's tolerant comparison (so at least 1e-6) adds (term, degree, implication) to each
+   enabled output it concludes, after the conclusion's hedges;
+3. every enabled output is defuzzified in order (``defuzzifiers``); with nothing fired it takes its
+   previous value (``lock-previous``) or its default; ``lock-range`` bounds it.
 
-A controller keeps the outputs' previous values, as fuzzylite's engine does: one per user (``reset()``
-forgets them). ``evaluate(*inputs)`` returns the output (or the tuple of outputs).
+Python raises where C gives NaN or inf; an evaluation that raised runs again on numpy float64 (the terms'
+``ieee()`` twins, ``numeric.IEEE``), so ``evaluate`` never raises and returns what fuzzylite returns.
+
+A controller keeps the outputs' previous values, as fuzzylite's engine does: one per user (``fresh()``;
+``reset()`` forgets them). ``evaluate(*inputs)`` returns the output (or the tuple of outputs).
 """
 import math
-import re
 
 import numpy as np
 
-from tutorial_controller.fuzzy import fl_ops
-from tutorial_controller.fuzzy.fl_ops import is_gt
-from tutorial_controller.fuzzy.fl_terms import make_term
-
-INTEGRAL_DEFUZZIFIERS = ('Centroid', 'Bisector', 'MeanOfMaximum', 'SmallestOfMaximum', 'LargestOfMaximum')
-WEIGHTED_DEFUZZIFIERS = ('WeightedAverage', 'WeightedSum')
-WEIGHTED_TYPES = ('Automatic', 'TakagiSugeno', 'Tsukamoto')
-ACTIVATIONS = ('General',)   # First, Last, Highest, Lowest, Proportional, Threshold: refused
-NAME = re.compile(r'^[A-Za-z_][A-Za-z0-9_.]*$')
-KEYWORDS = {'if', 'is', 'and', 'or', 'then', 'with'} | set(fl_ops.HEDGES)
+from tutorial_controller.fuzzy.defuzzifiers import ClipCentroid, clip_fits, integral, midpoints, weighted
+from tutorial_controller.fuzzy.hedges import HEDGES
+from tutorial_controller.fuzzy.model import INTEGRAL_DEFUZZIFIERS
+from tutorial_controller.fuzzy.norms import ARRAY_NORMS, SNORMS, TNORMS
+from tutorial_controller.fuzzy.numeric import ARITHMETIC_ERRORS, IEEE, MACHEPS, NAN, bound, fl_max
+from tutorial_controller.fuzzy.rules import Proposition
 
 
-class EngineError(ValueError):
-    """A problem in an engine description; ``where`` is the path of the item (for the file line)."""
-
-    def __init__(self, message, where=()):
-        ValueError.__init__(self, message)
-        self.where = tuple(where)
-
-
-class Variable(object):
-    """An input or output variable: name, low, high, terms (name -> term, in file order) and options."""
-
-    def __init__(self, name, low, high, terms, enabled, lock_range):
-        self.name, self.low, self.high, self.terms = name, low, high, terms
-        self.enabled, self.lock_range = enabled, lock_range
-
-    @property
-    def term_names(self):
-        return list(self.terms)
+def clip_outputs(engine):
+    """Indices of the outputs ClipCentroid defuzzifies: Centroid, Maximum, Triangle/Trapezoid terms of
+    height 1, concluded only by rules without hedges in blocks whose implication is Minimum."""
+    fit = {i for i, output in enumerate(engine.outputs) if clip_fits(output)}
+    for block in engine.blocks:
+        for rule in block.rules:
+            for proposition in rule.conclusions:
+                if block.implication != 'Minimum' or proposition.hedges:
+                    fit.discard(proposition.index)
+    return fit
 
 
-class OutputVariable(Variable):
-    def __init__(self, name, low, high, terms, enabled, lock_range, aggregation, defuzzifier, default,
-                 lock_previous):
-        Variable.__init__(self, name, low, high, terms, enabled, lock_range)
-        self.aggregation, self.defuzzifier, self.default = aggregation, defuzzifier, default
-        self.lock_previous = lock_previous
+class _Plan(object):
+    """One way of evaluating an engine: closures over its terms (the Python or the IEEE twins)."""
 
+    def __init__(self, engine, ieee, clip):
+        self.ieee = ieee
+        term = (lambda t: t.ieee()) if ieee else (lambda t: t)
+        self.input_terms = [[(term(t), t.static) for t in v.terms.values()] if v.enabled else None
+                            for v in engine.inputs]
+        self.term_index = [{name: i for i, name in enumerate(v.terms)} for v in engine.inputs + engine.outputs]
+        self.output_terms = [{name: term(t) for name, t in v.terms.items()} for v in engine.outputs]
+        self.blocks = []
+        for block in engine.blocks:
+            if not block.enabled:
+                continue
+            conjunction, disjunction = TNORMS.get(block.conjunction), SNORMS.get(block.disjunction)
+            rules = []
+            for rule in block.rules:
+                antecedent = self._antecedent(rule.antecedent, engine, conjunction, disjunction)
+                conclusions = [(p.index, self.output_terms[p.index][p.term], tuple(HEDGES[h] for h in reversed(p.hedges)))
+                               for p in rule.conclusions if engine.outputs[p.index].enabled]
+                rules.append((rule.weight, antecedent, conclusions))
+            self.blocks.append((block.implication, rules))
+        self.samples = [self._sampling(index, output, clip) for index, output in enumerate(engine.outputs)]
 
-class Proposition(object):
-    """``variable is [hedges] term``: ``output`` says which list ``index`` is in; ``term`` None for 'any'."""
+    def _antecedent(self, node, engine, conjunction, disjunction):
+        """closure(mu, fired) -> degree, with mu[i][t] the membership of input i's term t."""
+        if not isinstance(node, Proposition):
+            norm = conjunction if node[0] == 'and' else disjunction
+            left, right = (self._antecedent(n, engine, conjunction, disjunction) for n in node[1:])
+            return lambda mu, fired: norm(left(mu, fired), right(mu, fired))
+        hedges = tuple(HEDGES[h] for h in reversed(node.hedges))
+        variable = (engine.outputs if node.output else engine.inputs)[node.index]
+        if not variable.enabled:
+            return lambda mu, fired: 0.0
+        if node.term is None:   # "is [hedges] any": the hedges applied to any's 1
+            degree = 1.0
+            for hedge in hedges[1:]:
+                degree = hedge(degree)
+            return lambda mu, fired: degree
+        if node.output:
+            index, term = node.index, self.output_terms[node.index][node.term]
+            aggregation = SNORMS.get(variable.aggregation)
 
-    def __init__(self, output, index, term, hedges):
-        self.output, self.index, self.term, self.hedges = output, index, term, hedges
-
-
-class Rule(object):
-    def __init__(self, text, antecedent, conclusions, weight):
-        self.text, self.antecedent, self.conclusions, self.weight = text, antecedent, conclusions, weight
-
-
-class RuleBlock(object):
-    def __init__(self, name, enabled, conjunction, disjunction, implication, rules):
-        self.name, self.enabled, self.rules = name, enabled, rules
-        self.conjunction, self.disjunction, self.implication = conjunction, disjunction, implication
-
-
-class Engine(object):
-    def __init__(self, name, inputs, outputs, blocks):
-        self.name, self.inputs, self.outputs, self.blocks = name, inputs, outputs, blocks
-
-
-def _number(value, where, what):
-    if isinstance(value, bool):
-        raise EngineError('%s: expected a number, got %r' % (what, value), where)
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise EngineError('%s: expected a number, got %r' % (what, value), where)
-
-
-def _identifier(name, where, what):
-    if not isinstance(name, str) or not NAME.match(name) or name in KEYWORDS:
-        raise EngineError('%s name %r: must be an identifier and not a rule keyword or hedge' % (what, name), where)
-    return name
-
-
-def _norm(name, table, where, what):
-    if name is None:
-        return None
-    if name not in table:
-        raise EngineError('%s %r is not supported (supported: %s, none)' % (what, name, ', '.join(sorted(table))),
-                          where)
-    return name
-
-
-def _variable(spec, where, role, names):
-    name = _identifier(spec.get('name'), where, role)
-    low, high = (_number(v, where + ('range',), '%s %s range' % (role, name)) for v in spec.get('range', ()))
-    if not (low < high):
-        raise EngineError('%s %s: range must have low < high, got %r' % (role, name, spec.get('range')),
-                          where + ('range',))
-    terms = {}
-    for number, (term_name, kind, text) in enumerate(spec.get('terms', ())):
-        term_where = where + ('terms', number)
-        _identifier(term_name, term_where, 'term')
-        if term_name in terms:
-            raise EngineError('%s %s: duplicate term %r' % (role, name, term_name), term_where)
-        try:
-            terms[term_name] = make_term(kind, term_name, text, names)
-        except ValueError as error:
-            raise EngineError('%s %s: %s' % (role, name, error), term_where)
-    if not terms:
-        raise EngineError('%s %s: has no terms' % (role, name), where)
-    return name, low, high, terms, bool(spec.get('enabled', True)), bool(spec.get('lock_range', False))
-
-
-def build_engine(spec):
-    """An Engine from its description; EngineError (with ``where``) on anything unsupported or wrong."""
-    names = [v.get('name') for v in spec.get('inputs', ()) + spec.get('outputs', ())]
-    if len(set(names)) != len(names):
-        raise EngineError('variable names must be unique, got %s' % ', '.join(map(str, names)))
-    inputs = [Variable(*_variable(v, ('inputs', i), 'input', names)) for i, v in enumerate(spec.get('inputs', ()))]
-    outputs = []
-    for index, v in enumerate(spec.get('outputs', ())):
-        where = ('outputs', index)
-        fields = _variable(v, where, 'output', names)
-        aggregation = _norm(v.get('aggregation'), fl_ops.SNORMS, where + ('aggregation',), 'aggregation')
-        defuzzifier = v.get('defuzzifier')
-        if defuzzifier is None:
-            raise EngineError('output %s: needs a defuzzifier' % fields[0], where + ('defuzzifier',))
-        kind, parameter = defuzzifier
-        if kind in INTEGRAL_DEFUZZIFIERS:
-            parameter = parameter or '100'
-            if not re.match(r'^\d+$', parameter) or int(parameter) < 1:
-                raise EngineError('output %s: %s resolution must be a positive integer, got %r'
-                                  % (fields[0], kind, parameter), where + ('defuzzifier',))
-            defuzzifier = (kind, int(parameter))
-            if aggregation is None:
-                raise EngineError('output %s: %s needs an aggregation operator (got none)' % (fields[0], kind),
-                                  where + ('aggregation',))
-        elif kind in WEIGHTED_DEFUZZIFIERS:
-            parameter = parameter or 'Automatic'
-            if parameter not in WEIGHTED_TYPES:
-                raise EngineError('output %s: %s type must be one of %s, got %r'
-                                  % (fields[0], kind, ', '.join(WEIGHTED_TYPES), parameter), where + ('defuzzifier',))
-            defuzzifier = (kind, parameter)
+            def base(mu, fired):
+                result = 0.0
+                for activated, degree, _ in fired[index]:
+                    if activated is term:
+                        result = aggregation(result, degree) if aggregation else result + degree
+                return result
         else:
-            raise EngineError('defuzzifier %r is not supported (supported: %s)'
-                              % (kind, ', '.join(INTEGRAL_DEFUZZIFIERS + WEIGHTED_DEFUZZIFIERS)), where + ('defuzzifier',))
-        default = _number(v.get('default', math.nan), where + ('default',), 'output %s default' % fields[0])
-        outputs.append(OutputVariable(*fields, aggregation=aggregation, defuzzifier=defuzzifier, default=default,
-                                      lock_previous=bool(v.get('lock_previous', False))))
-    if not inputs or not outputs:
-        raise EngineError('an engine needs at least one input and one output variable')
-    blocks = [_rule_block(b, ('rule_blocks', i), inputs, outputs) for i, b in enumerate(spec.get('rule_blocks', ()))]
-    if not any(block.rules for block in blocks):
-        raise EngineError('the engine has no rules')
-    return Engine(spec.get('name', 'fuzzy'), inputs, outputs, blocks)
+            index, position = node.index, self.term_index[node.index][node.term]
+            if not hedges:
+                return lambda mu, fired: mu[index][position]
+
+            def base(mu, fired):
+                return mu[index][position]
+        if not hedges:
+            return base
+
+        def hedged(mu, fired):
+            result = base(mu, fired)
+            for hedge in hedges:
+                result = hedge(result)
+            return result
+        return hedged
+
+    def _sampling(self, index, output, clip):
+        """('clip', ClipCentroid) | ('samples', xs, static curves, right xs, right curves) | None."""
+        if output.defuzzifier[0] not in INTEGRAL_DEFUZZIFIERS:
+            return None
+        if index in clip:
+            return ('clip', ClipCentroid(output))
+        low, high, resolution = output.low, output.high, output.defuzzifier[1]
+        grids = [np.array(midpoints(low, high, resolution))]
+        if output.defuzzifier[0] == 'Bisector':
+            dx = (high - low) / resolution
+            grids.append(np.array([high - (i + 0.5) * dx for i in range(resolution)]))
+        curves = {}
+        for term in self.output_terms[index].values():
+            if term.static:
+                curves[id(term)] = [np.array([_safe_membership(term, x) for x in grid]) for grid in grids]
+        return ('samples', grids, curves)
 
 
-def _rule_block(spec, where, inputs, outputs):
-    conjunction = _norm(spec.get('conjunction'), fl_ops.TNORMS, where + ('conjunction',), 'conjunction')
-    disjunction = _norm(spec.get('disjunction'), fl_ops.SNORMS, where + ('disjunction',), 'disjunction')
-    implication = _norm(spec.get('implication'), fl_ops.TNORMS, where + ('implication',), 'implication')
-    activation = spec.get('activation', 'General')
-    if activation in fl_ops.TNORMS:   # fuzzylite 4/5 (QtFuzzyLite 4, the chapter's): activation meant implication
-        raise EngineError('activation %r is a T-norm: a fuzzylite 4/5 file, where activation meant the '
-                          'implication; save it with QtFuzzyLite 6 (or write implication: %s, activation: General)'
-                          % (activation, activation), where + ('activation',))
-    if activation not in ACTIVATIONS:
-        raise EngineError('activation %r is not supported (supported: %s)' % (activation, ', '.join(ACTIVATIONS)),
-                          where + ('activation',))
-    rules = []
-    for number, text in enumerate(spec.get('rules', ())):
-        rule_where = where + ('rules', number)
-        try:
-            rule = parse_rule(text, inputs, outputs)
-        except ValueError as error:
-            raise EngineError('rule %r: %s' % (text.strip(), error), rule_where)
-        operators = _operators(rule.antecedent)
-        if 'and' in operators and conjunction is None:
-            raise EngineError('rule %r uses "and" but the rule block has conjunction: none' % text.strip(), rule_where)
-        if 'or' in operators and disjunction is None:
-            raise EngineError('rule %r uses "or" but the rule block has disjunction: none' % text.strip(), rule_where)
-        for proposition in rule.conclusions:
-            output = outputs[proposition.index]
-            if output.defuzzifier[0] in INTEGRAL_DEFUZZIFIERS and implication is None:
-                raise EngineError('rule %r: output %s (%s) needs an implication operator, the rule block has none'
-                                  % (text.strip(), output.name, output.defuzzifier[0]), rule_where)
-        rules.append(rule)
-    return RuleBlock(spec.get('name', ''), bool(spec.get('enabled', True)), conjunction, disjunction,
-                     implication, rules)
+def _safe_membership(term, x):
+    try:
+        return float(term.membership(x))
+    except ARITHMETIC_ERRORS:
+        with IEEE():
+            return float(term.ieee().membership(np.float64(x)))
 
 
-def _operators(node):
-    if isinstance(node, Proposition):
-        return set()
-    return {node[0]} | _operators(node[1]) | _operators(node[2])
-
-
-_RULE = re.compile(r'^\s*if\s+(?P<antecedent>.+?)\s+then\s+(?P<consequent>.+?)(?:\s+with\s+(?P<weight>\S+))?\s*$')
-
-
-def parse_rule(text, inputs, outputs):
-    """'if A then C [with w]'; A: propositions with and/or and parentheses ('and' binds tighter)."""
-    match = _RULE.match(text)
-    if not match:
-        raise ValueError('expected "if <antecedent> then <consequent> [with <weight>]"')
-    weight = 1.0
-    if match.group('weight') is not None:
-        try:
-            weight = float(match.group('weight'))
-        except ValueError:
-            raise ValueError('weight %r is not a number' % match.group('weight'))
-        if not 0.0 <= weight <= 1.0:
-            raise ValueError('weight %r outside [0, 1]' % weight)
-    tokens = match.group('antecedent').replace('(', ' ( ').replace(')', ' ) ').split()
-    position = [0]
-
-    def peek():
-        return tokens[position[0]] if position[0] < len(tokens) else None
-
-    def take():
-        position[0] += 1
-        return tokens[position[0] - 1]
-
-    def joined(operator, operand):
-        """Left-associative chain of ``operand`` joined by ``operator``."""
-        def parse():
-            node = operand()
-            while peek() == operator:
-                take()
-                node = (operator, node, operand())
-            return node
-        return parse
-
-    def primary():
-        if peek() == '(':
-            take()
-            node = disjunction()
-            if peek() != ')':
-                raise ValueError('missing ")"')
-            take()
-            return node
-        return proposition(tokens, position, inputs + outputs, len(inputs), antecedent=True)
-
-    disjunction = joined('or', joined('and', primary))
-    antecedent = disjunction()
-    if peek() is not None:
-        raise ValueError('unexpected %r in the antecedent' % peek())
-    conclusions = []
-    words = match.group('consequent').split()
-    place = [0]
-    while True:
-        conclusions.append(proposition(words, place, outputs, 0, antecedent=False))
-        if place[0] == len(words):
-            break
-        if words[place[0]] != 'and':
-            raise ValueError('unexpected %r in the consequent (conclusions are joined by "and")' % words[place[0]])
-        place[0] += 1
-    return Rule(text.strip(), antecedent, conclusions, weight)
-
-
-def proposition(tokens, position, variables, input_count, antecedent):
-    """Reads 'variable is [hedge...] term' at tokens[position[0]]; advances position."""
-    def take(what):
-        if position[0] >= len(tokens):
-            raise ValueError('expected %s at the end' % what)
-        position[0] += 1
-        return tokens[position[0] - 1]
-    name = take('a variable')
-    lookup = {v.name: i for i, v in enumerate(variables)}
-    if name not in lookup:
-        raise ValueError('unknown %svariable %r (known: %s)' % ('' if antecedent else 'output ', name,
-                                                                ', '.join(v.name for v in variables)))
-    index = lookup[name]
-    if take('"is"') != 'is':
-        raise ValueError('expected "is" after %r' % name)
-    hedges = []
-    while position[0] < len(tokens) and tokens[position[0]] in fl_ops.HEDGES:
-        hedges.append(take('a hedge'))
-        if hedges[-1] == 'any':
-            break
-    variable = variables[index]
-    term = None
-    if not hedges or hedges[-1] != 'any':
-        term = take('a term')
-        if term not in variable.terms:
-            raise ValueError('%s has no term %r (terms: %s)' % (name, term, ', '.join(variable.term_names)))
-    elif not antecedent:
-        raise ValueError('"any" cannot conclude a rule')
-    is_output = index >= input_count
-    return Proposition(is_output, index - input_count if is_output else index, term, tuple(hedges))
+def _safe_value(term, x, state):
+    try:
+        return float(term.value(x, state))
+    except ARITHMETIC_ERRORS:
+        with IEEE():
+            return float(term.ieee().value(np.float64(x), state))
 
 
 class GeneralController(object):
-    """fuzzylite's Engine::process over an Engine; ``evaluate(*inputs)``; keeps the previous outputs."""
+    """fuzzylite's Engine::process over a definition's engine; ``evaluate(*inputs)``; keeps the outputs'
+    previous values."""
 
-    stateful = True   # previous outputs (lock-previous, Function terms of outputs): one controller per user
+    stateful = True   # previous outputs (lock-previous, Function terms reading outputs): one per user
 
-    def __init__(self, definition):
+    def __init__(self, definition, _plans=None):
         self.definition = definition
         engine = self.engine = definition.engine
         self.input_count = len(engine.inputs)
         self.output_count = len(engine.outputs)
-        self._samples = [self._sampling(output) for output in engine.outputs]
+        self._clip = clip_outputs(engine)
+        self._plans = _plans if _plans is not None else {}
+        if False not in self._plans:
+            self._plans[False] = _Plan(engine, False, self._clip)
         self.reset()
 
     def fresh(self):
         """A new controller of the same definition, without this one's previous outputs."""
-        return GeneralController(self.definition)
+        return GeneralController(self.definition, self._plans)
 
     def reset(self):
-        self.values = [math.nan] * self.output_count
-        self.previous = [math.nan] * self.output_count
-
-    @staticmethod
-    def _sampling(output):
-        """Sample points of an integral defuzzifier and each x-only term's membership there."""
-        kind, resolution = output.defuzzifier
-        if kind not in INTEGRAL_DEFUZZIFIERS:
-            return None
-        low, high = output.low, output.high
-        dx = (high - low) / resolution
-        if kind == 'Bisector':
-            grids = [[low + (i + 0.5) * dx for i in range(resolution)], [high - (i + 0.5) * dx for i in range(resolution)]]
-        else:
-            grids = [[low + (i + 0.5) * dx for i in range(resolution)]]
-        grids = [np.array(grid) for grid in grids]
-        curves = {name: [np.array([term.membership(x) for x in grid]) for grid in grids]
-                  for name, term in output.terms.items() if term.static}
-        return grids, curves
+        self.values = [NAN] * self.output_count
+        self.previous = [NAN] * self.output_count
 
     def evaluate(self, *inputs):
         values = self.process(inputs)
         return values[0] if self.output_count == 1 else tuple(values)
 
     def process(self, inputs):
-        engine = self.engine
+        """The outputs' values for ``inputs`` (one per input variable), fuzzylite's way; never raises
+        for a number of inputs that fits."""
         if len(inputs) != self.input_count:
-            raise TypeError('%s takes %d inputs, got %d' % (engine.name, self.input_count, len(inputs)))
-        crisp = []
-        for variable, value in zip(engine.inputs, inputs):
-            value = float(value)
-            if value != value:
-                raise ValueError('%s = NaN' % variable.name)
-            if variable.lock_range:
-                value = min(max(value, variable.low), variable.high)
-            crisp.append(value)
+            raise TypeError('%s takes %d inputs, got %d' % (self.engine.name, self.input_count, len(inputs)))
+        try:
+            values, previous = self._process([float(v) for v in inputs], self._plans[False])
+        except ARITHMETIC_ERRORS:
+            plan = self._plans.get(True)
+            if plan is None:
+                plan = self._plans[True] = _Plan(self.engine, True, self._clip)
+            with IEEE():
+                values, previous = self._process([np.float64(v) for v in inputs], plan)
+            values, previous = [float(v) for v in values], [float(v) for v in previous]
+        self.values, self.previous = values, previous
+        return list(values)
+
+    def _process(self, inputs, plan):
+        engine = self.engine
+        crisp = [bound(value, variable.low, variable.high) if variable.lock_range else value
+                 for variable, value in zip(engine.inputs, inputs)]
+        values, previous = list(self.values), list(self.previous)
         named = {v.name: x for v, x in zip(engine.inputs, crisp)}
-        named.update((v.name, x) for v, x in zip(engine.outputs, self.values))
+        named.update((v.name, x) for v, x in zip(engine.outputs, values))
         state = (crisp, named)
+        mu = []
+        for terms, x in zip(plan.input_terms, crisp):
+            if terms is None:
+                mu.append(None)
+            else:
+                mu.append([t.membership(x) if static else t.value(x, state) for t, static in terms])
         fired = [[] for _ in engine.outputs]
-        for block in engine.blocks:
-            if not block.enabled:
-                continue
-            conjunction = fl_ops.TNORMS.get(block.conjunction)
-            disjunction = fl_ops.SNORMS.get(block.disjunction)
-            for rule in block.rules:
-                degree = rule.weight * self._degree(rule.antecedent, crisp, fired, conjunction, disjunction)
-                if not is_gt(degree, 0.0):
+        for implication, rules in plan.blocks:
+            for weight, antecedent, conclusions in rules:
+                degree = weight * antecedent(mu, fired)
+                if not (degree >= MACHEPS and degree > 0.0):   # fuzzylite's isGt(degree, 0)
                     continue
-                for proposition in rule.conclusions:
-                    if not engine.outputs[proposition.index].enabled:
-                        continue
-                    for hedge in reversed(proposition.hedges):   # fuzzylite modifies the degree in place
-                        degree = fl_ops.HEDGES[hedge](degree)
-                    fired[proposition.index].append((proposition.term, degree, block.implication))
+                for index, term, hedges in conclusions:
+                    for hedge in hedges:   # fuzzylite modifies the degree in place, conclusion after conclusion
+                        degree = hedge(degree)
+                    fired[index].append((term, degree, implication))
         for index, output in enumerate(engine.outputs):
             if not output.enabled:
                 continue
-            if math.isfinite(self.values[index]):
-                self.previous[index] = self.values[index]
+            if math.isfinite(values[index]):
+                previous[index] = values[index]
             if fired[index]:
-                result = self._defuzzify(index, output, fired[index], state)
+                result = self._defuzzify(index, output, fired[index], state, plan)
             else:
-                previous = self.previous[index]
-                result = previous if output.lock_previous and previous == previous else output.default
-            if output.lock_range and result == result:
-                result = min(max(result, output.low), output.high)
-            self.values[index] = result
+                result = previous[index] if output.lock_previous and previous[index] == previous[index] \
+                    else output.default
+            if output.lock_range:
+                result = bound(result, output.low, output.high)
+            values[index] = result
             named[output.name] = result
-        return list(self.values)
+        return values, previous
 
-    def _degree(self, node, crisp, fired, conjunction, disjunction):
-        if isinstance(node, Proposition):
-            hedges = node.hedges
-            if hedges and hedges[-1] == 'any':
-                result = fl_ops.HEDGES['any'](math.nan)
-                for hedge in reversed(hedges[:-1]):
-                    result = fl_ops.HEDGES[hedge](result)
-                return result
-            if node.output:
-                output = self.engine.outputs[node.index]
-                if not output.enabled:
-                    return 0.0
-                aggregation = fl_ops.SNORMS.get(output.aggregation)
-                result = 0.0
-                for term, degree, _ in fired[node.index]:
-                    if term == node.term:
-                        result = aggregation(result, degree) if aggregation else result + degree
-            else:
-                variable = self.engine.inputs[node.index]
-                if not variable.enabled:
-                    return 0.0
-                result = variable.terms[node.term].membership(crisp[node.index])
-            for hedge in reversed(hedges):
-                result = fl_ops.HEDGES[hedge](result)
-            return result
-        operator, left, right = node
-        norm = conjunction if operator == 'and' else disjunction
-        return norm(self._degree(left, crisp, fired, conjunction, disjunction),
-                    self._degree(right, crisp, fired, conjunction, disjunction))
-
-    def _defuzzify(self, index, output, fired, state):
+    def _defuzzify(self, index, output, fired, state, plan):
         kind, parameter = output.defuzzifier
-        if kind in WEIGHTED_DEFUZZIFIERS:
-            return _weighted(kind, parameter, output, fired, state)
-        grids, curves = self._samples[index]
-        aggregation = fl_ops.ARRAY_NORMS[output.aggregation]
+        sampling = plan.samples[index]
+        if sampling is None:
+            return weighted(kind, parameter, output, fired, state)
+        if sampling[0] == 'clip':
+            positions = plan.term_index[self.input_count + index]
+            levels = [0.0] * len(positions)
+            for term, degree, _ in fired:
+                position = positions[term.name]
+                levels[position] = fl_max(levels[position], degree)
+            return sampling[1].defuzzify(levels)
+        _, grids, curves = sampling
+        aggregation = ARRAY_NORMS[output.aggregation]
         aggregated = []
-        for grid_index, grid in enumerate(grids):
-            mu = np.zeros(len(grid))
-            for term_name, degree, implication in fired:
-                curve = curves.get(term_name)
-                if curve is None:   # a term of the engine's variables (Function): sampled now
-                    term = output.terms[term_name]
-                    values = np.array([term.value(x, state) for x in grid])
-                else:
-                    values = curve[grid_index]
-                mu = aggregation(mu, fl_ops.ARRAY_NORMS[implication](values, degree))
-            aggregated.append(mu)
-        return _integral(kind, output.low, output.high, grids, aggregated)
-
-
-def _weighted(kind, kind_type, output, fired, state):
-    if kind_type == 'Automatic':
-        kind_type = 'TakagiSugeno' if output.terms[fired[0][0]].takagi_sugeno else 'Tsukamoto'
-    total = weights = 0.0
-    for term_name, w, _ in fired:
-        term = output.terms[term_name]
-        if kind_type == 'Tsukamoto' and term.monotonic:
-            z = term.tsukamoto(w, output.low, output.high)
-        else:
-            z = term.value(w, state)
-        total += w * z
-        weights += w
-    if kind == 'WeightedSum':
-        return total
-    return total / weights if weights != 0.0 else math.nan
-
-
-def _integral(kind, low, high, grids, aggregated):
-    """fuzzylite's integral defuzzifiers over the sampled aggregate (NaN where fuzzylite divides 0 by 0)."""
-    xs, ys = grids[0], aggregated[0]
-    if kind == 'Centroid':
-        area = float(ys.sum())
-        return float((xs * ys).sum()) / area if area != 0.0 else math.nan
-    if kind == 'Bisector':
-        left_ys, right_ys = aggregated[0].tolist(), aggregated[1].tolist()
-        left_xs, right_xs = grids[0].tolist(), grids[1].tolist()
-        left = right = 0
-        left_area = right_area = 0.0
-        x_left, x_right = low, high
-        for _ in range(len(left_xs)):
-            if fl_ops.is_le(left_area, right_area):
-                x_left = left_xs[left]
-                left_area += left_ys[left]
-                left += 1
-            else:
-                x_right = right_xs[right]
-                right_area += right_ys[right]
-                right += 1
-        total = left_area + right_area
-        return (left_area * x_right + right_area * x_left) / total if total != 0.0 else math.nan
-    return _maximum(kind, xs.tolist(), ys.tolist())
-
-
-def _maximum(kind, xs, ys):
-    """Smallest, largest or mean of maximum, sequentially as fuzzylite scans (tolerant comparisons inlined:
-    y > m means y - m >= MACHEPS, y == m means |y - m| < MACHEPS)."""
-    eps = fl_ops.MACHEPS
-    y_max = -1.0
-    smallest = largest = math.nan
-    if kind == 'SmallestOfMaximum':
-        for x, y in zip(xs, ys):
-            if y - y_max >= eps:
-                y_max, smallest = y, x
-        return smallest
-    if kind == 'LargestOfMaximum':
-        for x, y in zip(xs, ys):
-            if y - y_max > -eps:
-                y_max, largest = y, x
-        return largest
-    same_plateau = False
-    for x, y in zip(xs, ys):
-        difference = y - y_max
-        if difference >= eps:
-            y_max, smallest, largest, same_plateau = y, x, x, True
-        elif difference > -eps:
-            if same_plateau:
-                largest = x
-        else:
-            same_plateau = False
-    return (largest + smallest) / 2.0
+        with IEEE():
+            for grid_index, grid in enumerate(grids):
+                mu = np.zeros(len(grid))
+                for term, degree, implication in fired:
+                    curve = curves.get(id(term))
+                    values = curve[grid_index] if curve is not None else \
+                        np.array([_safe_value(term, x, state) for x in grid.tolist()])
+                    mu = aggregation(mu, ARRAY_NORMS[implication](values, np.float64(degree)))
+                aggregated.append(mu)
+        right = (grids[1], aggregated[1]) if len(grids) > 1 else (None, None)
+        return integral(kind, output.low, output.high, grids[0], aggregated[0], *right)

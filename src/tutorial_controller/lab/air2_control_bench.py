@@ -84,7 +84,8 @@ def tick_timing(ticks=2000):
 def skfuzzy_eight(calls=10):
     """ms for 8 stock scikit-fuzzy computes (4 wheel + 4 steering definitions), median over ``calls``."""
     from skfuzzy import control as ctrl
-    from tutorial_controller.fuzzy import build_skfuzzy, load_definition
+    from tutorial_controller.fuzzy import load_definition
+    from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
     simulations = []
     for name in ['air2_wheel_speed'] * 4 + ['air2_steering'] * 4:
         system, antecedents, _ = build_skfuzzy(load_definition(package_file('config', 'fuzzy', name + '.yaml')))

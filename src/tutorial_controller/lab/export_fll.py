@@ -13,7 +13,7 @@ import numpy as np
 
 from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, compile_definition, load_definition,
                                        package_definition_path, to_fll)
-from tutorial_controller.fuzzy.fll import run_fuzzylite
+from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite
 
 TOLERANCE = 1e-3
 

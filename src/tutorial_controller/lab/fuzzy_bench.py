@@ -21,8 +21,9 @@ import statistics
 import time
 
 from tutorial_controller.lab import processes, servo_bench
-from tutorial_controller.fuzzy import build_skfuzzy, compile_definition, load_definition, package_definition_path, to_fll
-from tutorial_controller.fuzzy.fll_reader import read_fll
+from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
+from tutorial_controller.fuzzy import compile_definition, load_definition, package_definition_path, read_fll, to_fll
 
 
 def _inputs(count, seed=7):
@@ -75,7 +76,7 @@ def fuzzy_inference(stock_calls=300, compiled_calls=20000, general_calls=2000, d
     stock_median, stock_p99 = _per_call_us(stock, points)
     uncached_median, _ = _per_call_us(stock_uncached, points[: stock_calls // 2])
     compiled_median, compiled_p99 = _per_call_us(compiled.evaluate, _inputs(compiled_calls, seed=8))
-    general = compile_definition(read_fll(to_fll(definition), classic=False))
+    general = GeneralController(read_fll(to_fll(definition)))
     side = [_per_call_us(f, _inputs(general_calls, seed=11)) for f in (compiled.evaluate, general.evaluate) * 2]
     fast_us, general_us = (statistics.median([side[i][0], side[i + 2][0]]) for i in (0, 1))
     return {

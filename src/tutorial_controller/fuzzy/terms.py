@@ -1,29 +1,33 @@
-"""fuzzylite 6.0's linguistic terms, reimplemented from their definitions (pure, no rospy).
+"""The term library: fuzzylite 6.0's linguistic terms, from their definitions (pure, no rospy).
 
-``make_term(kind, name, values, function_names)`` builds one term from its FLL parameters (``values`` are
-the numbers after the class name; ``Function`` takes its formula text instead); it raises ValueError
-naming the problem. A term answers ``membership(x)``; the Takagi-Sugeno terms (Constant, Linear,
-Function) depend on the engine's variable values, so every term also answers ``value(x, state)`` with
-``state`` = (input values in order, {variable name: value}). The monotonic terms (Ramp, Sigmoid, SShape,
-ZShape, Concave) answer ``tsukamoto(w, low, high)``: the x at which the membership is w, as fuzzylite's
-WeightedDefuzzifier computes it.
+One class per FLL term class, with fuzzylite's formulas, tolerant comparisons and order of operations.
+``make_term(kind, name, text, variable_names)`` builds one from its FLL parameters (``text``: the numbers
+after the class name, or the formula of a ``Function``); ValueError names the problem.
 
-``Function`` formulas go through ``fl_expression`` (a small parser, never Python's eval).
+* ``membership(x)``: the terms that depend on x alone (``static``);
+* ``value(x, state)``: every term; ``state`` = (input values in order, {variable name: value}), what
+  Linear and Function read from the engine;
+* ``tsukamoto(w, low, high, state)``: the x at which the membership is w for the monotonic terms (Ramp,
+  Sigmoid, SShape, ZShape, Concave), ``value(w)`` for the others, as fuzzylite's Term::tsukamoto;
+* ``ieee()``: a twin computing on numpy float64 with C's functions (what C gives where Python raises).
 """
 import bisect
+import copy
 import math
 
-from tutorial_controller.fuzzy import fl_expression
-from tutorial_controller.fuzzy.fl_ops import is_eq, is_ge, is_gt, is_le, is_lt, scale
+from tutorial_controller.fuzzy.function import Formula
+from tutorial_controller.fuzzy.numeric import IeeeMath, PythonMath, as_ieee, is_eq, is_ge, is_gt, is_le, is_lt, scale
+
+INF = math.inf
 
 
 class Term(object):
     """Base: ``name``, ``kind`` (the FLL class name), ``params`` (FLL numbers, height excluded)."""
 
-    static = True        # membership depends on x alone (so a Mamdani output can be sampled once)
+    static = True        # membership depends on x alone (a Mamdani output can be sampled once)
     monotonic = False
-    takagi_sugeno = False
     arity = 0            # required parameters (the optional height follows them)
+    M = PythonMath
 
     def __init__(self, name, params, height=1.0):
         self.name, self.params, self.height = name, tuple(params), float(height)
@@ -34,6 +38,23 @@ class Term(object):
 
     def value(self, x, state):
         return self.membership(x)
+
+    def tsukamoto(self, w, low, high, state):
+        return self.value(w, state)
+
+    def ieee(self):
+        twin = self.__dict__.get('_twin')
+        if twin is None:
+            twin = copy.copy(self)
+            for key, item in list(vars(twin).items()):
+                setattr(twin, key, as_ieee(item))
+            twin.M = IeeeMath
+            twin._make_ieee()
+            self._twin = twin
+        return twin
+
+    def _make_ieee(self):
+        pass
 
     def fll_parameters(self):
         numbers = list(self.params) + ([self.height] if self.height != 1.0 else [])
@@ -53,12 +74,12 @@ class Triangle(Term):
     def membership(self, x):
         a, b, c = self.a, self.b, self.c
         if is_lt(x, a) or is_gt(x, c):
-            return 0.0
+            return self.height * 0.0
         if is_eq(x, b):
-            return self.height
+            return self.height * 1.0
         if is_lt(x, b):
-            return self.height if a == -math.inf else self.height * (x - a) / (b - a)
-        return self.height if c == math.inf else self.height * (c - x) / (c - b)
+            return self.height * 1.0 if a == -INF else self.height * (x - a) / (b - a)
+        return self.height * 1.0 if c == INF else self.height * (c - x) / (c - b)
 
 
 class Trapezoid(Term):
@@ -70,14 +91,17 @@ class Trapezoid(Term):
     def membership(self, x):
         a, b, c, d = self.a, self.b, self.c, self.d
         if is_lt(x, a) or is_gt(x, d):
-            return 0.0
+            return self.height * 0.0
         if is_lt(x, b):
-            return self.height if a == -math.inf else self.height * min(1.0, (x - a) / (b - a))
+            if a == -INF:
+                return self.height * 1.0
+            rising = (x - a) / (b - a)
+            return self.height * (rising if rising < 1.0 else 1.0)
         if is_le(x, c):
-            return self.height
+            return self.height * 1.0
         if is_lt(x, d):
-            return self.height if d == math.inf else self.height * (d - x) / (d - c)
-        return self.height if d == math.inf else 0.0
+            return self.height * 1.0 if d == INF else self.height * (d - x) / (d - c)
+        return self.height * 1.0 if d == INF else self.height * 0.0
 
 
 class Rectangle(Term):
@@ -85,7 +109,7 @@ class Rectangle(Term):
 
     def membership(self, x):
         start, end = self.params
-        return self.height if is_ge(x, start) and is_le(x, end) else 0.0
+        return self.height * 1.0 if is_ge(x, start) and is_le(x, end) else self.height * 0.0
 
 
 class Ramp(Term):
@@ -95,20 +119,20 @@ class Ramp(Term):
     def membership(self, x):
         start, end = self.params
         if is_eq(start, end):
-            return 0.0
+            return self.height * 0.0
         if is_lt(start, end):
             if is_le(x, start):
-                return 0.0
+                return self.height * 0.0
             if is_ge(x, end):
-                return self.height
+                return self.height * 1.0
             return self.height * (x - start) / (end - start)
         if is_ge(x, start):
-            return 0.0
+            return self.height * 0.0
         if is_le(x, end):
-            return self.height
+            return self.height * 1.0
         return self.height * (start - x) / (start - end)
 
-    def tsukamoto(self, w, low, high):
+    def tsukamoto(self, w, low, high, state):
         start, end = self.params
         return scale(w, 0.0, 1.0, start, end)
 
@@ -118,7 +142,7 @@ class Gaussian(Term):
 
     def membership(self, x):
         mean, sd = self.params
-        return self.height * math.exp(-(x - mean) * (x - mean) / (2.0 * sd * sd))
+        return self.height * self.M.exp((-(x - mean) * (x - mean)) / (2.0 * sd * sd))
 
 
 class GaussianProduct(Term):
@@ -126,8 +150,11 @@ class GaussianProduct(Term):
 
     def membership(self, x):
         mean_a, sd_a, mean_b, sd_b = self.params
-        a = math.exp(-(x - mean_a) * (x - mean_a) / (2.0 * sd_a * sd_a)) if is_lt(x, mean_a) else 1.0
-        b = math.exp(-(x - mean_b) * (x - mean_b) / (2.0 * sd_b * sd_b)) if is_gt(x, mean_b) else 1.0
+        a = b = 1.0
+        if is_lt(x, mean_a):
+            a = self.M.exp((-(x - mean_a) * (x - mean_a)) / (2.0 * sd_a * sd_a))
+        if is_gt(x, mean_b):
+            b = self.M.exp((-(x - mean_b) * (x - mean_b)) / (2.0 * sd_b * sd_b))
         return self.height * a * b
 
 
@@ -136,12 +163,7 @@ class Bell(Term):
 
     def membership(self, x):
         center, width, slope = self.params
-        return self.height * 1.0 / (1.0 + math.pow(abs((x - center) / width), 2.0 * slope))
-
-
-def _logistic(slope, x, inflection):
-    exponent = -slope * (x - inflection)
-    return 0.0 if exponent > 700.0 else 1.0 / (1.0 + math.exp(exponent))
+        return self.height * (1.0 / (1.0 + self.M.pow(abs((x - center) / width), 2.0 * slope)))
 
 
 class Sigmoid(Term):
@@ -150,15 +172,15 @@ class Sigmoid(Term):
 
     def membership(self, x):
         inflection, slope = self.params
-        return self.height * _logistic(slope, x, inflection)
+        return self.height * 1.0 / (1.0 + self.M.exp(-slope * (x - inflection)))
 
-    def tsukamoto(self, w, low, high):
+    def tsukamoto(self, w, low, high, state):
         inflection, slope = self.params
         if is_eq(w, 1.0):
             return high if is_ge(slope, 0.0) else low
         if is_eq(w, 0.0):
             return low if is_ge(slope, 0.0) else high
-        return inflection + math.log(1.0 / w - 1.0) / -slope
+        return inflection + (self.M.log(1.0 / w - 1.0) / -slope)
 
 
 class SigmoidDifference(Term):
@@ -166,7 +188,9 @@ class SigmoidDifference(Term):
 
     def membership(self, x):
         left, rising, falling, right = self.params
-        return self.height * abs(_logistic(rising, x, left) - _logistic(falling, x, right))
+        a = 1.0 / (1.0 + self.M.exp(-rising * (x - left)))
+        b = 1.0 / (1.0 + self.M.exp(-falling * (x - right)))
+        return self.height * abs(a - b)
 
 
 class SigmoidProduct(Term):
@@ -174,56 +198,54 @@ class SigmoidProduct(Term):
 
     def membership(self, x):
         left, rising, falling, right = self.params
-        return self.height * _logistic(rising, x, left) * _logistic(falling, x, right)
+        a = 1.0 + self.M.exp(-rising * (x - left))
+        b = 1.0 + self.M.exp(-falling * (x - right))
+        return self.height * 1.0 / (a * b)
 
 
-def _s_curve(x, start, end):
-    """Octave's smf between start and end (0 before, 1 after)."""
-    if is_le(x, start):
-        return 0.0
-    if is_le(x, 0.5 * (start + end)):
-        return 2.0 * ((x - start) / (end - start)) ** 2
-    if is_lt(x, end):
-        return 1.0 - 2.0 * ((x - end) / (end - start)) ** 2
-    return 1.0
-
-
-def _z_curve(x, start, end):
-    if is_le(x, start):
-        return 1.0
-    if is_le(x, 0.5 * (start + end)):
-        return 1.0 - 2.0 * ((x - start) / (end - start)) ** 2
-    if is_lt(x, end):
-        return 2.0 * ((x - end) / (end - start)) ** 2
-    return 0.0
-
-
-class _SZShape(Term):
-    """SShape and ZShape: Octave's smf/zmf curves and fuzzylite's inverse of them (Tsukamoto)."""
-
+class SShape(Term):
     arity = 2
     monotonic = True
-    rising = True
 
     def membership(self, x):
-        return self.height * (_s_curve if self.rising else _z_curve)(x, *self.params)
+        start, end = self.params
+        if is_le(x, start):
+            return self.height * 0.0
+        if is_le(x, 0.5 * (start + end)):
+            return self.height * (2.0 * self.M.pow((x - start) / (end - start), 2.0))
+        if is_lt(x, end):
+            return self.height * (1.0 - 2.0 * self.M.pow((x - end) / (end - start), 2.0))
+        return self.height * 1.0
 
-    def tsukamoto(self, w, low, high):
-        """Of two candidates, the one whose membership is nearer w (fuzzylite's formulas)."""
+    def tsukamoto(self, w, low, high, state):
+        """Of two candidates, the one whose membership is nearer w (a NaN candidate loses)."""
         start, end = self.params
         difference = end - start
-        lower = math.sqrt(w * difference * difference / 2.0)
-        upper = math.sqrt(max(0.0, difference * difference * (w - 1.0) / -2.0))
-        a, b = (start + lower, end + upper) if self.rising else (start + upper, end + lower)
+        a = start + self.M.sqrt(0.5 * w * difference * difference)
+        b = end + self.M.sqrt(-0.5 * (w - 1.0) * difference * difference)
         return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
 
 
-class SShape(_SZShape):
-    rising = True
+class ZShape(Term):
+    arity = 2
+    monotonic = True
 
+    def membership(self, x):
+        start, end = self.params
+        if is_le(x, start):
+            return self.height * 1.0
+        if is_le(x, 0.5 * (start + end)):
+            return self.height * (1.0 - 2.0 * self.M.pow((x - start) / (end - start), 2.0))
+        if is_lt(x, end):
+            return self.height * (2.0 * self.M.pow((x - end) / (end - start), 2.0))
+        return self.height * 0.0
 
-class ZShape(_SZShape):
-    rising = False
+    def tsukamoto(self, w, low, high, state):
+        start, end = self.params
+        difference = end - start
+        a = start + self.M.sqrt(-0.5 * (w - 1.0) * difference * difference)
+        b = end + self.M.sqrt(0.5 * w * difference * difference)
+        return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
 
 
 class PiShape(Term):
@@ -231,7 +253,24 @@ class PiShape(Term):
 
     def membership(self, x):
         bottom_left, top_left, top_right, bottom_right = self.params
-        return self.height * _s_curve(x, bottom_left, top_left) * _z_curve(x, top_right, bottom_right)
+        pow = self.M.pow
+        if is_le(x, bottom_left):
+            s = 0.0
+        elif is_le(x, 0.5 * (bottom_left + top_left)):
+            s = 2.0 * pow((x - bottom_left) / (top_left - bottom_left), 2.0)
+        elif is_lt(x, top_left):
+            s = 1.0 - 2.0 * pow((x - top_left) / (top_left - bottom_left), 2.0)
+        else:
+            s = 1.0
+        if is_le(x, top_right):
+            z = 1.0
+        elif is_le(x, 0.5 * (top_right + bottom_right)):
+            z = 1.0 - 2.0 * pow((x - top_right) / (bottom_right - top_right), 2.0)
+        elif is_lt(x, bottom_right):
+            z = 2.0 * pow((x - bottom_right) / (bottom_right - top_right), 2.0)
+        else:
+            z = 0.0
+        return self.height * s * z
 
 
 class Cosine(Term):
@@ -240,8 +279,9 @@ class Cosine(Term):
     def membership(self, x):
         center, width = self.params
         if is_lt(x, center - 0.5 * width) or is_gt(x, center + 0.5 * width):
-            return 0.0
-        return self.height * 0.5 * (1.0 + math.cos(2.0 / width * math.pi * (x - center)))
+            return self.height * 0.0
+        pi = 4.0 * math.atan(1.0)
+        return self.height * (0.5 * (1.0 + self.M.cos(2.0 / width * pi * (x - center))))
 
 
 class Concave(Term):
@@ -255,9 +295,9 @@ class Concave(Term):
                 return self.height * (end - inflection) / (2.0 * end - inflection - x)
         elif is_gt(x, end):
             return self.height * (inflection - end) / (inflection - 2.0 * end + x)
-        return self.height
+        return self.height * 1.0
 
-    def tsukamoto(self, w, low, high):
+    def tsukamoto(self, w, low, high, state):
         inflection, end = self.params
         return (inflection - end) / self.membership(w) + 2.0 * end - inflection
 
@@ -267,7 +307,7 @@ class Spike(Term):
 
     def membership(self, x):
         center, width = self.params
-        return self.height * math.exp(-abs(10.0 / width * (x - center)))
+        return self.height * self.M.exp(-abs(10.0 / width * (x - center)))
 
 
 class Discrete(Term):
@@ -278,21 +318,19 @@ class Discrete(Term):
 
     def membership(self, x):
         xs, ys = self.xs, self.ys
-        if len(xs) == 1:
-            return self.height * ys[0]
         if is_le(x, xs[0]):
             return self.height * ys[0]
         if is_ge(x, xs[-1]):
             return self.height * ys[-1]
-        upper = bisect.bisect_left(xs, x)
-        if is_eq(x, xs[upper]):
-            return self.height * ys[upper]
-        return self.height * scale(x, xs[upper - 1], xs[upper], ys[upper - 1], ys[upper])
+        lower = bisect.bisect_left(xs, x)
+        if is_eq(x, xs[lower]):
+            return self.height * ys[lower]
+        upper = bisect.bisect_right(xs, x)
+        return self.height * scale(x, xs[lower - 1], xs[upper], ys[lower - 1], ys[upper])
 
 
 class Constant(Term):
     arity = 1
-    takagi_sugeno = True
 
     def membership(self, x):
         return self.params[0]
@@ -304,11 +342,10 @@ class Constant(Term):
 class Linear(Term):
     """c1*input1 + ... + cn*inputn (+ c0 when one more coefficient than inputs)."""
 
-    takagi_sugeno = True
     static = False
 
     def membership(self, x):
-        raise ValueError('Linear term %r needs the engine: use value(x, state)' % self.name)
+        raise TypeError('Linear term %r reads the engine: use value(x, state)' % self.name)
 
     def value(self, x, state):
         inputs = state[0]
@@ -325,35 +362,39 @@ class Linear(Term):
 
 
 class Function(Term):
-    """A formula of x and the engine's variables (fl_expression's grammar)."""
+    """A formula of x and the engine's variables (``function.Formula``)."""
 
-    takagi_sugeno = True
     static = False
 
     def __init__(self, name, formula, variable_names):
         self.name, self.params, self.height = name, (), 1.0
-        self.formula = formula
-        self.expression = fl_expression.parse(formula, set(variable_names) | {'x'})
+        self.formula = Formula(formula, set(variable_names) | {'x'})
+        self._evaluate = self.formula.fast
+
+    def _make_ieee(self):
+        self._evaluate = self.formula.ieee
 
     def membership(self, x):
-        raise ValueError('Function term %r needs the engine: use value(x, state)' % self.name)
+        raise TypeError('Function term %r reads the engine: use value(x, state)' % self.name)
 
     def value(self, x, state):
         variables = dict(state[1])
         variables['x'] = x
-        return self.expression(variables)
+        return self._evaluate(variables)
 
     def fll_parameters(self):
-        return self.formula
+        return self.formula.text
 
 
+TAKAGI_SUGENO = (Constant, Linear, Function)
 TERM_CLASSES = {cls.__name__: cls for cls in (
     Triangle, Trapezoid, Rectangle, Ramp, Gaussian, GaussianProduct, Bell, Sigmoid, SigmoidDifference,
     SigmoidProduct, SShape, ZShape, PiShape, Cosine, Concave, Spike, Discrete, Constant, Linear, Function)}
 
 
 def make_term(kind, name, text, variable_names):
-    """The term ``kind`` named ``name`` from its FLL parameter text; ValueError says what is wrong."""
+    """The term ``kind`` named ``name`` from its FLL parameter text; ValueError says what is wrong.
+    ``variable_names``: the variables a Function may read (those defined before its variable)."""
     cls = TERM_CLASSES.get(kind)
     if cls is None:
         raise ValueError('term class %r is not supported (supported: %s)' % (kind, ', '.join(sorted(TERM_CLASSES))))
@@ -381,5 +422,7 @@ def make_term(kind, name, text, variable_names):
     if len(values) not in (cls.arity, cls.arity + 1):
         raise ValueError('term %s %s: takes %d parameters (and an optional height), got %d'
                          % (name, kind, cls.arity, len(values)))
+    if not all(math.isfinite(v) for v in values[cls.arity:]):
+        raise ValueError('term %s %s: the height must be finite, got %r' % (name, kind, text))
     height = values[cls.arity] if len(values) > cls.arity else 1.0
     return cls(name, values[:cls.arity], height)
