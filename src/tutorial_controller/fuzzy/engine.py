@@ -121,7 +121,7 @@ class _Plan(object):
         curves = {}
         for term in self.output_terms[index].values():
             if term.static:
-                curves[id(term)] = [np.array([_safe_membership(term, x) for x in grid]) for grid in grids]
+                curves[id(term)] = [np.array([_safe_membership(term, x) for x in grid.tolist()]) for grid in grids]
         return ('samples', grids, curves)
 
 
@@ -178,10 +178,10 @@ class GeneralController(object):
         try:
             values, previous = self._process([float(v) for v in inputs], self._plans[False])
         except ARITHMETIC_ERRORS:
-            plan = self._plans.get(True)
-            if plan is None:
-                plan = self._plans[True] = _Plan(self.engine, True, self._clip)
             with IEEE():
+                plan = self._plans.get(True)
+                if plan is None:
+                    plan = self._plans[True] = _Plan(self.engine, True, self._clip)
                 values, previous = self._process([np.float64(v) for v in inputs], plan)
             values, previous = [float(v) for v in values], [float(v) for v in previous]
         self.values, self.previous = values, previous
