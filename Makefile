@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench mutants clean multimachine
+.PHONY: setup viz-setup build demo test unit rostest bench fuzz mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -30,6 +30,11 @@ rostest: build
 
 bench: build
 	@tools/env.sh rosrun tutorial_controller bench
+
+# The fuzzy differential test run long: FUZZ_EXAMPLES random engines (10x the suite's 200) against the
+# fuzzylite program; a failure is shrunk to a minimal engine in output/fuzz/failing.fll.
+fuzz: build
+	@FUZZ_EXAMPLES=$${FUZZ_EXAMPLES:-2000} tools/env.sh python -m pytest -q -s -p no:cacheprovider test/unit/test_fll_differential.py
 
 # The mutation check (not part of `make test`): hand-written bugs in the runtime code, each applied to a
 # scratch copy (output/mutants/), must make the tests meant to catch it fail. Prints `mutants: K/N killed`.
