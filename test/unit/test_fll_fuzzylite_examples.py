@@ -1,9 +1,11 @@
-"""Every example FLL file of Debian's fuzzylite package, read by the package's FLL reader and evaluated by
-its engine, against the fuzzylite 6.0 program itself on >= 1000 input points per file.
+"""Every example file of Debian's fuzzylite package (31 FLL, 29 MATLAB FIS, 18 IEC 61131-7 FCL), read by
+the package's readers and evaluated by its engine, against the fuzzylite 6.0 program itself (its own
+import of the same file) on >= 1000 input points per file.
 
 A file either loads and matches on every output at every point (within 1e-6; the program prints 12
-decimals) or is refused at load with its reason. The table is printed (pytest -s, or the captured output
-of a failure); at least 27 of the 31 must load and match. The points span each input's range widened by
+decimals) or is refused at load with the file line and its reason. The table is printed (pytest -s, or
+the captured output of a failure); at least 27 of the 31 FLL files and 90 % of the FIS and of the FCL
+files must load and match. The points span each input's range widened by
 5 % on each side and run in order through one engine, as the program runs them (lock-previous carries).
 """
 import concurrent.futures
@@ -14,24 +16,26 @@ import shutil
 import subprocess
 
 import numpy as np
+import pytest
 
 from tutorial_controller.fuzzy import compile_definition, load_definition
 from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
 
 TOLERANCE = 1e-6
 MIN_POINTS = 1000
-REQUIRED = 27
+EXPECTED = {'fll': 31, 'fis': 29, 'fcl': 18}
+REQUIRED = {'fll': 27, 'fis': 27, 'fcl': 17}   # 27 of 31, then 90 % of 29 and of 18
 assert shutil.which('fuzzylite'), 'the fuzzylite command is missing: run bash tools/setup.sh'
 
 
-def example_files():
-    """The .fll files the fuzzylite Debian package installs (dpkg -L), else its documented folder."""
+def example_files(extension):
+    """The files of ``extension`` the fuzzylite Debian package installs (dpkg -L), else its documented folder."""
     try:
         listed = subprocess.run(['dpkg', '-L', 'fuzzylite'], capture_output=True, text=True, check=True).stdout
-        files = sorted(line for line in listed.splitlines() if line.endswith('.fll') and os.path.isfile(line))
+        files = sorted(line for line in listed.splitlines() if line.endswith('.' + extension) and os.path.isfile(line))
     except (OSError, subprocess.CalledProcessError):
         files = []
-    return files or sorted(glob.glob('/usr/share/doc/fuzzylite/examples/**/*.fll', recursive=True))
+    return files or sorted(glob.glob('/usr/share/doc/fuzzylite/examples/**/*.' + extension, recursive=True))
 
 
 def grid(definition, total=MIN_POINTS):
@@ -70,16 +74,19 @@ def compare(path, fuzzylite_rows, points):
     return worst, where, finite
 
 
-def test_every_fuzzylite_example_loads_and_matches_or_is_refused_with_a_reason():
-    files = example_files()
-    assert len(files) == 31, 'the fuzzylite package lists %d example files: %s' % (len(files), files)
+@pytest.mark.parametrize('extension', sorted(EXPECTED))
+def test_every_fuzzylite_example_loads_and_matches_or_is_refused_with_a_reason(extension):
+    files = example_files(extension)
+    assert len(files) == EXPECTED[extension], 'the fuzzylite package lists %d .%s files: %s' % (
+        len(files), extension, files)
     table, jobs = [], {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:   # the program runs while we evaluate
         for path in files:
             try:
                 definition = load_definition(path)
             except ValueError as error:
-                table.append((path, False, 0, None, str(error)))
+                assert str(error).startswith(path + ':'), 'a refusal names the file line: %s' % error
+                table.append((path, False, 0, None, str(error)[len(path) + 1:]))
                 continue
             points = grid(definition)
             jobs[path] = (points, pool.submit(run_fuzzylite_file, path, [v.name for v in definition.inputs],
@@ -99,4 +106,4 @@ def test_every_fuzzylite_example_loads_and_matches_or_is_refused_with_a_reason()
     mismatched = [row for row in table if row[1] and row[3] > TOLERANCE]
     assert not mismatched, 'loaded but not matching fuzzylite: %s' % mismatched
     assert all(row[3] >= 0 and row[2] >= MIN_POINTS for row in matched)
-    assert len(matched) >= REQUIRED, 'only %d of %d match' % (len(matched), len(table))
+    assert len(matched) >= REQUIRED[extension], 'only %d of %d match' % (len(matched), len(table))

@@ -5,7 +5,8 @@ Every format gives one (``formats.load_definition`` by extension: YAML, FLL, FIS
 default), ``law_gain``/``law_limits`` (the law's defaults: gain 1 and no limits unless the file sets them),
 ``out_of_range`` ('zero' when no input has lock-range, 'clamp' when all have, else 'per input'),
 ``digest`` (SHA-256 of the canonical FLL text, which carries the law: the compile cache key) and
-``is_general`` (False when the compiled fast path takes it). ``with_out_of_range(mode)`` gives the same
+``is_general`` (False when the compiled fast path takes it), ``notes`` (what a reader knowingly left out,
+as 'file:line: reason'). ``with_out_of_range(mode)`` gives the same
 controller with every input's lock-range set (zero: off, clamp: on).
 """
 import hashlib
@@ -37,6 +38,7 @@ class FuzzyDefinition(object):
         self.out_of_range = 'per input' if len(locks) > 1 else ('clamp' if locks == {True} else 'zero')
         from tutorial_controller.fuzzy.formats.fll_writer import to_fll
         self.digest = hashlib.sha256(to_fll(self).encode()).hexdigest()
+        self.notes = []   # what a reader left out and why (file:line: reason)
 
     @property
     def is_general(self):
