@@ -10,15 +10,37 @@ after the class name, or the formula of a ``Function``); ValueError names the pr
 * ``tsukamoto(w, low, high, state)``: the x at which the membership is w for the monotonic terms (Ramp,
   Sigmoid, SShape, ZShape, Concave), ``value(w)`` for the others, as fuzzylite's Term::tsukamoto;
 * ``ieee()``: a twin computing on numpy float64 with C's functions (what C gives where Python raises).
+
+Most membership functions are one Python expression (``EXPRESSION``, of x, the parameters ``PARAMETERS``
+and h, the height), fuzzylite's formula with its tolerant comparisons written out (x < a by more than
+MACHEPS, ...): each class's ``membership`` is compiled from it, and the general engine inlines it with
+the parameters as literals (``inline``), so both compute the same operations, to the bit.
 """
 import bisect
 import copy
 import math
+import re
+
+import numpy as np
 
 from tutorial_controller.fuzzy.function import Formula
-from tutorial_controller.fuzzy.numeric import IeeeMath, PythonMath, as_ieee, is_eq, is_ge, is_gt, is_le, is_lt, scale
+from tutorial_controller.fuzzy.numeric import (MACHEPS, IeeeMath, PythonMath, as_ieee, c_exp, c_sqrt, is_eq, is_ge,
+                                               is_gt, is_le, is_lt, scale)
 
 INF = math.inf
+# The names a membership EXPRESSION may use besides x, its parameters and h.
+PYTHON_NAMES = {'EPS': MACHEPS, 'nan': math.nan, 'inf': math.inf, 'PI': 4.0 * math.atan(1.0), 'exp': c_exp,
+                'pow': math.pow, 'sqrt': c_sqrt, 'cos': math.cos}
+IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.cos)
+_IDENTIFIER = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
+
+
+def _compile(expression, parameters, names):
+    source = 'def membership(self, x):\n    %s, = self._values\n    return %s\n' % (', '.join(parameters + ('h',)),
+                                                                                expression)
+    namespace = dict(names)
+    exec(compile(source, '<term membership>', 'exec'), namespace)   # our own template, no outside text
+    return namespace['membership']
 
 
 class Term(object):
@@ -28,13 +50,30 @@ class Term(object):
     monotonic = False
     arity = 0            # required parameters (the optional height follows them)
     M = PythonMath
+    EXPRESSION = None    # the membership as one expression of x, PARAMETERS and h (see the module doc)
+    PARAMETERS = ()
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if cls.__dict__.get('EXPRESSION'):
+            cls.membership = _compile(cls.EXPRESSION, cls.PARAMETERS, PYTHON_NAMES)
+            cls._ieee_membership = _compile(cls.EXPRESSION, cls.PARAMETERS, IEEE_NAMES)
 
     def __init__(self, name, params, height=1.0):
         self.name, self.params, self.height = name, tuple(params), float(height)
+        self._values = self.params + (self.height,)
         self.setup(*self.params)
 
     def setup(self, *params):
         pass
+
+    def inline(self, x):
+        """The membership at the variable named ``x`` as a Python expression (parameters as literals), or
+        None for a term without EXPRESSION; evaluate it in PYTHON_NAMES."""
+        if self.EXPRESSION is None:
+            return None
+        literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), x=x)
+        return '(%s)' % _IDENTIFIER.sub(lambda m: literals.get(m.group(0), m.group(0)), self.EXPRESSION)
 
     def value(self, x, state):
         return self.membership(x)
@@ -49,6 +88,8 @@ class Term(object):
             for key, item in list(vars(twin).items()):
                 setattr(twin, key, as_ieee(item))
             twin.M = IeeeMath
+            if self.EXPRESSION:
+                twin.membership = type(self)._ieee_membership.__get__(twin)
             twin._make_ieee()
             self._twin = twin
         return twin
@@ -65,72 +106,66 @@ class Term(object):
         return type(self).__name__
 
 
+# fuzzylite's tolerant comparisons, written out for an x that is not NaN (the expressions test NaN first):
+# x < a: x < a by MACHEPS or more; x <= a: x <= a or within MACHEPS above it; and so on.
+def _lt(x, a):
+    return '(%s < %s and %s - %s >= EPS)' % (x, a, a, x)
+
+
+def _gt(x, a):
+    return '(%s > %s and %s - %s >= EPS)' % (x, a, x, a)
+
+
+def _le(x, a):
+    return '(%s <= %s or %s - %s < EPS)' % (x, a, x, a)
+
+
+def _ge(x, a):
+    return '(%s >= %s or %s - %s < EPS)' % (x, a, a, x)
+
+
+def _eq(x, a):
+    return '(%s == %s or abs(%s - %s) < EPS)' % (x, a, x, a)
+
+
 class Triangle(Term):
     arity = 3
+    PARAMETERS = ('a', 'b', 'c')
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s or %s else (h * 1.0 if %s else ('
+                  '(h * 1.0 if a == -inf else h * (x - a) / (b - a)) if x < b else '
+                  '(h * 1.0 if c == inf else h * (c - x) / (c - b)))))') % (_lt('x', 'a'), _gt('x', 'c'), _eq('x', 'b'))
 
     def setup(self, a, b, c):
         self.a, self.b, self.c = a, b, c
 
-    def membership(self, x):
-        a, b, c = self.a, self.b, self.c
-        if is_lt(x, a) or is_gt(x, c):
-            return self.height * 0.0
-        if is_eq(x, b):
-            return self.height * 1.0
-        if is_lt(x, b):
-            return self.height * 1.0 if a == -INF else self.height * (x - a) / (b - a)
-        return self.height * 1.0 if c == INF else self.height * (c - x) / (c - b)
-
 
 class Trapezoid(Term):
     arity = 4
+    PARAMETERS = ('a', 'b', 'c', 'd')
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s or %s else ('
+                  '(h * 1.0 if a == -inf else h * ((x - a) / (b - a) if (x - a) / (b - a) < 1.0 else 1.0)) if %s else '
+                  '(h * 1.0 if %s else ((h * 1.0 if d == inf else h * (d - x) / (d - c)) if %s else '
+                  '(h * 1.0 if d == inf else h * 0.0)))))') % (_lt('x', 'a'), _gt('x', 'd'), _lt('x', 'b'),
+                                                               _le('x', 'c'), _lt('x', 'd'))
 
     def setup(self, a, b, c, d):
         self.a, self.b, self.c, self.d = a, b, c, d
 
-    def membership(self, x):
-        a, b, c, d = self.a, self.b, self.c, self.d
-        if is_lt(x, a) or is_gt(x, d):
-            return self.height * 0.0
-        if is_lt(x, b):
-            if a == -INF:
-                return self.height * 1.0
-            rising = (x - a) / (b - a)
-            return self.height * (rising if rising < 1.0 else 1.0)
-        if is_le(x, c):
-            return self.height * 1.0
-        if is_lt(x, d):
-            return self.height * 1.0 if d == INF else self.height * (d - x) / (d - c)
-        return self.height * 1.0 if d == INF else self.height * 0.0
-
 
 class Rectangle(Term):
     arity = 2
-
-    def membership(self, x):
-        start, end = self.params
-        return self.height * 1.0 if is_ge(x, start) and is_le(x, end) else self.height * 0.0
+    PARAMETERS = ('a', 'b')
+    EXPRESSION = 'nan if x != x else (h * 1.0 if %s and %s else h * 0.0)' % (_ge('x', 'a'), _le('x', 'b'))
 
 
 class Ramp(Term):
     arity = 2
     monotonic = True
-
-    def membership(self, x):
-        start, end = self.params
-        if is_eq(start, end):
-            return self.height * 0.0
-        if is_lt(start, end):
-            if is_le(x, start):
-                return self.height * 0.0
-            if is_ge(x, end):
-                return self.height * 1.0
-            return self.height * (x - start) / (end - start)
-        if is_ge(x, start):
-            return self.height * 0.0
-        if is_le(x, end):
-            return self.height * 1.0
-        return self.height * (start - x) / (start - end)
+    PARAMETERS = ('a', 'b')   # start, end
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s else ((h * 0.0 if %s else (h * 1.0 if %s else '
+                  'h * (x - a) / (b - a))) if a < b else (h * 0.0 if %s else (h * 1.0 if %s else '
+                  'h * (a - x) / (a - b)))))') % (_eq('a', 'b'), _le('x', 'a'), _ge('x', 'b'), _ge('x', 'a'),
+                                                  _le('x', 'b'))
 
     def tsukamoto(self, w, low, high, state):
         start, end = self.params
@@ -139,16 +174,16 @@ class Ramp(Term):
 
 class Gaussian(Term):
     arity = 2
-
-    def membership(self, x):
-        mean, sd = self.params
-        return self.height * self.M.exp((-(x - mean) * (x - mean)) / (2.0 * sd * sd))
+    PARAMETERS = ('a', 'b')   # mean, standard deviation
+    EXPRESSION = 'nan if x != x else h * exp((-(x - a) * (x - a)) / (2.0 * b * b))'
 
 
 class GaussianProduct(Term):
     arity = 4
 
     def membership(self, x):
+        if x != x:
+            return math.nan
         mean_a, sd_a, mean_b, sd_b = self.params
         a = b = 1.0
         if is_lt(x, mean_a):
@@ -160,19 +195,15 @@ class GaussianProduct(Term):
 
 class Bell(Term):
     arity = 3
-
-    def membership(self, x):
-        center, width, slope = self.params
-        return self.height * (1.0 / (1.0 + self.M.pow(abs((x - center) / width), 2.0 * slope)))
+    PARAMETERS = ('a', 'b', 'c')   # center, width, slope
+    EXPRESSION = 'nan if x != x else h * (1.0 / (1.0 + pow(abs((x - a) / b), 2.0 * c)))'
 
 
 class Sigmoid(Term):
     arity = 2
     monotonic = True
-
-    def membership(self, x):
-        inflection, slope = self.params
-        return self.height * 1.0 / (1.0 + self.M.exp(-slope * (x - inflection)))
+    PARAMETERS = ('a', 'b')   # inflection, slope
+    EXPRESSION = 'nan if x != x else h * 1.0 / (1.0 + exp(-b * (x - a)))'
 
     def tsukamoto(self, w, low, high, state):
         inflection, slope = self.params
@@ -185,37 +216,23 @@ class Sigmoid(Term):
 
 class SigmoidDifference(Term):
     arity = 4
-
-    def membership(self, x):
-        left, rising, falling, right = self.params
-        a = 1.0 / (1.0 + self.M.exp(-rising * (x - left)))
-        b = 1.0 / (1.0 + self.M.exp(-falling * (x - right)))
-        return self.height * abs(a - b)
+    PARAMETERS = ('a', 'b', 'c', 'd')   # left, rising, falling, right
+    EXPRESSION = 'nan if x != x else h * abs(1.0 / (1.0 + exp(-b * (x - a))) - 1.0 / (1.0 + exp(-c * (x - d))))'
 
 
 class SigmoidProduct(Term):
     arity = 4
-
-    def membership(self, x):
-        left, rising, falling, right = self.params
-        a = 1.0 + self.M.exp(-rising * (x - left))
-        b = 1.0 + self.M.exp(-falling * (x - right))
-        return self.height * 1.0 / (a * b)
+    PARAMETERS = ('a', 'b', 'c', 'd')
+    EXPRESSION = 'nan if x != x else h * 1.0 / ((1.0 + exp(-b * (x - a))) * (1.0 + exp(-c * (x - d))))'
 
 
 class SShape(Term):
     arity = 2
     monotonic = True
-
-    def membership(self, x):
-        start, end = self.params
-        if is_le(x, start):
-            return self.height * 0.0
-        if is_le(x, 0.5 * (start + end)):
-            return self.height * (2.0 * self.M.pow((x - start) / (end - start), 2.0))
-        if is_lt(x, end):
-            return self.height * (1.0 - 2.0 * self.M.pow((x - end) / (end - start), 2.0))
-        return self.height * 1.0
+    PARAMETERS = ('a', 'b')   # start, end
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s else (h * (2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
+                  '(h * (1.0 - 2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 1.0)))') % (
+        _le('x', 'a'), _le('x', '0.5 * (a + b)'), _lt('x', 'b'))
 
     def tsukamoto(self, w, low, high, state):
         """Of two candidates, the one whose membership is nearer w (a NaN candidate loses)."""
@@ -229,16 +246,10 @@ class SShape(Term):
 class ZShape(Term):
     arity = 2
     monotonic = True
-
-    def membership(self, x):
-        start, end = self.params
-        if is_le(x, start):
-            return self.height * 1.0
-        if is_le(x, 0.5 * (start + end)):
-            return self.height * (1.0 - 2.0 * self.M.pow((x - start) / (end - start), 2.0))
-        if is_lt(x, end):
-            return self.height * (2.0 * self.M.pow((x - end) / (end - start), 2.0))
-        return self.height * 0.0
+    PARAMETERS = ('a', 'b')
+    EXPRESSION = ('nan if x != x else (h * 1.0 if %s else (h * (1.0 - 2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
+                  '(h * (2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 0.0)))') % (
+        _le('x', 'a'), _le('x', '0.5 * (a + b)'), _lt('x', 'b'))
 
     def tsukamoto(self, w, low, high, state):
         start, end = self.params
@@ -252,6 +263,8 @@ class PiShape(Term):
     arity = 4
 
     def membership(self, x):
+        if x != x:
+            return math.nan
         bottom_left, top_left, top_right, bottom_right = self.params
         pow = self.M.pow
         if is_le(x, bottom_left):
@@ -275,27 +288,18 @@ class PiShape(Term):
 
 class Cosine(Term):
     arity = 2
-
-    def membership(self, x):
-        center, width = self.params
-        if is_lt(x, center - 0.5 * width) or is_gt(x, center + 0.5 * width):
-            return self.height * 0.0
-        pi = 4.0 * math.atan(1.0)
-        return self.height * (0.5 * (1.0 + self.M.cos(2.0 / width * pi * (x - center))))
+    PARAMETERS = ('a', 'b')   # center, width
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s or %s else h * (0.5 * (1.0 + cos(2.0 / b * PI * (x - a)))))'
+                  % (_lt('x', '(a - 0.5 * b)'), _gt('x', '(a + 0.5 * b)')))
 
 
 class Concave(Term):
     arity = 2
     monotonic = True
-
-    def membership(self, x):
-        inflection, end = self.params
-        if is_le(inflection, end):
-            if is_lt(x, end):
-                return self.height * (end - inflection) / (2.0 * end - inflection - x)
-        elif is_gt(x, end):
-            return self.height * (inflection - end) / (inflection - 2.0 * end + x)
-        return self.height * 1.0
+    PARAMETERS = ('a', 'b')   # inflection, end
+    EXPRESSION = ('nan if x != x else ((h * (b - a) / (2.0 * b - a - x) if %s else h * 1.0) if %s else '
+                  '(h * (a - b) / (a - 2.0 * b + x) if %s else h * 1.0))') % (_lt('x', 'b'), _le('a', 'b'),
+                                                                               _gt('x', 'b'))
 
     def tsukamoto(self, w, low, high, state):
         inflection, end = self.params
@@ -304,10 +308,8 @@ class Concave(Term):
 
 class Spike(Term):
     arity = 2
-
-    def membership(self, x):
-        center, width = self.params
-        return self.height * self.M.exp(-abs(10.0 / width * (x - center)))
+    PARAMETERS = ('a', 'b')   # center, width
+    EXPRESSION = 'nan if x != x else h * exp(-abs(10.0 / b * (x - a)))'
 
 
 class Discrete(Term):
@@ -317,6 +319,8 @@ class Discrete(Term):
         self.xs, self.ys = list(values[0::2]), list(values[1::2])
 
     def membership(self, x):
+        if x != x:
+            return math.nan
         xs, ys = self.xs, self.ys
         if is_le(x, xs[0]):
             return self.height * ys[0]
@@ -331,9 +335,8 @@ class Discrete(Term):
 
 class Constant(Term):
     arity = 1
-
-    def membership(self, x):
-        return self.params[0]
+    PARAMETERS = ('a',)
+    EXPRESSION = 'a'
 
     def fll_parameters(self):
         return repr(float(self.params[0]))

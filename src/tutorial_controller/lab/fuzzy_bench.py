@@ -4,6 +4,9 @@
   (cache on and off) against the package's compiled evaluation, side by side on the same inputs, with the
   ratio; and the largest difference between the two on those inputs. Also the compiled fast path against
   the general FLL engine (``fuzzy.engine``) on the same servo controller, timed alternately call by call.
+* ``fuzzy_against_fuzzylite``: the package's general engine and its fast path against ``fuzzylite benchmark``
+  (Debian's fuzzylite 6.0, C++) per evaluation on the same engines and points, rounds alternating between
+  the two in one run; the ratios to fuzzylite, and the largest difference from fuzzylite's outputs there.
 * ``fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
   the time of one tick and whether 100 Hz fits.
 * ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
@@ -20,10 +23,10 @@ import random
 import statistics
 import time
 
-from tutorial_controller.lab import processes, servo_bench
-from tutorial_controller.fuzzy.engine import GeneralController
-from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
 from tutorial_controller.fuzzy import compile_definition, load_definition, package_definition_path, read_fll, to_fll
+from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.lab import processes, servo_bench
+from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
 
 
 def _inputs(count, seed=7):
@@ -89,6 +92,60 @@ def fuzzy_inference(stock_calls=300, compiled_calls=20000, general_calls=2000, d
         'general_over_fast_ratio': round(general_us / fast_us, 1),
         'calls': {'skfuzzy': stock_calls, 'compiled': compiled_calls, 'side_by_side': 4 * general_calls},
     }
+
+
+# The chapter's servo (its FLL export), fuzzylite's own examples of a Takagi-Sugeno and a hybrid engine.
+AGAINST_FUZZYLITE = ('config/fuzzy/servo.fll', 'takagi-sugeno/approximation.fll', 'hybrid/tipper.fll',
+                     'mamdani/SimpleDimmer.fll', 'tsukamoto/tsukamoto.fll')
+
+
+def _engine_path(name):
+    from tutorial_controller.resources import package_file
+    if name.startswith('config/'):
+        return package_file(*name.split('/'))
+    return '/usr/share/doc/fuzzylite/examples/' + name
+
+
+def fuzzy_against_fuzzylite(count=1000, rounds=3, runs=5):
+    """The general engine and the fast path against fuzzylite 6.0's benchmark, us per evaluation, same
+    engines and points, alternating rounds in one run."""
+    from tutorial_controller.lab.fuzzylite_cli import benchmark, run_fuzzylite_file
+    results = {}
+    for name in AGAINST_FUZZYLITE:
+        path = _engine_path(name)
+        definition = load_definition(path)
+        rng = random.Random(12)
+        points = [tuple(rng.uniform(v.low, v.high) for v in definition.inputs) for _ in range(count)]
+        fast = compile_definition(definition)
+        sides = {'fuzzylite': [], 'general': [], 'fast_path': []}
+        for _ in range(rounds):
+            sides['fuzzylite'].append(statistics.median(benchmark(path, [v.name for v in definition.inputs],
+                                                                  points, runs)) / 1000.0)
+            for side, make in (('general', lambda: GeneralController(definition)), ('fast_path', lambda: fast)):
+                if side == 'fast_path' and fast.stateful:
+                    continue
+                controller = make()
+                start = time.perf_counter()
+                for _ in range(runs):
+                    for point in points:
+                        controller.evaluate(*point)
+                sides[side].append((time.perf_counter() - start) / (runs * count) * 1e6)
+        theirs = run_fuzzylite_file(path, [v.name for v in definition.inputs], [v.name for v in definition.outputs],
+                                    points)
+        general = GeneralController(definition)
+        worst = 0.0
+        for point, row in zip(points, theirs):
+            ours = general.evaluate(*point)
+            for mine, reference in zip(ours if isinstance(ours, tuple) else (ours,), row):
+                if mine == mine and reference == reference:
+                    worst = max(worst, abs(mine - reference))
+        figures = {side + '_us': round(statistics.median(times), 2) for side, times in sides.items() if times}
+        figures['general_over_fuzzylite'] = round(figures['general_us'] / figures['fuzzylite_us'], 2)
+        if 'fast_path_us' in figures:
+            figures['fast_path_over_fuzzylite'] = round(figures['fast_path_us'] / figures['fuzzylite_us'], 2)
+        figures['max_abs_difference_from_fuzzylite'] = float('%.3g' % worst)
+        results[name] = figures
+    return dict(results, points=count, rounds=rounds, runs_per_round=runs)
 
 
 def fuzzy_eight_per_tick(ticks=50, definition=None):
@@ -175,10 +232,10 @@ def fuzzy_server_soak_10min():
 
 
 # (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
-BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_eight_per_tick, fuzzy_memory,
+BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_against_fuzzylite, fuzzy_eight_per_tick, fuzzy_memory,
                                      fuzzy_goal_switch_latency, fuzzy_server_loop_100hz,
                                      fuzzy_server_soak_10min)]
-IN_PROCESS = BENCHES[:3]   # need no ROS master: `python -m tutorial_controller.lab.fuzzy_bench` runs these
+IN_PROCESS = BENCHES[:4]   # need no ROS master: `python -m tutorial_controller.lab.fuzzy_bench` runs these
 
 
 if __name__ == '__main__':

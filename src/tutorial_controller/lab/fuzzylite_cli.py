@@ -65,16 +65,19 @@ def fuzzylite_fll(path, file_format):
             return stream.read()
 
 
-def benchmark(fll_path, points, runs=1):
-    """``fuzzylite benchmark``: the program's mean time per evaluation (us) of the FLL file at ``points``
-    (tuples of input values), ``runs`` times over them."""
-    from tutorial_controller.fuzzy.formats.fll import load_fll
-    definition = load_fll(fll_path)
+def benchmark(fll_path, input_names, points, runs=5):
+    """``fuzzylite benchmark``: the program's times (ns) per evaluation of the FLL file at ``points``
+    (tuples of input values), one figure per run over all the points."""
     with tempfile.TemporaryDirectory(prefix='flb_') as folder:
         data = os.path.join(folder, 'points.fld')
         with open(data, 'w') as stream:
-            stream.write(' '.join(v.name for v in definition.inputs) + '\n')
+            stream.write(' '.join(input_names) + '\n')
             stream.writelines(' '.join(repr(float(v)) for v in point) + '\n' for point in points)
         run = subprocess.run([program(), 'benchmark', fll_path, data, str(runs)], capture_output=True, timeout=600)
-    text = run.stdout.decode()
-    return text
+    rows = [line.split('\t') for line in run.stdout.decode().splitlines() if line.strip()]
+    fields = rows[-1] if len(rows) >= 2 else []
+    if 'nanoseconds' not in fields:
+        raise RuntimeError('fuzzylite benchmark gave no times for %s: %s' % (fll_path, (run.stdout + run.stderr).decode()))
+    units = fields.index('nanoseconds')
+    evaluations = int(fields[units - 1])
+    return [float(t) / evaluations for t in fields[units + 4:units + 4 + runs]]
