@@ -7,7 +7,8 @@ at every point: the same term objects give the memberships, the same tolerant fi
 and the generic loops: the rules are a table from (term of input 1, term of input 2, ...) to output
 terms, and only the terms an input activates are combined. A NaN input goes to the general engine.
 
-It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
+The memberships are the terms' expressions inlined (``terms.memberships_function``), as the general
+engine inlines them. It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
 Minimum) whose rules are all "if in1 is A and in2 is B ... then out is C" in input order, weight 1, no
 hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output that ``ClipCentroid`` takes
 (Centroid, Maximum, Triangles and Trapezoids of height 1) without lock-previous or lock-range.
@@ -22,7 +23,7 @@ from tutorial_controller.fuzzy.defuzzifiers import ClipCentroid
 from tutorial_controller.fuzzy.engine import GeneralController, clip_outputs
 from tutorial_controller.fuzzy.numeric import MACHEPS, bound
 from tutorial_controller.fuzzy.rules import Proposition
-from tutorial_controller.fuzzy.terms import Trapezoid, Triangle
+from tutorial_controller.fuzzy.terms import Trapezoid, Triangle, memberships_function
 
 _CACHE = {}
 _CACHE_LOCK = threading.Lock()
@@ -91,7 +92,8 @@ class CompiledController(object):
         self.definition = definition
         self.input_count = len(engine.inputs)
         self._general = GeneralController(definition)
-        self._inputs = [(v.low, v.high, v.lock_range, [t.membership for t in v.terms.values()]) for v in engine.inputs]
+        self._inputs = [(v.low, v.high, v.lock_range, memberships_function(list(v.terms.values())))
+                        for v in engine.inputs]
         self._table = {row: tuple(terms) for row, terms in rule_table(engine).items()}
         self._product = engine.blocks[0].conjunction == 'AlgebraicProduct'
         output = engine.outputs[0]
@@ -112,7 +114,7 @@ class CompiledController(object):
         low, high, lock, memberships = self._inputs[index]
         if lock:
             value = bound(value, low, high)
-        return [membership(value) for membership in memberships]
+        return memberships(value)
 
     def _active(self, index, value):
         """(term, membership) of the terms that can fire a rule: > 0 for Minimum, != 0 for the product."""
@@ -162,11 +164,11 @@ class CompiledController(object):
         low, high, lock, memberships = self._inputs[0]
         if lock:
             first = bound(first, low, high)
-        active_first = [(t, mu) for t, mu in enumerate([m(first) for m in memberships]) if mu > 0.0]
+        active_first = [(t, mu) for t, mu in enumerate(memberships(first)) if mu > 0.0]
         low, high, lock, memberships = self._inputs[1]
         if lock:
             second = bound(second, low, high)
-        active_second = [(t, mu) for t, mu in enumerate([m(second) for m in memberships]) if mu > 0.0]
+        active_second = [(t, mu) for t, mu in enumerate(memberships(second)) if mu > 0.0]
         levels = [0.0] * self._output_terms
         fired = False
         table = self._table

@@ -11,8 +11,13 @@
 3. every enabled output is defuzzified in order (``defuzzifiers``); with nothing fired it takes its
    previous value (``lock-previous``) or its default; ``lock-range`` bounds it.
 
-Python raises where C gives NaN or inf; an evaluation that raised runs again on numpy float64 (the terms'
-``ieee()`` twins, ``numeric.IEEE``), so ``evaluate`` never raises and returns what fuzzylite returns.
+The engine is translated once into one Python function (``_Program``: the memberships inlined from the
+terms' expressions with their parameters as literals, fuzzylite's NaN-skipping min and max written out,
+a weighted output's sums kept as the rules fire, in fuzzylite's order) and run for every evaluation. The
+source is made from the validated model alone (numbers as literals, everything else by index), never
+from a file's text. Python raises where C gives NaN or inf; an evaluation that raised runs again through
+the same translation on numpy float64 (the terms' ``ieee()`` twins, ``numeric.IEEE``), so ``evaluate``
+never raises and returns what fuzzylite returns.
 
 A controller keeps the outputs' previous values, as fuzzylite's engine does: one per user (``fresh()``;
 ``reset()`` forgets them). ``evaluate(*inputs)`` returns the output (or the tuple of outputs).
@@ -25,8 +30,9 @@ from tutorial_controller.fuzzy.defuzzifiers import ClipCentroid, clip_fits, inte
 from tutorial_controller.fuzzy.hedges import HEDGES
 from tutorial_controller.fuzzy.model import INTEGRAL_DEFUZZIFIERS
 from tutorial_controller.fuzzy.norms import ARRAY_NORMS, SNORMS, TNORMS
-from tutorial_controller.fuzzy.numeric import ARITHMETIC_ERRORS, IEEE, MACHEPS, NAN, bound, fl_max
+from tutorial_controller.fuzzy.numeric import ARITHMETIC_ERRORS, IEEE, MACHEPS, NAN, c_div
 from tutorial_controller.fuzzy.rules import Proposition
+from tutorial_controller.fuzzy.terms import PYTHON_NAMES, Constant, Function, Linear
 
 
 def clip_outputs(engine):
@@ -39,90 +45,6 @@ def clip_outputs(engine):
                 if block.implication != 'Minimum' or proposition.hedges:
                     fit.discard(proposition.index)
     return fit
-
-
-class _Plan(object):
-    """One way of evaluating an engine: closures over its terms (the Python or the IEEE twins)."""
-
-    def __init__(self, engine, ieee, clip):
-        self.ieee = ieee
-        term = (lambda t: t.ieee()) if ieee else (lambda t: t)
-        self.input_terms = [[(term(t), t.static) for t in v.terms.values()] if v.enabled else None
-                            for v in engine.inputs]
-        self.term_index = [{name: i for i, name in enumerate(v.terms)} for v in engine.inputs + engine.outputs]
-        self.output_terms = [{name: term(t) for name, t in v.terms.items()} for v in engine.outputs]
-        self.blocks = []
-        for block in engine.blocks:
-            if not block.enabled:
-                continue
-            conjunction, disjunction = TNORMS.get(block.conjunction), SNORMS.get(block.disjunction)
-            rules = []
-            for rule in block.rules:
-                antecedent = self._antecedent(rule.antecedent, engine, conjunction, disjunction)
-                conclusions = [(p.index, self.output_terms[p.index][p.term], tuple(HEDGES[h] for h in reversed(p.hedges)))
-                               for p in rule.conclusions if engine.outputs[p.index].enabled]
-                rules.append((rule.weight, antecedent, conclusions))
-            self.blocks.append((block.implication, rules))
-        self.samples = [self._sampling(index, output, clip) for index, output in enumerate(engine.outputs)]
-
-    def _antecedent(self, node, engine, conjunction, disjunction):
-        """closure(mu, fired) -> degree, with mu[i][t] the membership of input i's term t."""
-        if not isinstance(node, Proposition):
-            norm = conjunction if node[0] == 'and' else disjunction
-            left, right = (self._antecedent(n, engine, conjunction, disjunction) for n in node[1:])
-            return lambda mu, fired: norm(left(mu, fired), right(mu, fired))
-        hedges = tuple(HEDGES[h] for h in reversed(node.hedges))
-        variable = (engine.outputs if node.output else engine.inputs)[node.index]
-        if not variable.enabled:
-            return lambda mu, fired: 0.0
-        if node.term is None:   # "is [hedges] any": the hedges applied to any's 1
-            degree = 1.0
-            for hedge in hedges[1:]:
-                degree = hedge(degree)
-            return lambda mu, fired: degree
-        if node.output:
-            index, term = node.index, self.output_terms[node.index][node.term]
-            aggregation = SNORMS.get(variable.aggregation)
-
-            def base(mu, fired):
-                result = 0.0
-                for activated, degree, _ in fired[index]:
-                    if activated is term:
-                        result = aggregation(result, degree) if aggregation else result + degree
-                return result
-        else:
-            index, position = node.index, self.term_index[node.index][node.term]
-            if not hedges:
-                return lambda mu, fired: mu[index][position]
-
-            def base(mu, fired):
-                return mu[index][position]
-        if not hedges:
-            return base
-
-        def hedged(mu, fired):
-            result = base(mu, fired)
-            for hedge in hedges:
-                result = hedge(result)
-            return result
-        return hedged
-
-    def _sampling(self, index, output, clip):
-        """('clip', ClipCentroid) | ('samples', xs, static curves, right xs, right curves) | None."""
-        if output.defuzzifier[0] not in INTEGRAL_DEFUZZIFIERS:
-            return None
-        if index in clip:
-            return ('clip', ClipCentroid(output))
-        low, high, resolution = output.low, output.high, output.defuzzifier[1]
-        grids = [np.array(midpoints(low, high, resolution))]
-        if output.defuzzifier[0] == 'Bisector':
-            dx = (high - low) / resolution
-            grids.append(np.array([high - (i + 0.5) * dx for i in range(resolution)]))
-        curves = {}
-        for term in self.output_terms[index].values():
-            if term.static:
-                curves[id(term)] = [np.array([_safe_membership(term, x) for x in grid.tolist()]) for grid in grids]
-        return ('samples', grids, curves)
 
 
 def _safe_membership(term, x):
@@ -141,26 +63,302 @@ def _safe_value(term, x, state):
             return float(term.ieee().value(np.float64(x), state))
 
 
+def _propositions(node):
+    if isinstance(node, Proposition):
+        return [node]
+    return _propositions(node[1]) + _propositions(node[2])
+
+
+# fuzzylite's Op::min and Op::max (NaN skipped) on two names
+_MIN = '(%(b)s if %(a)s != %(a)s else (%(a)s if (%(b)s != %(b)s or %(a)s < %(b)s) else %(b)s))'
+_MAX = '(%(b)s if %(a)s != %(a)s else (%(a)s if (%(b)s != %(b)s or %(a)s > %(b)s) else %(b)s))'
+
+
+class _Sampling(object):
+    """An integral output's sample points and its static terms' curves there (for one flavour's terms)."""
+
+    def __init__(self, output, terms):
+        low, high, resolution = output.low, output.high, output.defuzzifier[1]
+        self.grids = [np.array(midpoints(low, high, resolution))]
+        if output.defuzzifier[0] == 'Bisector':
+            dx = (high - low) / resolution
+            self.grids.append(np.array([high - (i + 0.5) * dx for i in range(resolution)]))
+        self.curves = {id(t): [np.array([_safe_membership(t, x) for x in g.tolist()]) for g in self.grids]
+                       for t in terms if t.static}
+        self.output = output
+
+    def defuzzify(self, fired, state):
+        output = self.output
+        aggregation = ARRAY_NORMS[output.aggregation]
+        aggregated = []
+        with IEEE():
+            for grid_index, grid in enumerate(self.grids):
+                mu = np.zeros(len(grid))
+                for term, degree, implication in fired:
+                    curve = self.curves.get(id(term))
+                    values = curve[grid_index] if curve is not None else \
+                        np.array([_safe_value(term, x, state) for x in grid.tolist()])
+                    mu = aggregation(mu, ARRAY_NORMS[implication](values, np.float64(degree)))
+                aggregated.append(mu)
+        right = (self.grids[1], aggregated[1]) if len(self.grids) > 1 else (None, None)
+        return integral(output.defuzzifier[0], output.low, output.high, self.grids[0], aggregated[0], *right)
+
+
+def _activation(fired, term, aggregation):
+    """An output's activation of ``term`` so far (fuzzylite's Aggregated::activationDegree)."""
+    result = 0.0
+    for activated, degree, _ in fired:
+        if activated is term:
+            result = aggregation(result, degree) if aggregation else result + degree
+    return result
+
+
+class _Program(object):
+    """The engine as one generated function ``process(inputs, values, previous) -> (values, previous)``;
+    ``ieee``: on the terms' numpy twins, for the rerun."""
+
+    def __init__(self, engine, ieee, clip):
+        self.engine, self.ieee = engine, ieee
+        self.names = {'EPS': MACHEPS, 'NAN': NAN, 'c_div': c_div, 'isfinite': math.isfinite, 'weighted': weighted,
+                      'activation': _activation}
+        self.names.update(PYTHON_NAMES)
+        self.constants = []
+        self.lines = []
+        self._temporary = 0
+        self._generate(clip)
+        source = '\n'.join(self.lines) + '\n'
+        self.source = source
+        exec(compile(source, '<fuzzy engine %s>' % ('ieee' if ieee else 'python'), 'exec'), self.names)
+        self.process = self.names['process']
+
+    def constant(self, value):
+        """The name under which the generated code reads ``value`` (a term, a function, an output...)."""
+        self.constants.append(value)
+        name = 'K%d' % (len(self.constants) - 1)
+        self.names[name] = value
+        return name
+
+    def emit(self, line, depth=1):
+        self.lines.append('    ' * depth + line)
+
+    def temporary(self):
+        self._temporary += 1
+        return 't%d' % self._temporary
+
+    def term(self, term):
+        return term.ieee() if self.ieee else term
+
+    def _generate(self, clip):
+        engine = self.engine
+        outputs = engine.outputs
+        self.emit('def process(inputs, values, previous):', 0)
+        self.emit('values = list(values)')
+        self.emit('previous = list(previous)')
+        for index, variable in enumerate(engine.inputs):
+            self.emit('x%d = inputs[%d]' % (index, index))
+            if variable.lock_range:   # Op::bound
+                self.emit('x%d = %r if x%d > %r else (%r if x%d < %r else x%d)' % (
+                    index, variable.high, index, variable.high, variable.low, index, variable.low, index))
+        all_terms = [t for v in engine.inputs + outputs for t in v.terms.values()]
+        self.stateful = any(isinstance(t, Function) for t in all_terms) or any(
+            not t.static for v in engine.inputs for t in v.terms.values())
+        if self.stateful:
+            pairs = ['%r: x%d' % (v.name, i) for i, v in enumerate(engine.inputs)]
+            pairs += ['%r: values[%d]' % (v.name, i) for i, v in enumerate(outputs)]
+            self.emit('named = {%s}' % ', '.join(pairs))
+            self.emit('state = ([%s], named)' % ', '.join('x%d' % i for i in range(len(engine.inputs))))
+        else:
+            self.emit('state = ([%s], None)' % ', '.join('x%d' % i for i in range(len(engine.inputs))))
+        read = set()   # outputs whose activation a rule reads: they keep the list of activations
+        used = set()
+        for block in engine.blocks:
+            if block.enabled:
+                for rule in block.rules:
+                    for p in _propositions(rule.antecedent):
+                        if p.output:
+                            read.add(p.index)
+                        elif p.term is not None and engine.inputs[p.index].enabled:
+                            used.add((p.index, p.term))
+        for index, variable in enumerate(engine.inputs):
+            for position, (name, term) in enumerate(variable.terms.items()):
+                if (index, name) not in used:
+                    continue
+                target = 'm%d_%d' % (index, position)
+                inline = None if self.ieee else term.inline('x%d' % index)
+                if inline is not None:
+                    self.emit('%s = %s' % (target, inline))
+                elif term.static:
+                    self.emit('%s = %s(x%d)' % (target, self.constant(self.term(term).membership), index))
+                else:
+                    self.emit('%s = %s(x%d, state)' % (target, self.constant(self.term(term).value), index))
+        self.kinds = {}
+        for index, output in enumerate(outputs):
+            if not output.enabled:
+                continue
+            kind = output.defuzzifier[0]
+            if index in clip and index not in read:
+                self.kinds[index] = 'clip'
+                self.emit('L%d = [0.0] * %d' % (index, len(output.terms)))
+                self.emit('F%d = False' % index)
+            elif kind not in INTEGRAL_DEFUZZIFIERS and index not in read and not any(
+                    isinstance(t, Function) for t in output.terms.values()):
+                self.kinds[index] = 'sum'
+                self.emit('S%d = W%d = 0.0' % (index, index))
+                self.emit('N%d = False' % index)
+            else:
+                self.kinds[index] = 'list'
+                self.emit('f%d = []' % index)
+        for block in engine.blocks:
+            if not block.enabled:
+                continue
+            for rule in block.rules:
+                degree = self._antecedent(rule.antecedent, block)
+                self.emit('d = %r * %s' % (rule.weight, degree))
+                self.emit('if d >= EPS:')   # fuzzylite's isGt(d, 0.0)
+                body = 0
+                for proposition in rule.conclusions:
+                    output = outputs[proposition.index]
+                    if not output.enabled:
+                        continue
+                    for hedge in reversed(proposition.hedges):   # the degree modified in place, as fuzzylite
+                        self.emit('d = %s(d)' % self.constant(HEDGES[hedge]), 2)
+                    self._conclude(proposition, output, block)
+                    body += 1
+                if not body:
+                    self.emit('pass', 2)
+        for index, output in enumerate(outputs):
+            if output.enabled:
+                self._defuzzify(index, output)
+        self.emit('return values, previous')
+
+    def _antecedent(self, node, block):
+        """An expression (names and literals, temporaries emitted before) of the node's degree."""
+        if isinstance(node, Proposition):
+            variable = (self.engine.outputs if node.output else self.engine.inputs)[node.index]
+            if not variable.enabled:
+                return '0.0'
+            hedges = list(reversed(node.hedges))
+            if node.term is None:   # "is [hedges] any": the hedges applied to any's 1
+                degree = 1.0
+                for hedge in hedges[1:]:
+                    degree = HEDGES[hedge](degree)
+                return repr(float(degree))
+            if node.output:
+                term = self.term(variable.terms[node.term])
+                aggregation = SNORMS.get(variable.aggregation)
+                value = 'activation(f%d, %s, %s)' % (node.index, self.constant(term), self.constant(aggregation))
+            else:
+                value = 'm%d_%d' % (node.index, variable.term_names.index(node.term))
+            for hedge in hedges:
+                value = '(1.0 - %s)' % value if hedge == 'not' else '%s(%s)' % (self.constant(HEDGES[hedge]), value)
+            return value
+        operator, left, right = node
+        norm = block.conjunction if operator == 'and' else block.disjunction
+        a, b = self._antecedent(left, block), self._antecedent(right, block)
+        if norm in ('Minimum', 'Maximum'):
+            names = []
+            for operand in (a, b):
+                name = self.temporary()
+                self.emit('%s = %s' % (name, operand))
+                names.append(name)
+            return (_MIN if norm == 'Minimum' else _MAX) % {'a': names[0], 'b': names[1]}
+        if norm == 'AlgebraicProduct':
+            return '(%s * %s)' % (a, b)
+        table = TNORMS if operator == 'and' else SNORMS
+        return '%s(%s, %s)' % (self.constant(table[norm]), a, b)
+
+    def _conclude(self, proposition, output, block):
+        index = proposition.index
+        kind = self.kinds[index]
+        term = output.terms[proposition.term]
+        if kind == 'clip':
+            position = output.term_names.index(proposition.term)
+            self.emit('F%d = True' % index, 2)
+            self.emit('if d > L%d[%d]:' % (index, position), 2)
+            self.emit('L%d[%d] = d' % (index, position), 3)
+        elif kind == 'list':
+            self.emit('f%d.append((%s, d, %r))' % (index, self.constant(self.term(term)), block.implication), 2)
+        else:
+            self.emit('S%d += d * %s' % (index, self._weighted_value(term, output)), 2)
+            self.emit('W%d += d' % index, 2)
+            self.emit('N%d = True' % index, 2)
+
+    def _weighted_value(self, term, output):
+        """z of an activated term at degree d (WeightedDefuzzifier: Automatic is Tsukamoto in fuzzylite 6.0)."""
+        tsukamoto = output.defuzzifier[1] != 'TakagiSugeno'
+        if isinstance(term, Constant):
+            return '%r' % float(term.params[0])
+        if isinstance(term, Linear):   # fuzzylite's sum in order from 0.0, the constant last
+            count = len(self.engine.inputs)
+            parts = ['0.0'] + ['%r * x%d' % (float(c), i) for i, c in enumerate(term.params[:count])]
+            if len(term.params) > count:
+                parts.append('%r' % float(term.params[-1]))
+            return '(%s)' % ' + '.join(parts)
+        if tsukamoto and term.monotonic:
+            inline = None if self.ieee else term.inline_tsukamoto('d', output.low, output.high)
+            if inline is not None:
+                return inline
+            return '%s(d, %r, %r, state)' % (self.constant(self.term(term).tsukamoto), output.low, output.high)
+        inline = None if self.ieee else term.inline('d')
+        return inline if inline is not None else '%s(d)' % self.constant(self.term(term).membership)
+
+    def _defuzzify(self, index, output):
+        kind = self.kinds[index]
+        self.emit('v = values[%d]' % index)
+        self.emit('if v - v == 0.0:')   # finite: the previous value
+        self.emit('previous[%d] = v' % index, 2)
+        if kind == 'clip':
+            centroid = ClipCentroid(output)   # Triangles and Trapezoids: never raising, the same in both flavours
+            self.emit('if F%d:' % index)
+            self.emit('r = %s(L%d)' % (self.constant(centroid.defuzzify), index), 2)
+        elif kind == 'sum':
+            self.emit('if N%d:' % index)
+            if output.defuzzifier[0] == 'WeightedSum':
+                self.emit('r = S%d' % index, 2)
+            else:
+                self.emit('r = c_div(S%d, W%d)' % (index, index), 2)
+        else:
+            self.emit('if f%d:' % index)
+            if output.defuzzifier[0] in INTEGRAL_DEFUZZIFIERS:
+                sampling = _Sampling(output, [self.term(t) for t in output.terms.values()])
+                self.emit('r = %s(f%d, state)' % (self.constant(sampling.defuzzify), index), 2)
+            else:
+                self.emit('r = weighted(%r, %r, %s, f%d, state)' % (output.defuzzifier[0], output.defuzzifier[1],
+                                                                   self.constant(output), index), 2)
+        self.emit('else:')
+        if output.lock_previous:
+            self.emit('r = previous[%d] if previous[%d] == previous[%d] else %r' % (index, index, index,
+                                                                                   output.default), 2)
+        else:
+            self.emit('r = %r' % output.default, 2)
+        if output.lock_range:   # Op::bound
+            self.emit('r = %r if r > %r else (%r if r < %r else r)' % (output.high, output.high, output.low,
+                                                                       output.low))
+        self.emit('values[%d] = r' % index)
+        if self.stateful:
+            self.emit('named[%r] = r' % output.name)
+
+
 class GeneralController(object):
     """fuzzylite's Engine::process over a definition's engine; ``evaluate(*inputs)``; keeps the outputs'
     previous values."""
 
     stateful = True   # previous outputs (lock-previous, Function terms reading outputs): one per user
 
-    def __init__(self, definition, _plans=None):
+    def __init__(self, definition, _programs=None):
         self.definition = definition
         engine = self.engine = definition.engine
         self.input_count = len(engine.inputs)
         self.output_count = len(engine.outputs)
-        self._clip = clip_outputs(engine)
-        self._plans = _plans if _plans is not None else {}
-        if False not in self._plans:
-            self._plans[False] = _Plan(engine, False, self._clip)
+        self._programs = _programs if _programs is not None else {}
+        if False not in self._programs:
+            self._programs[False] = _Program(engine, False, clip_outputs(engine))
+        self._process = self._programs[False].process
         self.reset()
 
     def fresh(self):
         """A new controller of the same definition, without this one's previous outputs."""
-        return GeneralController(self.definition, self._plans)
+        return GeneralController(self.definition, self._programs)
 
     def reset(self):
         self.values = [NAN] * self.output_count
@@ -176,80 +374,13 @@ class GeneralController(object):
         if len(inputs) != self.input_count:
             raise TypeError('%s takes %d inputs, got %d' % (self.engine.name, self.input_count, len(inputs)))
         try:
-            values, previous = self._process([float(v) for v in inputs], self._plans[False])
+            values, previous = self._process([float(v) for v in inputs], self.values, self.previous)
         except ARITHMETIC_ERRORS:
             with IEEE():
-                plan = self._plans.get(True)
-                if plan is None:
-                    plan = self._plans[True] = _Plan(self.engine, True, self._clip)
-                values, previous = self._process([np.float64(v) for v in inputs], plan)
+                program = self._programs.get(True)
+                if program is None:
+                    program = self._programs[True] = _Program(self.engine, True, clip_outputs(self.engine))
+                values, previous = program.process([np.float64(v) for v in inputs], self.values, self.previous)
             values, previous = [float(v) for v in values], [float(v) for v in previous]
         self.values, self.previous = values, previous
         return list(values)
-
-    def _process(self, inputs, plan):
-        engine = self.engine
-        crisp = [bound(value, variable.low, variable.high) if variable.lock_range else value
-                 for variable, value in zip(engine.inputs, inputs)]
-        values, previous = list(self.values), list(self.previous)
-        named = {v.name: x for v, x in zip(engine.inputs, crisp)}
-        named.update((v.name, x) for v, x in zip(engine.outputs, values))
-        state = (crisp, named)
-        mu = []
-        for terms, x in zip(plan.input_terms, crisp):
-            if terms is None:
-                mu.append(None)
-            else:
-                mu.append([t.membership(x) if static else t.value(x, state) for t, static in terms])
-        fired = [[] for _ in engine.outputs]
-        for implication, rules in plan.blocks:
-            for weight, antecedent, conclusions in rules:
-                degree = weight * antecedent(mu, fired)
-                if not (degree >= MACHEPS and degree > 0.0):   # fuzzylite's isGt(degree, 0)
-                    continue
-                for index, term, hedges in conclusions:
-                    for hedge in hedges:   # fuzzylite modifies the degree in place, conclusion after conclusion
-                        degree = hedge(degree)
-                    fired[index].append((term, degree, implication))
-        for index, output in enumerate(engine.outputs):
-            if not output.enabled:
-                continue
-            if math.isfinite(values[index]):
-                previous[index] = values[index]
-            if fired[index]:
-                result = self._defuzzify(index, output, fired[index], state, plan)
-            else:
-                result = previous[index] if output.lock_previous and previous[index] == previous[index] \
-                    else output.default
-            if output.lock_range:
-                result = bound(result, output.low, output.high)
-            values[index] = result
-            named[output.name] = result
-        return values, previous
-
-    def _defuzzify(self, index, output, fired, state, plan):
-        kind, parameter = output.defuzzifier
-        sampling = plan.samples[index]
-        if sampling is None:
-            return weighted(kind, parameter, output, fired, state)
-        if sampling[0] == 'clip':
-            positions = plan.term_index[self.input_count + index]
-            levels = [0.0] * len(positions)
-            for term, degree, _ in fired:
-                position = positions[term.name]
-                levels[position] = fl_max(levels[position], degree)
-            return sampling[1].defuzzify(levels)
-        _, grids, curves = sampling
-        aggregation = ARRAY_NORMS[output.aggregation]
-        aggregated = []
-        with IEEE():
-            for grid_index, grid in enumerate(grids):
-                mu = np.zeros(len(grid))
-                for term, degree, implication in fired:
-                    curve = curves.get(id(term))
-                    values = curve[grid_index] if curve is not None else \
-                        np.array([_safe_value(term, x, state) for x in grid.tolist()])
-                    mu = aggregation(mu, ARRAY_NORMS[implication](values, np.float64(degree)))
-                aggregated.append(mu)
-        right = (grids[1], aggregated[1]) if len(grids) > 1 else (None, None)
-        return integral(kind, output.low, output.high, grids[0], aggregated[0], *right)

@@ -30,17 +30,29 @@ from tutorial_controller.fuzzy.numeric import (MACHEPS, IeeeMath, PythonMath, as
 INF = math.inf
 # The names a membership EXPRESSION may use besides x, its parameters and h.
 PYTHON_NAMES = {'EPS': MACHEPS, 'nan': math.nan, 'inf': math.inf, 'PI': 4.0 * math.atan(1.0), 'exp': c_exp,
-                'pow': math.pow, 'sqrt': c_sqrt, 'cos': math.cos}
-IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.cos)
+                'pow': math.pow, 'sqrt': c_sqrt, 'cos': math.cos, 'log': math.log}
+IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.cos, log=np.log)
 _IDENTIFIER = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
 
 
-def _compile(expression, parameters, names):
-    source = 'def membership(self, x):\n    %s, = self._values\n    return %s\n' % (', '.join(parameters + ('h',)),
-                                                                                expression)
+def _compile(expression, parameters, names, arguments='x'):
+    source = 'def method(self, %s):\n    %s, = self._values\n    return %s\n' % (
+        arguments, ', '.join(parameters + ('h',)), expression)
     namespace = dict(names)
-    exec(compile(source, '<term membership>', 'exec'), namespace)   # our own template, no outside text
-    return namespace['membership']
+    exec(compile(source, '<term method>', 'exec'), namespace)   # our own template, no outside text
+    return namespace['method']
+
+
+def memberships_function(terms):
+    """``f(x) -> [membership of each term at x]``, the terms' expressions inlined (terms with EXPRESSION)."""
+    source = 'def memberships(x):\n    return [%s]\n' % ', '.join(term.inline('x') for term in terms)
+    namespace = dict(PYTHON_NAMES)
+    exec(compile(source, '<memberships>', 'exec'), namespace)   # made from the terms' own templates
+    return namespace['memberships']
+
+
+def _substitute(template, names):
+    return _IDENTIFIER.sub(lambda m: names.get(m.group(0), m.group(0)), template)
 
 
 class Term(object):
@@ -51,6 +63,7 @@ class Term(object):
     arity = 0            # required parameters (the optional height follows them)
     M = PythonMath
     EXPRESSION = None    # the membership as one expression of x, PARAMETERS and h (see the module doc)
+    TSUKAMOTO = None     # a monotonic term's inverse as one expression of w, low, high (MU: the membership at w)
     PARAMETERS = ()
 
     def __init_subclass__(cls, **kwargs):
@@ -58,6 +71,14 @@ class Term(object):
         if cls.__dict__.get('EXPRESSION'):
             cls.membership = _compile(cls.EXPRESSION, cls.PARAMETERS, PYTHON_NAMES)
             cls._ieee_membership = _compile(cls.EXPRESSION, cls.PARAMETERS, IEEE_NAMES)
+        if cls.__dict__.get('TSUKAMOTO'):
+            inverse = cls._tsukamoto_expression()
+            cls.tsukamoto = _compile(inverse, cls.PARAMETERS, PYTHON_NAMES, 'w, low, high, state')
+            cls._ieee_tsukamoto = _compile(inverse, cls.PARAMETERS, IEEE_NAMES, 'w, low, high, state')
+
+    @classmethod
+    def _tsukamoto_expression(cls):
+        return _substitute(cls.TSUKAMOTO, {'MU': '(%s)' % _substitute(cls.EXPRESSION, {'x': 'w'})})
 
     def __init__(self, name, params, height=1.0):
         self.name, self.params, self.height = name, tuple(params), float(height)
@@ -73,7 +94,15 @@ class Term(object):
         if self.EXPRESSION is None:
             return None
         literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), x=x)
-        return '(%s)' % _IDENTIFIER.sub(lambda m: literals.get(m.group(0), m.group(0)), self.EXPRESSION)
+        return '(%s)' % _substitute(self.EXPRESSION, literals)
+
+    def inline_tsukamoto(self, w, low, high):
+        """The inverse at the variable named ``w`` as an expression, as ``inline``; None without TSUKAMOTO."""
+        if self.TSUKAMOTO is None:
+            return None
+        literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), w=w,
+                        low='(%r)' % float(low), high='(%r)' % float(high))
+        return '(%s)' % _substitute(self._tsukamoto_expression(), literals)
 
     def value(self, x, state):
         return self.membership(x)
@@ -90,6 +119,8 @@ class Term(object):
             twin.M = IeeeMath
             if self.EXPRESSION:
                 twin.membership = type(self)._ieee_membership.__get__(twin)
+            if self.TSUKAMOTO:
+                twin.tsukamoto = type(self)._ieee_tsukamoto.__get__(twin)
             twin._make_ieee()
             self._twin = twin
         return twin
@@ -166,10 +197,7 @@ class Ramp(Term):
                   'h * (x - a) / (b - a))) if a < b else (h * 0.0 if %s else (h * 1.0 if %s else '
                   'h * (a - x) / (a - b)))))') % (_eq('a', 'b'), _le('x', 'a'), _ge('x', 'b'), _ge('x', 'a'),
                                                   _le('x', 'b'))
-
-    def tsukamoto(self, w, low, high, state):
-        start, end = self.params
-        return scale(w, 0.0, 1.0, start, end)
+    TSUKAMOTO = '(b - a) / (1.0 - 0.0) * (w - 0.0) + a'   # Op::scale(w, 0, 1, start, end)
 
 
 class Gaussian(Term):
@@ -204,14 +232,8 @@ class Sigmoid(Term):
     monotonic = True
     PARAMETERS = ('a', 'b')   # inflection, slope
     EXPRESSION = 'nan if x != x else h * 1.0 / (1.0 + exp(-b * (x - a)))'
-
-    def tsukamoto(self, w, low, high, state):
-        inflection, slope = self.params
-        if is_eq(w, 1.0):
-            return high if is_ge(slope, 0.0) else low
-        if is_eq(w, 0.0):
-            return low if is_ge(slope, 0.0) else high
-        return inflection + (self.M.log(1.0 / w - 1.0) / -slope)
+    TSUKAMOTO = ('(high if %s else low) if %s else ((low if %s else high) if %s else a + (log(1.0 / w - 1.0) / -b))'
+                 % (_ge('b', '0.0'), _eq('w', '1.0'), _ge('b', '0.0'), _eq('w', '0.0')))
 
 
 class SigmoidDifference(Term):
@@ -300,10 +322,7 @@ class Concave(Term):
     EXPRESSION = ('nan if x != x else ((h * (b - a) / (2.0 * b - a - x) if %s else h * 1.0) if %s else '
                   '(h * (a - b) / (a - 2.0 * b + x) if %s else h * 1.0))') % (_lt('x', 'b'), _le('a', 'b'),
                                                                                _gt('x', 'b'))
-
-    def tsukamoto(self, w, low, high, state):
-        inflection, end = self.params
-        return (inflection - end) / self.membership(w) + 2.0 * end - inflection
+    TSUKAMOTO = '(a - b) / MU + 2.0 * b - a'
 
 
 class Spike(Term):
@@ -381,7 +400,7 @@ class Function(Term):
         raise TypeError('Function term %r reads the engine: use value(x, state)' % self.name)
 
     def value(self, x, state):
-        variables = dict(state[1])
+        variables = state[1]   # the engine's {name: value}; x set last, as fuzzylite sets it
         variables['x'] = x
         return self._evaluate(variables)
 
