@@ -2,13 +2,13 @@
 
 ``compile_definition(definition)`` gives a ``CompiledController`` when the engine fits (below), else an
 ``engine.GeneralController``. A compiled controller returns, bit for bit, what the general engine returns
-at every point: the same term objects give the memberships, the same tolerant firing test
-(degree >= 1e-6) and the same ``defuzzifiers.ClipCentroid`` give the output; it only skips the rule tree
-and the generic loops: the rules are a table from (term of input 1, term of input 2, ...) to output
-terms, and only the terms an input activates are combined. A NaN input goes to the general engine.
+at every point: it is the general engine's translation of the engine into Python (``engine._Program``:
+the same membership expressions, rule degrees, firing test (degree >= 1e-6) and
+``defuzzifiers.ClipCentroid``), without the outputs' memory (nothing it fits needs it) and with each rule
+behind the tests its inputs' memberships must pass for it to fire, so only the rules the inputs activate
+are computed. A NaN input goes to the general engine.
 
-The memberships are the terms' expressions inlined (``terms.memberships_function``), as the general
-engine inlines them. It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
+It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
 Minimum) whose rules are all "if in1 is A and in2 is B ... then out is C" in input order, weight 1, no
 hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output that ``ClipCentroid`` takes
 (Centroid, Maximum, Triangles and Trapezoids of height 1) without lock-previous or lock-range.
@@ -16,12 +16,11 @@ hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output tha
 Compiled controllers are immutable and cached by the definition's digest; ``evaluate`` keeps no state,
 so one is safe to share between threads.
 """
-import itertools
 import threading
 
 from tutorial_controller.fuzzy.defuzzifiers import ClipCentroid
-from tutorial_controller.fuzzy.engine import GeneralController, clip_outputs
-from tutorial_controller.fuzzy.numeric import MACHEPS, bound
+from tutorial_controller.fuzzy.engine import GeneralController, _Program, clip_outputs
+from tutorial_controller.fuzzy.numeric import bound
 from tutorial_controller.fuzzy.rules import Proposition
 from tutorial_controller.fuzzy.terms import Trapezoid, Triangle, memberships_function
 
@@ -82,6 +81,56 @@ def _and_chain(node):
     return propositions[::-1]
 
 
+class _FastProgram(_Program):
+    """The engine as one generated function of the inputs, for an engine ``rule_table`` takes: the general
+    engine's translation (the same membership expressions, rule degrees, firing test and ClipCentroid),
+    without the outputs' memory, and with each rule behind the test of its inputs' memberships that it
+    needs to fire (>= 1e-6 under Minimum, != 0 under AlgebraicProduct), nested input by input, so that only
+    the rules the inputs activate are computed. ``result``: 'value' (the output) or 'levels'."""
+
+    def __init__(self, engine, result, general):
+        self.result, self.general = result, general
+        _Program.__init__(self, engine, False, clip_outputs(engine))
+
+    def _generate(self, clip):
+        engine = self.engine
+        block, output = engine.blocks[0], engine.outputs[0]
+        arguments = ', '.join('x%d' % i for i in range(len(engine.inputs)))
+        self.emit('def process(%s):' % arguments, -1)
+        self.emit('if %s:' % ' or '.join('x%d != x%d' % (i, i) for i in range(len(engine.inputs))))
+        self.emit('return %s(%s)' % (self.constant(self.general), arguments), 1)   # NaN: the general engine
+        self._emit_inputs()
+        self.stateful, self.kinds = False, {0: 'clip'}
+        rows = []
+        for rule in block.rules:
+            propositions = _and_chain(rule.antecedent)
+            rows.append(([engine.inputs[i].term_names.index(p.term) for i, p in enumerate(propositions)], rule))
+        self._emit_memberships({(i, engine.inputs[i].term_names[t]) for row, _ in rows for i, t in enumerate(row)})
+        self.emit('L0 = [0.0] * %d' % len(output.terms))
+        self.emit('F0 = False')
+        self._guard = '%s != 0.0' if block.conjunction == 'AlgebraicProduct' and len(engine.inputs) > 1 else '%s >= EPS'
+        self._nest(rows, 0, block)
+        if self.result == 'levels':
+            self.emit('return L0 if F0 else None')
+        else:
+            self.emit('return %s(L0) if F0 else %r' % (self.constant(ClipCentroid(output).defuzzify), output.default))
+
+    def _nest(self, rows, level, block):
+        """The rules of ``rows`` behind the tests of input ``level``'s memberships and the next inputs'."""
+        if level == len(self.engine.inputs):
+            for _, rule in rows:
+                self._emit_rule(rule, block)
+            return
+        groups = {}
+        for row, rule in rows:
+            groups.setdefault(row[level], []).append((row, rule))
+        for term, group in sorted(groups.items()):
+            self.emit('if %s:' % (self._guard % ('m%d_%d' % (level, term))))
+            self.depth += 1
+            self._nest(group, level + 1, block)
+            self.depth -= 1
+
+
 class CompiledController(object):
     """``evaluate(*inputs) -> output`` for one definition; immutable after construction."""
 
@@ -91,17 +140,12 @@ class CompiledController(object):
         engine = definition.engine
         self.definition = definition
         self.input_count = len(engine.inputs)
-        self._general = GeneralController(definition)
-        self._inputs = [(v.low, v.high, v.lock_range, memberships_function(list(v.terms.values())))
-                        for v in engine.inputs]
-        self._table = {row: tuple(terms) for row, terms in rule_table(engine).items()}
-        self._product = engine.blocks[0].conjunction == 'AlgebraicProduct'
-        output = engine.outputs[0]
-        self._default = output.default
-        self._output_terms = len(output.terms)
-        self._centroid = ClipCentroid(output)
-        if self.input_count == 2 and not self._product:
-            self.evaluate = self._evaluate_two_min
+        general = GeneralController(definition)
+        self.evaluate = _FastProgram(engine, 'value', lambda *inputs: general.fresh().evaluate(*inputs)).process
+        self.levels = _FastProgram(engine, 'levels', lambda *inputs: None).process
+        self._memberships = [(v.low, v.high, v.lock_range, memberships_function(list(v.terms.values())))
+                             for v in engine.inputs]
+        self._output_terms = len(engine.outputs[0].terms)
 
     def fresh(self):
         return self
@@ -111,75 +155,11 @@ class CompiledController(object):
 
     def memberships(self, index, value):
         """Memberships of input ``index``'s terms at ``value`` (bounded with lock-range)."""
-        low, high, lock, memberships = self._inputs[index]
+        low, high, lock, memberships = self._memberships[index]
         if lock:
             value = bound(value, low, high)
         return memberships(value)
 
-    def _active(self, index, value):
-        """(term, membership) of the terms that can fire a rule: > 0 for Minimum, != 0 for the product."""
-        if self._product:
-            return [(t, mu) for t, mu in enumerate(self.memberships(index, value)) if mu != 0.0]
-        return [(t, mu) for t, mu in enumerate(self.memberships(index, value)) if mu > 0.0]
-
-    def levels(self, *inputs):
-        """Activation level of each output term (0 when none fired), or None when no rule fired."""
-        active = [self._active(index, value) for index, value in enumerate(inputs)]
-        levels = [0.0] * self._output_terms
-        fired = False
-        table = self._table
-        for combination in itertools.product(*active):
-            consequents = table.get(tuple(term for term, _ in combination))
-            if consequents is None:
-                continue
-            if self._product:
-                degree = combination[0][1]
-                for _, mu in combination[1:]:
-                    degree = degree * mu
-            else:
-                degree = min([mu for _, mu in combination])
-            if degree >= MACHEPS:
-                fired = True
-                for consequent in consequents:
-                    if degree > levels[consequent]:
-                        levels[consequent] = degree
-        return levels if fired else None
-
     def firing_strengths(self, *inputs):
         """Activation level of each output term, 0 for those no rule fired."""
         return self.levels(*inputs) or [0.0] * self._output_terms
-
-    def evaluate(self, *inputs):
-        """The crisp output for one value per input (a specialised path for two min-AND inputs)."""
-        if len(inputs) != self.input_count:
-            raise TypeError('%s takes %d inputs, got %d' % (self.definition.name, self.input_count, len(inputs)))
-        if any(value != value for value in inputs):
-            return self._general.fresh().evaluate(*inputs)
-        levels = self.levels(*inputs)
-        return self._default if levels is None else self._centroid.defuzzify(levels)
-
-    def _evaluate_two_min(self, first, second):
-        if first != first or second != second:
-            return self._general.fresh().evaluate(first, second)
-        low, high, lock, memberships = self._inputs[0]
-        if lock:
-            first = bound(first, low, high)
-        active_first = [(t, mu) for t, mu in enumerate(memberships(first)) if mu > 0.0]
-        low, high, lock, memberships = self._inputs[1]
-        if lock:
-            second = bound(second, low, high)
-        active_second = [(t, mu) for t, mu in enumerate(memberships(second)) if mu > 0.0]
-        levels = [0.0] * self._output_terms
-        fired = False
-        table = self._table
-        for i, mu_i in active_first:
-            for j, mu_j in active_second:
-                consequents = table.get((i, j))
-                if consequents is not None:
-                    degree = mu_i if mu_i < mu_j else mu_j
-                    if degree >= MACHEPS:
-                        fired = True
-                        for consequent in consequents:
-                            if degree > levels[consequent]:
-                                levels[consequent] = degree
-        return self._centroid.defuzzify(levels) if fired else self._default

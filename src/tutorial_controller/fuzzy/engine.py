@@ -124,6 +124,7 @@ class _Program(object):
         self.names.update(PYTHON_NAMES)
         self.constants = []
         self.lines = []
+        self.depth = 1
         self._temporary = 0
         self._generate(clip)
         source = '\n'.join(self.lines) + '\n'
@@ -138,8 +139,9 @@ class _Program(object):
         self.names[name] = value
         return name
 
-    def emit(self, line, depth=1):
-        self.lines.append('    ' * depth + line)
+    def emit(self, line, extra=0):
+        """One line of the generated function, ``extra`` levels deeper than the current ``depth``."""
+        self.lines.append('    ' * (self.depth + extra) + line)
 
     def temporary(self):
         self._temporary += 1
@@ -151,14 +153,12 @@ class _Program(object):
     def _generate(self, clip):
         engine = self.engine
         outputs = engine.outputs
-        self.emit('def process(inputs, values, previous):', 0)
+        self.emit('def process(inputs, values, previous):', -1)
         self.emit('values = list(values)')
         self.emit('previous = list(previous)')
         for index, variable in enumerate(engine.inputs):
             self.emit('x%d = inputs[%d]' % (index, index))
-            if variable.lock_range:   # Op::bound
-                self.emit('x%d = %r if x%d > %r else (%r if x%d < %r else x%d)' % (
-                    index, variable.high, index, variable.high, variable.low, index, variable.low, index))
+        self._emit_inputs()
         all_terms = [t for v in engine.inputs + outputs for t in v.terms.values()]
         self.stateful = any(isinstance(t, Function) for t in all_terms) or any(
             not t.static for v in engine.inputs for t in v.terms.values())
@@ -179,7 +179,48 @@ class _Program(object):
                             read.add(p.index)
                         elif p.term is not None and engine.inputs[p.index].enabled:
                             used.add((p.index, p.term))
-        for index, variable in enumerate(engine.inputs):
+        self._emit_memberships(used)
+        self.kinds, self.later = {}, {}
+        for index, output in enumerate(outputs):
+            if not output.enabled:
+                continue
+            kind = output.defuzzifier[0]
+            if index in clip and index not in read:
+                self.kinds[index] = 'clip'
+                self.emit('L%d = [0.0] * %d' % (index, len(output.terms)))
+                self.emit('F%d = False' % index)
+            elif kind not in INTEGRAL_DEFUZZIFIERS and index not in read and not any(
+                    isinstance(t, Function) for t in output.terms.values()):
+                self.kinds[index] = 'sum'   # summed as the rules fire
+                self.emit('S%d = W%d = 0.0' % (index, index))
+                self.emit('N%d = False' % index)
+            elif kind not in INTEGRAL_DEFUZZIFIERS and index not in read and not self.ieee:
+                self.kinds[index] = 'later'   # a Function reads the values at defuzzification: summed then
+                self.later[index] = []
+            else:
+                self.kinds[index] = 'list'
+                self.emit('f%d = []' % index)
+        self._rules_start = len(self.lines)
+        for block in engine.blocks:
+            if not block.enabled:
+                continue
+            for rule in block.rules:
+                self._emit_rule(rule, block)
+        for index, output in enumerate(outputs):
+            if output.enabled:
+                self._defuzzify(index, output)
+        self.emit('return values, previous')
+
+    def _emit_inputs(self):
+        """x0, x1, ...: the inputs' values, bounded with lock-range (Op::bound)."""
+        for index, variable in enumerate(self.engine.inputs):
+            if variable.lock_range:
+                self.emit('x%d = %r if x%d > %r else (%r if x%d < %r else x%d)' % (
+                    index, variable.high, index, variable.high, variable.low, index, variable.low, index))
+
+    def _emit_memberships(self, used):
+        """m<input>_<term>: the memberships the rules read (``used``: (input, term name) pairs)."""
+        for index, variable in enumerate(self.engine.inputs):
             for position, (name, term) in enumerate(variable.terms.items()):
                 if (index, name) not in used:
                     continue
@@ -191,45 +232,23 @@ class _Program(object):
                     self.emit('%s = %s(x%d)' % (target, self.constant(self.term(term).membership), index))
                 else:
                     self.emit('%s = %s(x%d, state)' % (target, self.constant(self.term(term).value), index))
-        self.kinds = {}
-        for index, output in enumerate(outputs):
+
+    def _emit_rule(self, rule, block):
+        """d = weight * antecedent; when it fires (fuzzylite's isGt(d, 0): d >= 1e-6), its conclusions."""
+        degree = self._antecedent(rule.antecedent, block)
+        self.emit('d = %r * %s' % (rule.weight, degree))
+        self.emit('if d >= EPS:')
+        body = 0
+        for proposition in rule.conclusions:
+            output = self.engine.outputs[proposition.index]
             if not output.enabled:
                 continue
-            kind = output.defuzzifier[0]
-            if index in clip and index not in read:
-                self.kinds[index] = 'clip'
-                self.emit('L%d = [0.0] * %d' % (index, len(output.terms)))
-                self.emit('F%d = False' % index)
-            elif kind not in INTEGRAL_DEFUZZIFIERS and index not in read and not any(
-                    isinstance(t, Function) for t in output.terms.values()):
-                self.kinds[index] = 'sum'
-                self.emit('S%d = W%d = 0.0' % (index, index))
-                self.emit('N%d = False' % index)
-            else:
-                self.kinds[index] = 'list'
-                self.emit('f%d = []' % index)
-        for block in engine.blocks:
-            if not block.enabled:
-                continue
-            for rule in block.rules:
-                degree = self._antecedent(rule.antecedent, block)
-                self.emit('d = %r * %s' % (rule.weight, degree))
-                self.emit('if d >= EPS:')   # fuzzylite's isGt(d, 0.0)
-                body = 0
-                for proposition in rule.conclusions:
-                    output = outputs[proposition.index]
-                    if not output.enabled:
-                        continue
-                    for hedge in reversed(proposition.hedges):   # the degree modified in place, as fuzzylite
-                        self.emit('d = %s(d)' % self.constant(HEDGES[hedge]), 2)
-                    self._conclude(proposition, output, block)
-                    body += 1
-                if not body:
-                    self.emit('pass', 2)
-        for index, output in enumerate(outputs):
-            if output.enabled:
-                self._defuzzify(index, output)
-        self.emit('return values, previous')
+            for hedge in reversed(proposition.hedges):   # the degree modified in place, as fuzzylite
+                self.emit('d = %s(d)' % self.constant(HEDGES[hedge]), 1)
+            self._conclude(proposition, output, block)
+            body += 1
+        if not body:
+            self.emit('pass', 1)
 
     def _antecedent(self, node, block):
         """An expression (names and literals, temporaries emitted before) of the node's degree."""
@@ -273,19 +292,32 @@ class _Program(object):
         term = output.terms[proposition.term]
         if kind == 'clip':
             position = output.term_names.index(proposition.term)
-            self.emit('F%d = True' % index, 2)
-            self.emit('if d > L%d[%d]:' % (index, position), 2)
-            self.emit('L%d[%d] = d' % (index, position), 3)
+            self.emit('F%d = True' % index, 1)
+            self.emit('if d > L%d[%d]:' % (index, position), 1)
+            self.emit('L%d[%d] = d' % (index, position), 2)
         elif kind == 'list':
-            self.emit('f%d.append((%s, d, %r))' % (index, self.constant(self.term(term)), block.implication), 2)
+            self.emit('f%d.append((%s, d, %r))' % (index, self.constant(self.term(term)), block.implication), 1)
+        elif kind == 'later':
+            name = 'g%d_%d' % (index, len(self.later[index]))
+            self.later[index].append((name, term))
+            self.lines.insert(self._prologue_end(), '    %s = None' % name)   # at the function's top level
+            self.emit('%s = d' % name, 1)
         else:
-            self.emit('S%d += d * %s' % (index, self._weighted_value(term, output)), 2)
-            self.emit('W%d += d' % index, 2)
-            self.emit('N%d = True' % index, 2)
+            self.emit('S%d += d * %s' % (index, self._weighted_value(term, output)), 1)
+            self.emit('W%d += d' % index, 1)
+            self.emit('N%d = True' % index, 1)
 
-    def _weighted_value(self, term, output):
-        """z of an activated term at degree d (WeightedDefuzzifier: Automatic is Tsukamoto in fuzzylite 6.0)."""
+    def _prologue_end(self):
+        """Where the generated function's first rule begins (a deferred degree is set to None before it)."""
+        return self._rules_start
+
+    def _weighted_value(self, term, output, d='d'):
+        """z of an activated term at degree ``d`` (Automatic is Tsukamoto in fuzzylite 6.0)."""
         tsukamoto = output.defuzzifier[1] != 'TakagiSugeno'
+        if isinstance(term, Function):
+            return '(%s)' % term.inline_value(d, 'named', self.constant)
+        if d != 'd':
+            raise AssertionError('a deferred sum takes Functions only')
         if isinstance(term, Constant):
             return '%r' % float(term.params[0])
         if isinstance(term, Linear):   # fuzzylite's sum in order from 0.0, the constant last
@@ -295,42 +327,65 @@ class _Program(object):
                 parts.append('%r' % float(term.params[-1]))
             return '(%s)' % ' + '.join(parts)
         if tsukamoto and term.monotonic:
-            inline = None if self.ieee else term.inline_tsukamoto('d', output.low, output.high)
+            inline = None if self.ieee else term.inline_tsukamoto('d', output.low, output.high, self.temporary())
             if inline is not None:
-                return inline
+                for statement in inline[0]:
+                    self.emit(statement, 1)
+                return inline[1]
             return '%s(d, %r, %r, state)' % (self.constant(self.term(term).tsukamoto), output.low, output.high)
         inline = None if self.ieee else term.inline('d')
         return inline if inline is not None else '%s(d)' % self.constant(self.term(term).membership)
+
+    def _deferred_value(self, term, output, d):
+        """z of a term other than a Function at the deferred degree named ``d``."""
+        tsukamoto = output.defuzzifier[1] != 'TakagiSugeno'
+        if tsukamoto and term.monotonic:
+            return '%s(%s, %r, %r, state)' % (self.constant(term.tsukamoto), d, output.low, output.high)
+        return '%s(%s, state)' % (self.constant(term.value), d)
 
     def _defuzzify(self, index, output):
         kind = self.kinds[index]
         self.emit('v = values[%d]' % index)
         self.emit('if v - v == 0.0:')   # finite: the previous value
-        self.emit('previous[%d] = v' % index, 2)
+        self.emit('previous[%d] = v' % index, 1)
         if kind == 'clip':
             centroid = ClipCentroid(output)   # Triangles and Trapezoids: never raising, the same in both flavours
             self.emit('if F%d:' % index)
-            self.emit('r = %s(L%d)' % (self.constant(centroid.defuzzify), index), 2)
+            self.emit('r = %s(L%d)' % (self.constant(centroid.defuzzify), index), 1)
+        elif kind == 'later':   # fuzzylite's sums over the activated terms in order, at defuzzification
+            self.emit('S = W = 0.0')
+            for name, term in self.later[index]:
+                z = self._weighted_value(term, output, name) if isinstance(term, Function) else None
+                self.emit('if %s is not None:' % name)
+                if z is None:   # a term other than a Function in the same output: its value as the rules fired
+                    z = self._deferred_value(term, output, name)
+                self.emit('S += %s * %s' % (name, z), 1)
+                self.emit('W += %s' % name, 1)
+            self.emit('if %s:' % (' or '.join('%s is not None' % name for name, _ in self.later[index]) or 'False'))
+            if output.defuzzifier[0] == 'WeightedSum':
+                self.emit('r = S', 1)
+            else:
+                self.emit('r = c_div(S, W)', 1)
         elif kind == 'sum':
             self.emit('if N%d:' % index)
             if output.defuzzifier[0] == 'WeightedSum':
-                self.emit('r = S%d' % index, 2)
+                self.emit('r = S%d' % index, 1)
             else:
-                self.emit('r = c_div(S%d, W%d)' % (index, index), 2)
+                self.emit('r = c_div(S%d, W%d)' % (index, index), 1)
         else:
             self.emit('if f%d:' % index)
             if output.defuzzifier[0] in INTEGRAL_DEFUZZIFIERS:
                 sampling = _Sampling(output, [self.term(t) for t in output.terms.values()])
-                self.emit('r = %s(f%d, state)' % (self.constant(sampling.defuzzify), index), 2)
+                self.emit('r = %s(f%d, state)' % (self.constant(sampling.defuzzify), index), 1)
             else:
                 self.emit('r = weighted(%r, %r, %s, f%d, state)' % (output.defuzzifier[0], output.defuzzifier[1],
-                                                                   self.constant(output), index), 2)
+                                                                   self.constant(output), index), 1)
         self.emit('else:')
         if output.lock_previous:
             self.emit('r = previous[%d] if previous[%d] == previous[%d] else %r' % (index, index, index,
-                                                                                   output.default), 2)
+                                                                                   output.default), 1)
         else:
-            self.emit('r = %r' % output.default, 2)
+            self.emit('r = %r' % output.default, 1)
         if output.lock_range:   # Op::bound
             self.emit('r = %r if r > %r else (%r if r < %r else r)' % (output.high, output.high, output.low,
                                                                        output.low))

@@ -85,8 +85,14 @@ class Formula(object):
             raise ValueError('unexpected %r in %r' % (self._tokens[self._index], self.text))
         del self._tokens
         self.variables = frozenset(_names(tree))
+        self.tree = tree
         self.fast = _compile(tree, FAST, 2, float)
         self.ieee = _compile(tree, IEEE, 3, np.float64)
+
+    def inline(self, x, values, constant):
+        """The formula as a Python expression computing what ``fast`` computes: ``x`` names the argument,
+        ``values`` the {name: value} mapping; ``constant(function)`` gives the name a function is read by."""
+        return _source(self.tree, x, values, constant)
 
     def _peek(self):
         return self._tokens[self._index] if self._index < len(self._tokens) else None
@@ -152,6 +158,24 @@ def _names(tree):
     if kind == 'call':
         return set().union(*(_names(argument) for argument in tree[2]))
     return set()
+
+
+def _source(tree, x, values, constant):
+    kind = tree[0]
+    if kind == 'number':
+        return '(%r)' % tree[1]
+    if kind == 'variable':
+        return x if tree[1] == 'x' else '%s[%r]' % (values, tree[1])
+    if kind == 'unary':
+        operand = _source(tree[2], x, values, constant)
+        return '(-%s)' % operand if tree[1] == '~' else '%s(%s)' % (constant(_UNARY['!']), operand)
+    if kind == 'binary':
+        left, right = (_source(t, x, values, constant) for t in tree[2:])
+        if tree[1] in ('+', '-', '*', '/'):
+            return '(%s %s %s)' % (left, tree[1], right)
+        return '%s(%s, %s)' % (constant(_BINARY[tree[1]][2]), left, right)
+    arguments = ', '.join(_source(t, x, values, constant) for t in tree[2])
+    return '%s(%s)' % (constant(FAST[tree[1]][1]), arguments)
 
 
 def _compile(tree, functions, column, number):

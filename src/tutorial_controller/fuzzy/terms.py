@@ -16,9 +16,11 @@ and h, the height), fuzzylite's formula with its tolerant comparisons written ou
 MACHEPS, ...): each class's ``membership`` is compiled from it, and the general engine inlines it with
 the parameters as literals (``inline``), so both compute the same operations, to the bit.
 """
+import ast
 import bisect
 import copy
 import math
+import operator
 import re
 
 import numpy as np
@@ -35,9 +37,9 @@ IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.c
 _IDENTIFIER = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
 
 
-def _compile(expression, parameters, names, arguments='x'):
-    source = 'def method(self, %s):\n    %s, = self._values\n    return %s\n' % (
-        arguments, ', '.join(parameters + ('h',)), expression)
+def _compile(expression, parameters, names, arguments='x', lets=()):
+    source = 'def method(self, %s):\n    %s, = self._values\n%s    return %s\n' % (
+        arguments, ', '.join(parameters + ('h',)), ''.join('    %s = %s\n' % let for let in lets), expression)
     namespace = dict(names)
     exec(compile(source, '<term method>', 'exec'), namespace)   # our own template, no outside text
     return namespace['method']
@@ -49,6 +51,67 @@ def memberships_function(terms):
     namespace = dict(PYTHON_NAMES)
     exec(compile(source, '<memberships>', 'exec'), namespace)   # made from the terms' own templates
     return namespace['memberships']
+
+
+_OPERATORS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
+              ast.Lt: operator.lt, ast.LtE: operator.le, ast.Gt: operator.gt, ast.GtE: operator.ge,
+              ast.Eq: operator.eq, ast.NotEq: operator.ne}
+_CONSTANTS = {'EPS': MACHEPS, 'inf': math.inf, 'nan': math.nan}
+
+
+class _Fold(ast.NodeTransformer):
+    """Folds what the literals decide (a comparison of two numbers, a branch it picks), as Python would
+    compute it at run time: the expressions have no side effects, so the result is the same."""
+
+    def visit_Name(self, node):
+        return ast.Constant(_CONSTANTS[node.id]) if node.id in _CONSTANTS else node
+
+    def visit_UnaryOp(self, node):
+        self.generic_visit(node)
+        if isinstance(node.op, ast.USub) and isinstance(node.operand, ast.Constant):
+            return ast.Constant(-node.operand.value)
+        return node
+
+    def visit_BinOp(self, node):
+        self.generic_visit(node)
+        if isinstance(node.left, ast.Constant) and isinstance(node.right, ast.Constant) and type(node.op) in _OPERATORS:
+            try:
+                return ast.Constant(_OPERATORS[type(node.op)](node.left.value, node.right.value))
+            except ArithmeticError:
+                return node
+        return node
+
+    def visit_Compare(self, node):
+        self.generic_visit(node)
+        if len(node.ops) == 1 and type(node.ops[0]) in _OPERATORS and isinstance(node.left, ast.Constant) \
+                and isinstance(node.comparators[0], ast.Constant):
+            return ast.Constant(_OPERATORS[type(node.ops[0])](node.left.value, node.comparators[0].value))
+        return node
+
+    def visit_BoolOp(self, node):   # the operands are comparisons: True or False
+        self.generic_visit(node)
+        decisive = isinstance(node.op, ast.Or)
+        values = []
+        for value in node.values:
+            if isinstance(value, ast.Constant):
+                if bool(value.value) == decisive:
+                    return ast.Constant(decisive)
+                continue
+            values.append(value)
+        if not values:
+            return ast.Constant(not decisive)
+        return values[0] if len(values) == 1 else ast.BoolOp(node.op, values)
+
+    def visit_IfExp(self, node):
+        self.generic_visit(node)
+        if isinstance(node.test, ast.Constant):
+            return node.body if node.test.value else node.orelse
+        return node
+
+
+def _folded(expression):
+    tree = _Fold().visit(ast.parse(expression, mode='eval'))
+    return '(%s)' % ast.unparse(ast.fix_missing_locations(tree))
 
 
 def _substitute(template, names):
@@ -63,7 +126,8 @@ class Term(object):
     arity = 0            # required parameters (the optional height follows them)
     M = PythonMath
     EXPRESSION = None    # the membership as one expression of x, PARAMETERS and h (see the module doc)
-    TSUKAMOTO = None     # a monotonic term's inverse as one expression of w, low, high (MU: the membership at w)
+    TSUKAMOTO = None     # a monotonic term's inverse as one expression of w, low, high and LETS
+    LETS = ()            # (name, expression) computed before TSUKAMOTO; MU(v) in them: the membership at v
     PARAMETERS = ()
 
     def __init_subclass__(cls, **kwargs):
@@ -72,13 +136,19 @@ class Term(object):
             cls.membership = _compile(cls.EXPRESSION, cls.PARAMETERS, PYTHON_NAMES)
             cls._ieee_membership = _compile(cls.EXPRESSION, cls.PARAMETERS, IEEE_NAMES)
         if cls.__dict__.get('TSUKAMOTO'):
-            inverse = cls._tsukamoto_expression()
-            cls.tsukamoto = _compile(inverse, cls.PARAMETERS, PYTHON_NAMES, 'w, low, high, state')
-            cls._ieee_tsukamoto = _compile(inverse, cls.PARAMETERS, IEEE_NAMES, 'w, low, high, state')
+            lets, inverse = cls._tsukamoto_source({})
+            for flavour, names in (('tsukamoto', PYTHON_NAMES), ('_ieee_tsukamoto', IEEE_NAMES)):
+                setattr(cls, flavour, _compile(inverse, cls.PARAMETERS, names, 'w, low, high, state', lets))
 
     @classmethod
-    def _tsukamoto_expression(cls):
-        return _substitute(cls.TSUKAMOTO, {'MU': '(%s)' % _substitute(cls.EXPRESSION, {'x': 'w'})})
+    def _tsukamoto_source(cls, renames):
+        """(lets, expression) of the inverse with MU(v) written out; ``renames`` maps names (parameters,
+        w, low, high, the lets) to what the caller writes for them."""
+        def written(template):
+            expanded = re.sub(r'MU\((\w+)\)', lambda m: '(%s)' % _substitute(cls.EXPRESSION, {'x': m.group(1)}),
+                              template)
+            return _substitute(expanded, renames)
+        return [(renames.get(name, name), written(value)) for name, value in cls.LETS], written(cls.TSUKAMOTO)
 
     def __init__(self, name, params, height=1.0):
         self.name, self.params, self.height = name, tuple(params), float(height)
@@ -94,15 +164,18 @@ class Term(object):
         if self.EXPRESSION is None:
             return None
         literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), x=x)
-        return '(%s)' % _substitute(self.EXPRESSION, literals)
+        return _folded(_substitute(self.EXPRESSION, literals))
 
-    def inline_tsukamoto(self, w, low, high):
-        """The inverse at the variable named ``w`` as an expression, as ``inline``; None without TSUKAMOTO."""
+    def inline_tsukamoto(self, w, low, high, prefix):
+        """The inverse at the variable named ``w``: (statements, expression), as ``inline`` (its lets named
+        with ``prefix``); None without TSUKAMOTO."""
         if self.TSUKAMOTO is None:
             return None
         literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), w=w,
                         low='(%r)' % float(low), high='(%r)' % float(high))
-        return '(%s)' % _substitute(self._tsukamoto_expression(), literals)
+        literals.update((name, prefix + name) for name, _ in self.LETS)
+        lets, expression = self._tsukamoto_source(literals)
+        return ['%s = %s' % (name, _folded(value)) for name, value in lets], _folded(expression)
 
     def value(self, x, state):
         return self.membership(x)
@@ -255,14 +328,9 @@ class SShape(Term):
     EXPRESSION = ('nan if x != x else (h * 0.0 if %s else (h * (2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
                   '(h * (1.0 - 2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 1.0)))') % (
         _le('x', 'a'), _le('x', '0.5 * (a + b)'), _lt('x', 'b'))
-
-    def tsukamoto(self, w, low, high, state):
-        """Of two candidates, the one whose membership is nearer w (a NaN candidate loses)."""
-        start, end = self.params
-        difference = end - start
-        a = start + self.M.sqrt(0.5 * w * difference * difference)
-        b = end + self.M.sqrt(-0.5 * (w - 1.0) * difference * difference)
-        return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
+    # Of two candidates, the one whose membership is nearer w (a NaN candidate loses): fuzzylite's formulas.
+    LETS = (('A', 'a + sqrt(0.5 * w * (b - a) * (b - a))'), ('B', 'b + sqrt(-0.5 * (w - 1.0) * (b - a) * (b - a))'))
+    TSUKAMOTO = 'A if abs(w - MU(A)) < abs(w - MU(B)) else B'
 
 
 class ZShape(Term):
@@ -272,13 +340,8 @@ class ZShape(Term):
     EXPRESSION = ('nan if x != x else (h * 1.0 if %s else (h * (1.0 - 2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
                   '(h * (2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 0.0)))') % (
         _le('x', 'a'), _le('x', '0.5 * (a + b)'), _lt('x', 'b'))
-
-    def tsukamoto(self, w, low, high, state):
-        start, end = self.params
-        difference = end - start
-        a = start + self.M.sqrt(-0.5 * (w - 1.0) * difference * difference)
-        b = end + self.M.sqrt(0.5 * w * difference * difference)
-        return a if abs(w - self.membership(a)) < abs(w - self.membership(b)) else b
+    LETS = (('A', 'a + sqrt(-0.5 * (w - 1.0) * (b - a) * (b - a))'), ('B', 'b + sqrt(0.5 * w * (b - a) * (b - a))'))
+    TSUKAMOTO = 'A if abs(w - MU(A)) < abs(w - MU(B)) else B'
 
 
 class PiShape(Term):
@@ -322,7 +385,7 @@ class Concave(Term):
     EXPRESSION = ('nan if x != x else ((h * (b - a) / (2.0 * b - a - x) if %s else h * 1.0) if %s else '
                   '(h * (a - b) / (a - 2.0 * b + x) if %s else h * 1.0))') % (_lt('x', 'b'), _le('a', 'b'),
                                                                                _gt('x', 'b'))
-    TSUKAMOTO = '(a - b) / MU + 2.0 * b - a'
+    TSUKAMOTO = '(a - b) / MU(w) + 2.0 * b - a'
 
 
 class Spike(Term):
@@ -395,6 +458,10 @@ class Function(Term):
 
     def _make_ieee(self):
         self._evaluate = self.formula.ieee
+
+    def inline_value(self, x, values, constant):
+        """value(x, state) as an expression (``function.Formula.inline``): ``values`` names state[1]."""
+        return self.formula.inline(x, values, constant)
 
     def membership(self, x):
         raise TypeError('Function term %r reads the engine: use value(x, state)' % self.name)
