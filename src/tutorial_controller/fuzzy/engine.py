@@ -219,19 +219,36 @@ class _Program(object):
                     index, variable.high, index, variable.high, variable.low, index, variable.low, index))
 
     def _emit_memberships(self, used):
-        """m<input>_<term>: the memberships the rules read (``used``: (input, term name) pairs)."""
+        """m<input>_<term>: the memberships the rules read (``used``: (input, term name) pairs); an input's
+        NaN test is made once, not in every inlined term."""
         for index, variable in enumerate(self.engine.inputs):
-            for position, (name, term) in enumerate(variable.terms.items()):
-                if (index, name) not in used:
-                    continue
-                target = 'm%d_%d' % (index, position)
-                inline = None if self.ieee else term.inline('x%d' % index)
-                if inline is not None:
-                    self.emit('%s = %s' % (target, inline))
-                elif term.static:
-                    self.emit('%s = %s(x%d)' % (target, self.constant(self.term(term).membership), index))
-                else:
-                    self.emit('%s = %s(x%d, state)' % (target, self.constant(self.term(term).value), index))
+            terms = [('m%d_%d' % (index, position), term) for position, (name, term) in enumerate(variable.terms.items())
+                     if (index, name) in used]
+            if not terms:
+                continue
+            x = 'x%d' % index
+            inlined = not self.ieee and any(term.EXPRESSION for _, term in terms)
+            if inlined:
+                self.emit('if %s == %s:' % (x, x))
+                self.depth += 1
+            for target, term in terms:
+                self._emit_membership(target, term, x, number=inlined)
+            if inlined:
+                self.depth -= 1
+                self.emit('else:')
+                self.depth += 1
+                for target, term in terms:
+                    self._emit_membership(target, term, x, number=False)
+                self.depth -= 1
+
+    def _emit_membership(self, target, term, x, number):
+        inline = None if self.ieee else term.inline(x, number)
+        if inline is not None:
+            self.emit('%s = %s' % (target, inline))
+        elif term.static:
+            self.emit('%s = %s(%s)' % (target, self.constant(self.term(term).membership), x))
+        else:
+            self.emit('%s = %s(%s, state)' % (target, self.constant(self.term(term).value), x))
 
     def _emit_rule(self, rule, block):
         """d = weight * antecedent; when it fires (fuzzylite's isGt(d, 0): d >= 1e-6), its conclusions."""
@@ -365,13 +382,13 @@ class _Program(object):
             if output.defuzzifier[0] == 'WeightedSum':
                 self.emit('r = S', 1)
             else:
-                self.emit('r = c_div(S, W)', 1)
+                self.emit('r = S / W if W != 0.0 else c_div(S, W)', 1)
         elif kind == 'sum':
             self.emit('if N%d:' % index)
             if output.defuzzifier[0] == 'WeightedSum':
                 self.emit('r = S%d' % index, 1)
             else:
-                self.emit('r = c_div(S%d, W%d)' % (index, index), 1)
+                self.emit('r = S%d / W%d if W%d != 0.0 else c_div(S%d, W%d)' % ((index,) * 5), 1)
         else:
             self.emit('if f%d:' % index)
             if output.defuzzifier[0] in INTEGRAL_DEFUZZIFIERS:
@@ -420,22 +437,24 @@ class GeneralController(object):
         self.previous = [NAN] * self.output_count
 
     def evaluate(self, *inputs):
-        values = self.process(inputs)
+        values = self._run(inputs)
         return values[0] if self.output_count == 1 else tuple(values)
 
     def process(self, inputs):
         """The outputs' values for ``inputs`` (one per input variable), fuzzylite's way; never raises
         for a number of inputs that fits."""
+        return list(self._run(inputs))
+
+    def _run(self, inputs):
         if len(inputs) != self.input_count:
             raise TypeError('%s takes %d inputs, got %d' % (self.engine.name, self.input_count, len(inputs)))
         try:
-            values, previous = self._process([float(v) for v in inputs], self.values, self.previous)
+            self.values, self.previous = self._process(tuple(map(float, inputs)), self.values, self.previous)
         except ARITHMETIC_ERRORS:
             with IEEE():
                 program = self._programs.get(True)
                 if program is None:
                     program = self._programs[True] = _Program(self.engine, True, clip_outputs(self.engine))
                 values, previous = program.process([np.float64(v) for v in inputs], self.values, self.previous)
-            values, previous = [float(v) for v in values], [float(v) for v in previous]
-        self.values, self.previous = values, previous
-        return list(values)
+            self.values, self.previous = [float(v) for v in values], [float(v) for v in previous]
+        return self.values

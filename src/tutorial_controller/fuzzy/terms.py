@@ -35,6 +35,7 @@ PYTHON_NAMES = {'EPS': MACHEPS, 'nan': math.nan, 'inf': math.inf, 'PI': 4.0 * ma
                 'pow': math.pow, 'sqrt': c_sqrt, 'cos': math.cos, 'log': math.log}
 IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.cos, log=np.log)
 _IDENTIFIER = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
+NAN_TEST = 'nan if x != x else '   # how an EXPRESSION starts that gives NaN for NaN, as fuzzylite's terms
 
 
 def _compile(expression, parameters, names, arguments='x', lets=()):
@@ -158,13 +159,17 @@ class Term(object):
     def setup(self, *params):
         pass
 
-    def inline(self, x):
+    def inline(self, x, number=False):
         """The membership at the variable named ``x`` as a Python expression (parameters as literals), or
-        None for a term without EXPRESSION; evaluate it in PYTHON_NAMES."""
+        None for a term without EXPRESSION; evaluate it in PYTHON_NAMES. ``number``: x is known not to be
+        NaN (the expression's own test of it is left out)."""
         if self.EXPRESSION is None:
             return None
+        expression = self.EXPRESSION
+        if number and expression.startswith(NAN_TEST):
+            expression = expression[len(NAN_TEST):]
         literals = dict(zip(self.PARAMETERS + ('h',), ('(%r)' % float(v) for v in self._values)), x=x)
-        return _folded(_substitute(self.EXPRESSION, literals))
+        return _folded(_substitute(expression, literals))
 
     def inline_tsukamoto(self, w, low, high, prefix):
         """The inverse at the variable named ``w``: (statements, expression), as ``inline`` (its lets named

@@ -106,9 +106,10 @@ def _engine_path(name):
     return '/usr/share/doc/fuzzylite/examples/' + name
 
 
-def fuzzy_against_fuzzylite(count=1000, rounds=3, runs=5):
+def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
     """The general engine and the fast path against fuzzylite 6.0's benchmark, us per evaluation, same
-    engines and points, alternating rounds in one run."""
+    engines and points, alternating rounds in one run (the fastest round of each side: the machine's other
+    load only ever slows a round down)."""
     from tutorial_controller.lab.fuzzylite_cli import benchmark, run_fuzzylite_file
     results = {}
     for name in AGAINST_FUZZYLITE:
@@ -139,7 +140,7 @@ def fuzzy_against_fuzzylite(count=1000, rounds=3, runs=5):
             for mine, reference in zip(ours if isinstance(ours, tuple) else (ours,), row):
                 if mine == mine and reference == reference:
                     worst = max(worst, abs(mine - reference))
-        figures = {side + '_us': round(statistics.median(times), 2) for side, times in sides.items() if times}
+        figures = {side + '_us': round(min(times), 2) for side, times in sides.items() if times}
         figures['general_over_fuzzylite'] = round(figures['general_us'] / figures['fuzzylite_us'], 2)
         if 'fast_path_us' in figures:
             figures['fast_path_over_fuzzylite'] = round(figures['fast_path_us'] / figures['fuzzylite_us'], 2)
