@@ -97,21 +97,3 @@ def as_ieee(value):
     if isinstance(value, list):
         return [as_ieee(v) for v in value]
     return value
-
-
-class PythonMath(object):
-    """The math functions the terms use, on Python floats (may raise: the IEEE rerun follows)."""
-    exp = staticmethod(c_exp)
-    pow = staticmethod(math.pow)
-    log = staticmethod(math.log)
-    cos = staticmethod(math.cos)
-    sqrt = staticmethod(c_sqrt)
-
-
-class IeeeMath(object):
-    """The same functions as C computes them (numpy float64)."""
-    exp = staticmethod(np.exp)
-    pow = staticmethod(np.power)
-    log = staticmethod(np.log)
-    cos = staticmethod(np.cos)
-    sqrt = staticmethod(np.sqrt)

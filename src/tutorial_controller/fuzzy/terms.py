@@ -26,8 +26,7 @@ import re
 import numpy as np
 
 from tutorial_controller.fuzzy.function import Formula
-from tutorial_controller.fuzzy.numeric import (MACHEPS, IeeeMath, PythonMath, as_ieee, c_exp, c_sqrt, is_eq, is_ge,
-                                               is_gt, is_le, is_lt, scale)
+from tutorial_controller.fuzzy.numeric import MACHEPS, as_ieee, c_exp, c_sqrt, is_eq, is_ge, is_le, scale
 
 INF = math.inf
 # The names a membership EXPRESSION may use besides x, its parameters and h.
@@ -125,7 +124,6 @@ class Term(object):
     static = True        # membership depends on x alone (a Mamdani output can be sampled once)
     monotonic = False
     arity = 0            # required parameters (the optional height follows them)
-    M = PythonMath
     EXPRESSION = None    # the membership as one expression of x, PARAMETERS and h (see the module doc)
     TSUKAMOTO = None     # a monotonic term's inverse as one expression of w, low, high and LETS
     LETS = ()            # (name, expression) computed before TSUKAMOTO; MU(v) in them: the membership at v
@@ -194,7 +192,6 @@ class Term(object):
             twin = copy.copy(self)
             for key, item in list(vars(twin).items()):
                 setattr(twin, key, as_ieee(item))
-            twin.M = IeeeMath
             if self.EXPRESSION:
                 twin.membership = type(self)._ieee_membership.__get__(twin)
             if self.TSUKAMOTO:
@@ -286,17 +283,9 @@ class Gaussian(Term):
 
 class GaussianProduct(Term):
     arity = 4
-
-    def membership(self, x):
-        if x != x:
-            return math.nan
-        mean_a, sd_a, mean_b, sd_b = self.params
-        a = b = 1.0
-        if is_lt(x, mean_a):
-            a = self.M.exp((-(x - mean_a) * (x - mean_a)) / (2.0 * sd_a * sd_a))
-        if is_gt(x, mean_b):
-            b = self.M.exp((-(x - mean_b) * (x - mean_b)) / (2.0 * sd_b * sd_b))
-        return self.height * a * b
+    PARAMETERS = ('a', 'b', 'c', 'd')   # mean and deviation of the left, then the right half
+    EXPRESSION = ('nan if x != x else h * (exp((-(x - a) * (x - a)) / (2.0 * b * b)) if %s else 1.0) * '
+                  '(exp((-(x - c) * (x - c)) / (2.0 * d * d)) if %s else 1.0)') % (_lt('x', 'a'), _gt('x', 'c'))
 
 
 class Bell(Term):
@@ -351,29 +340,12 @@ class ZShape(Term):
 
 class PiShape(Term):
     arity = 4
-
-    def membership(self, x):
-        if x != x:
-            return math.nan
-        bottom_left, top_left, top_right, bottom_right = self.params
-        pow = self.M.pow
-        if is_le(x, bottom_left):
-            s = 0.0
-        elif is_le(x, 0.5 * (bottom_left + top_left)):
-            s = 2.0 * pow((x - bottom_left) / (top_left - bottom_left), 2.0)
-        elif is_lt(x, top_left):
-            s = 1.0 - 2.0 * pow((x - top_left) / (top_left - bottom_left), 2.0)
-        else:
-            s = 1.0
-        if is_le(x, top_right):
-            z = 1.0
-        elif is_le(x, 0.5 * (top_right + bottom_right)):
-            z = 1.0 - 2.0 * pow((x - top_right) / (bottom_right - top_right), 2.0)
-        elif is_lt(x, bottom_right):
-            z = 2.0 * pow((x - bottom_right) / (bottom_right - top_right), 2.0)
-        else:
-            z = 0.0
-        return self.height * s * z
+    PARAMETERS = ('a', 'b', 'c', 'd')   # bottom left, top left, top right, bottom right
+    EXPRESSION = ('nan if x != x else h * (0.0 if %s else (2.0 * pow((x - a) / (b - a), 2.0) if %s else '
+                  '(1.0 - 2.0 * pow((x - b) / (b - a), 2.0) if %s else 1.0))) * (1.0 if %s else '
+                  '(1.0 - 2.0 * pow((x - c) / (d - c), 2.0) if %s else (2.0 * pow((x - d) / (d - c), 2.0) if %s '
+                  'else 0.0)))') % (_le('x', 'a'), _le('x', '0.5 * (a + b)'), _lt('x', 'b'), _le('x', 'c'),
+                                    _le('x', '0.5 * (c + d)'), _lt('x', 'd'))
 
 
 class Cosine(Term):

@@ -11,7 +11,6 @@ A FIS file carries no resolution and no law defaults: what it loses is printed o
 evaluation of the same text (exit 1 above 1e-3).
 """
 import argparse
-import math
 import os
 import sys
 import tempfile
@@ -21,7 +20,7 @@ import numpy as np
 from tutorial_controller.fuzzy import OUT_OF_RANGE_MODES, compile_definition, load_definition, package_definition_path
 from tutorial_controller.fuzzy.formats.fis import fis_losses, read_fis, to_fis
 from tutorial_controller.fuzzy.formats.fll import read_fll, to_fll
-from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
+from tutorial_controller.lab.fuzzylite_cli import largest_difference, run_fuzzylite_file
 
 TOLERANCE = 1e-3
 WRITERS = {'fll': (to_fll, read_fll), 'fis': (to_fis, read_fis)}
@@ -47,14 +46,7 @@ def verify(text, file_format):
             stream.write(text)
         theirs = run_fuzzylite_file(path, [v.name for v in definition.inputs], [v.name for v in definition.outputs],
                                     points)
-    controller = compile_definition(definition)
-    worst = 0.0
-    for point, row in zip(points, theirs):
-        ours = controller.evaluate(*point)
-        for mine, reference in zip(ours if isinstance(ours, tuple) else (ours,), row):
-            if not (math.isnan(mine) and math.isnan(reference)):
-                worst = max(worst, abs(mine - reference))
-    return worst, len(points)
+    return largest_difference(compile_definition(definition), points, theirs), len(points)
 
 
 def run(argv=None):

@@ -110,7 +110,7 @@ def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
     """The general engine and the fast path against fuzzylite 6.0's benchmark, us per evaluation, same
     engines and points, alternating rounds in one run (the fastest round of each side: the machine's other
     load only ever slows a round down)."""
-    from tutorial_controller.lab.fuzzylite_cli import benchmark, run_fuzzylite_file
+    from tutorial_controller.lab.fuzzylite_cli import benchmark, largest_difference, run_fuzzylite_file
     results = {}
     for name in AGAINST_FUZZYLITE:
         path = _engine_path(name)
@@ -133,13 +133,7 @@ def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
                 sides[side].append((time.perf_counter() - start) / (runs * count) * 1e6)
         theirs = run_fuzzylite_file(path, [v.name for v in definition.inputs], [v.name for v in definition.outputs],
                                     points)
-        general = GeneralController(definition)
-        worst = 0.0
-        for point, row in zip(points, theirs):
-            ours = general.evaluate(*point)
-            for mine, reference in zip(ours if isinstance(ours, tuple) else (ours,), row):
-                if mine == mine and reference == reference:
-                    worst = max(worst, abs(mine - reference))
+        worst = largest_difference(GeneralController(definition), points, theirs)
         figures = {side + '_us': round(min(times), 2) for side, times in sides.items() if times}
         figures['general_over_fuzzylite'] = round(figures['general_us'] / figures['fuzzylite_us'], 2)
         if 'fast_path_us' in figures:

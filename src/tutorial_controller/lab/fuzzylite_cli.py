@@ -1,8 +1,8 @@
 """The ``fuzzylite`` program (Debian package fuzzylite, 6.0) as the independent reference: evaluate a
 definition or a file at points, and its ``benchmark`` command. Used by tests, benches and export_fll.
 """
+import math
 import os
-import re
 import shutil
 import subprocess
 import tempfile
@@ -51,6 +51,21 @@ def run_fuzzylite_file(path, input_names, output_names, points, decimals=12, fil
         raise RuntimeError('unexpected fuzzylite output: header %r, %d rows for %d points'
                            % (rows[0], len(rows) - 1, len(points)))
     return [[float(v) for v in row[len(input_names):]] for row in rows[1:]]
+
+
+def largest_difference(controller, points, rows):
+    """The largest |difference| between ``controller``'s outputs at ``points`` (evaluated in order) and
+    the program's ``rows`` there: NaN against NaN is no difference, NaN against a number an infinite one."""
+    worst = 0.0
+    for point, row in zip(points, rows):
+        ours = controller.evaluate(*point)
+        for mine, reference in zip(ours if isinstance(ours, tuple) else (ours,), row):
+            if mine != mine or reference != reference:
+                gap = 0.0 if mine != mine and reference != reference else math.inf
+            else:
+                gap = abs(mine - reference)
+            worst = max(worst, gap)
+    return worst
 
 
 def fuzzylite_fll(path, file_format):
