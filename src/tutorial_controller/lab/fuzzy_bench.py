@@ -6,7 +6,8 @@
   the general FLL engine (``fuzzy.engine``) on the same servo controller, timed alternately call by call.
 * ``fuzzy_against_fuzzylite``: the package's general engine and its fast path against ``fuzzylite benchmark``
   (Debian's fuzzylite 6.0, C++) per evaluation on the same engines and points, rounds alternating between
-  the two in one run; the ratios to fuzzylite, and the largest difference from fuzzylite's outputs there.
+  the two in one run, the fastest run of each side; the ratios to fuzzylite, and the largest difference
+  from fuzzylite's outputs there.
 * ``fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
   the time of one tick and whether 100 Hz fits.
 * ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
@@ -108,8 +109,8 @@ def _engine_path(name):
 
 def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
     """The general engine and the fast path against fuzzylite 6.0's benchmark, us per evaluation, same
-    engines and points, alternating rounds in one run (the fastest round of each side: the machine's other
-    load only ever slows a round down)."""
+    engines and points, alternating rounds in one run (the fastest run over the points of each side: the
+    machine's other load only ever slows a run down)."""
     from tutorial_controller.lab.fuzzylite_cli import benchmark, largest_difference, run_fuzzylite_file
     results = {}
     for name in AGAINST_FUZZYLITE:
@@ -119,18 +120,17 @@ def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
         points = [tuple(rng.uniform(v.low, v.high) for v in definition.inputs) for _ in range(count)]
         fast = compile_definition(definition)
         sides = {'fuzzylite': [], 'general': [], 'fast_path': []}
-        for _ in range(rounds):
-            sides['fuzzylite'].append(statistics.median(benchmark(path, [v.name for v in definition.inputs],
-                                                                  points, runs)) / 1000.0)
+        for _ in range(rounds):   # per run over all the points: fuzzylite's own figures and ours alike
+            sides['fuzzylite'] += [t / 1000.0 for t in benchmark(path, [v.name for v in definition.inputs], points, runs)]
             for side, make in (('general', lambda: GeneralController(definition)), ('fast_path', lambda: fast)):
                 if side == 'fast_path' and fast.stateful:
                     continue
                 controller = make()
-                start = time.perf_counter()
                 for _ in range(runs):
+                    start = time.perf_counter()
                     for point in points:
                         controller.evaluate(*point)
-                sides[side].append((time.perf_counter() - start) / (runs * count) * 1e6)
+                    sides[side].append((time.perf_counter() - start) / count * 1e6)
         theirs = run_fuzzylite_file(path, [v.name for v in definition.inputs], [v.name for v in definition.outputs],
                                     points)
         worst = largest_difference(GeneralController(definition), points, theirs)

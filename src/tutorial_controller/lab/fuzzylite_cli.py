@@ -68,18 +68,6 @@ def largest_difference(controller, points, rows):
     return worst
 
 
-def fuzzylite_fll(path, file_format):
-    """The FLL the program makes of a .fis or .fcl file (its own import)."""
-    with tempfile.TemporaryDirectory(prefix='fll_') as folder:
-        out = os.path.join(folder, 'out.fll')
-        run = subprocess.run([program(), '-i', path, '-if', file_format, '-o', out, '-of', 'fll', '-decimals', '17'],
-                             capture_output=True, timeout=60)
-        if not os.path.exists(out):
-            raise RuntimeError('fuzzylite could not import %s: %s' % (path, (run.stdout + run.stderr).decode().strip()))
-        with open(out) as stream:
-            return stream.read()
-
-
 def benchmark(fll_path, input_names, points, runs=5):
     """``fuzzylite benchmark``: the program's times (ns) per evaluation of the FLL file at ``points``
     (tuples of input values), one figure per run over all the points."""
