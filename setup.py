@@ -3,7 +3,8 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.servo',
+    packages=['tutorial_controller', 'tutorial_controller.fuzzy', 'tutorial_controller.fuzzy.formats',
+              'tutorial_controller.servo',
               'tutorial_controller.air2', 'tutorial_controller.ros', 'tutorial_controller.lab',
               'tutorial_controller.dashboard'],
     package_dir={'': 'src'},
