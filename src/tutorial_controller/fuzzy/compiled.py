@@ -100,7 +100,7 @@ class _FastProgram(_Program):
         self.emit('if %s:' % ' or '.join('x%d != x%d' % (i, i) for i in range(len(engine.inputs))))
         self.emit('return %s(%s)' % (self.constant(self.general), arguments), 1)   # NaN: the general engine
         self._emit_inputs()
-        self.stateful, self.kinds = False, {0: 'clip'}
+        self.reads_names, self.kinds = False, {0: 'clip'}
         rows = []
         for rule in block.rules:
             propositions = _and_chain(rule.antecedent)

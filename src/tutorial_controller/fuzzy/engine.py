@@ -160,9 +160,9 @@ class _Program(object):
             self.emit('x%d = inputs[%d]' % (index, index))
         self._emit_inputs()
         all_terms = [t for v in engine.inputs + outputs for t in v.terms.values()]
-        self.stateful = any(isinstance(t, Function) for t in all_terms) or any(
+        self.reads_names = any(isinstance(t, Function) for t in all_terms) or any(
             not t.static for v in engine.inputs for t in v.terms.values())
-        if self.stateful:
+        if self.reads_names:
             pairs = ['%r: x%d' % (v.name, i) for i, v in enumerate(engine.inputs)]
             pairs += ['%r: values[%d]' % (v.name, i) for i, v in enumerate(outputs)]
             self.emit('named = {%s}' % ', '.join(pairs))
@@ -407,7 +407,7 @@ class _Program(object):
             self.emit('r = %r if r > %r else (%r if r < %r else r)' % (output.high, output.high, output.low,
                                                                        output.low))
         self.emit('values[%d] = r' % index)
-        if self.stateful:
+        if self.reads_names:
             self.emit('named[%r] = r' % output.name)
 
 
