@@ -27,6 +27,7 @@ import numpy as np
 
 from tutorial_controller.fuzzy.function import Formula
 from tutorial_controller.fuzzy.numeric import MACHEPS, as_ieee, c_exp, c_sqrt, is_eq, is_ge, is_le, scale
+from tutorial_controller.fuzzy.unparse import unparse
 
 INF = math.inf
 # The names a membership EXPRESSION may use besides x, its parameters and h.
@@ -111,7 +112,7 @@ class _Fold(ast.NodeTransformer):
 
 def _folded(expression):
     tree = _Fold().visit(ast.parse(expression, mode='eval'))
-    return '(%s)' % ast.unparse(ast.fix_missing_locations(tree))
+    return '(%s)' % unparse(tree)
 
 
 def _substitute(template, names):
