@@ -6,6 +6,9 @@ the one place that touches the parameter server.
 import math
 
 
+BAD_PARAMETER_EXIT = 2   # every node's exit status for a parameter it cannot run with (as for a usage error)
+
+
 class ParamError(ValueError):
     """A parameter has a value the node cannot run with."""
 
@@ -19,6 +22,13 @@ class Param(object):
 
     def __init__(self, name, default, kind=float, check=None, doc=''):
         self.name, self.default, self.kind, self.check, self.doc = name, default, kind, check, doc
+
+    @property
+    def bounds(self):
+        """(low, high), inclusive: the smallest closed range holding every value the check accepts (for a
+        middleware that declares ranges: ROS 2's descriptors), or None when the check states none. The
+        check stays the judge (``positive`` is (0, inf) here, and 0 still fails it)."""
+        return getattr(self.check, 'bounds', None)
 
     def convert(self, value):
         try:
@@ -48,7 +58,7 @@ def validate(specs, raw):
     return {spec.name: spec.convert(raw.get(spec.name, spec.default)) for spec in specs}
 
 
-# Reusable checks
+# Reusable checks; a ``bounds`` attribute on a check gives ``Param.bounds``
 def positive(value):
     return None if value > 0 else 'must be > 0'
 
@@ -57,15 +67,20 @@ def non_negative(value):
     return None if value >= 0 else 'must be >= 0'
 
 
+positive.bounds = non_negative.bounds = (0, math.inf)
+
+
 def within(low, high):
     def check(value):
         return None if low <= value <= high else 'must be within [%g, %g]' % (low, high)
+    check.bounds = (low, high)
     return check
 
 
 def one_of(*choices):
     def check(value):
         return None if value in choices else 'must be one of %s' % ', '.join(map(str, choices))
+    check.choices = choices
     return check
 
 

@@ -5,7 +5,7 @@ import pytest
 
 from tutorial_controller.air2.dead_reckoning import DeadReckoning
 from tutorial_controller.air2.kinematics import JOINT_NAMES
-from tutorial_controller.air2.odometry_node import EncoderReader
+from tutorial_controller.air2.odometry import EncoderReader
 
 
 def test_reader_picks_the_joints_by_name_in_wheel_order():

@@ -45,7 +45,7 @@ PHYSICAL_PARAMS = [
     P.Param('hold_position_gain', 0.1, float, P.positive, 'PyBullet position gain of a wheel held by position'),
     P.Param('solver_iterations', 150, int, P.positive, 'PyBullet constraint solver iterations per step (at '
             'most: it stops once converged)'),
-    P.Param('start_latitude', 0.0, float, lambda v: None if -80 <= v <= 80 else 'must be within [-80, 80]',
+    P.Param('start_latitude', 0.0, float, P.within(-80, 80),
             'start latitude, degrees (0: the equator, a vertical wall)'),
     P.Param('start_heading', 0.0, float, None, 'start heading, degrees from up-the-tank about the normal'),
 ] + GEOMETRY_PARAMS

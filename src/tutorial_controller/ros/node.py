@@ -5,9 +5,7 @@ node within a second). ``run_node`` is a node's whole main().
 """
 import sys
 
-from tutorial_controller.params import validate
-
-BAD_PARAMETER_EXIT = 2   # every node: a parameter it cannot run with (as for a command-line usage error)
+from tutorial_controller.params import BAD_PARAMETER_EXIT, validate
 
 
 def read_private(specs):
@@ -42,35 +40,8 @@ def bound_shutdown(deadline=SHUTDOWN_DEADLINE):
     until roslaunch's SIGKILL (15 s after SIGINT). This handler, chained in front of rospy's, starts a
     watchdog thread on the wall clock; if the node has not exited by the deadline, it names what the main
     thread is stuck in on stderr and exits at once with status 1. A clean stop never waits for it."""
-    import signal
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        previous = signal.getsignal(signum)
-
-        def handler(sig, frame, previous=previous):
-            _start_exit_watchdog(deadline, sig)
-            if callable(previous):
-                previous(sig, frame)
-        signal.signal(signum, handler)
-
-
-def _start_exit_watchdog(deadline, signum):
-    import threading
-    thread = threading.Thread(target=_exit_after, args=(deadline, signum), name='exit watchdog', daemon=True)
-    thread.start()
-
-
-def _exit_after(deadline, signum):
-    import os
-    import threading
-    import time
-    import traceback
-    time.sleep(deadline)
-    frame = sys._current_frames().get(threading.main_thread().ident)
-    where = ''.join(traceback.format_stack(frame, limit=3)).strip() if frame is not None else '?'
-    sys.stderr.write('%s: not stopped %g s after signal %d; exiting now. Main thread at:\n%s\n'
-                     % (os.path.basename(sys.argv[0]), deadline, signum, where))
-    sys.stderr.flush()
-    os._exit(1)
+    from tutorial_controller.process import exit_watchdog
+    exit_watchdog.bound_on_signals(deadline)
 
 
 def use_realtime(priority):

@@ -1,25 +1,15 @@
 """What the two simulator nodes share on the ROS side: their ``main()`` (``run_simulator``), exact stamps
 from integer nanoseconds (``stamp``), the clock take-over of the node that makes /clock
-(``take_over_clock``) and a wall-clock throttle for warnings in a racing loop (``WallThrottle``).
+(``take_over_clock``) and the simulations' ``log`` on rospy (``RospyLog``).
 """
-import math
-import time
-
 from tutorial_controller.ros import rospy_internals
 
 
-class WallThrottle(object):
-    """At most one call per ``period`` wall seconds (rospy's throttles count ROS time, which here races)."""
+class RospyLog(object):
+    """A simulation's ``log`` (``info(text)``, ``warn(text)``) on rospy."""
 
-    def __init__(self, period):
-        self.period, self._last = period, -math.inf
-
-    def __call__(self):
-        now = time.monotonic()
-        if now - self._last >= self.period:
-            self._last = now
-            return True
-        return False
+    def __init__(self, rospy):
+        self.info, self.warn = rospy.loginfo, rospy.logwarn
 
 
 def stamp(ns):
