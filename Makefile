@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest bench mutants clean multimachine
+.PHONY: setup viz-setup build demo test unit rostest ros2-test bench mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -21,12 +21,16 @@ demo: build
 test: build
 	@bash tools/run_tests.sh
 
-# Subsets, for development: the unit tests alone (no master), or the rostest suites alone.
+# Subsets, for development: the unit tests alone (no master), the rostest suites alone, or the ROS 2 tests
+# alone (rclpy on Fast DDS).
 unit: build
 	@bash tools/run_tests.sh --unit-only
 
 rostest: build
 	@bash tools/run_tests.sh --rostest-only
+
+ros2-test: build
+	@bash tools/run_tests.sh --ros2-only
 
 bench: build
 	@tools/env.sh rosrun tutorial_controller bench
@@ -37,7 +41,7 @@ mutants: build
 	@/usr/bin/python3 tools/mutants.py
 
 clean:
-	rm -rf .ws output
+	rm -rf .ws .ws-ros2 output
 
 # The multi-machine check (root: network namespaces; 2-4 min; not part of `make test`):
 # tools/multimachine.sh, report in output/multimachine/report.txt.

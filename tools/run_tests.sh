@@ -1,24 +1,27 @@
 #!/usr/bin/env bash
-# Runs the whole suite: the unit tests (pytest, no master) and every test/rostest/*.test with rostest
+# Runs the whole suite: the unit tests (pytest, no master), the ROS 2 tests (pytest over test/ros2 under the
+# ROS 2 venv: rclpy on Fast DDS, a ROS domain of their own) and every test/rostest/*.test with rostest
 # (each starts its own master on a free port, so they run side by side), TEST_JOBS at a time (default 3:
 # a rostest mostly waits on simulated time, so three keep two cores busy). Longest first (by its
 # time-limit), so the last to finish are short. Ends with one line 'summary: N passed, N failed'.
-# Options: --unit-only, --rostest-only, or names of .test files to run only those. TEST_JOBS=1: one by one.
+# Options: --unit-only, --rostest-only, --ros2-only, or names of .test files to run only those.
+# TEST_JOBS=1: one by one.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${TEST_OUTPUT:-$root/output/test}
 jobs=${TEST_JOBS:-3}
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
-run_unit=1; run_ros=1; only=()
+run_unit=1; run_ros=1; run_ros2=1; only=()
 for a in "$@"; do
   case "$a" in
-    --unit-only) run_ros=0 ;;
-    --rostest-only) run_unit=0 ;;
+    --unit-only) run_ros=0; run_ros2=0 ;;
+    --rostest-only) run_unit=0; run_ros2=0 ;;
+    --ros2-only) run_unit=0; run_ros=0 ;;
     *) only+=("$a") ;;
   esac
 done
-[ ${#only[@]} -gt 0 ] && run_unit=0
+[ ${#only[@]} -gt 0 ] && run_unit=0 && run_ros2=0
 
 # One job (a subshell) writes '<passed> <failed> <seconds> <CPU seconds>' to $out/<name>.counts, the CPU
 # being its processes' user + system time (rostest reaps its nodes, so theirs is included); its output
@@ -28,10 +31,11 @@ cpu_seconds() {   # $1: `times` output (this job's shell, then its children): th
 import re, sys
 print("%.1f" % sum(float(m) * 60 + float(s) for m, s in re.findall(r"(\d+)m([\d.]+)s", sys.stdin.read())))'
 }
-pytest_job() {   # $1: unit (test/unit) or install (test/install_space: a second catkin build)
-  local name=$1 start=$(date +%s) dir=unit
+pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second catkin build) or ros2 (test/ros2)
+  local name=$1 start=$(date +%s) dir=unit env=env.sh
   [ "$name" = install ] && dir=install_space
-  "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh
+  TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
     --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   local rc=$? p=0 f=1
   [ -f "$out/$name.xml" ] && read -r p f < <(/usr/bin/python3 "$root/tools/junit_counts.py" "$out/$name.xml")
@@ -57,6 +61,7 @@ rostest_job() {
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit)
+[ $run_ros2 -eq 1 ] && names+=(ros2)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do names+=("$(basename "$t" .test)"); done
@@ -70,7 +75,7 @@ fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ ! -f "$root/test/rostest/$name.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != ros2 ] && [ ! -f "$root/test/rostest/$name.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -82,6 +87,7 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   local what="rostest $name"
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
+  [ "$name" = ros2 ] && what="ROS 2 tests (pytest, rclpy on Fast DDS)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -96,7 +102,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  case "$name" in unit|install) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|ros2) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -110,7 +116,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|ros2) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/$1.test" \
          "$out/rostest/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'

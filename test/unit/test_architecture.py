@@ -1,9 +1,12 @@
 """The package's layering, read from its imports (no master, nothing imported: the sources are parsed).
 
 Rules:
-- a pure module (``PURE``: the laws, the plants, the fuzzy engine, AIR-2's maths) imports no rospy, nor
-  anything that does (checked on the closure of its package imports);
-- ``ros/`` imports no robot (``servo/``, ``air2/``) and no ``lab/``;
+- a pure module (``PURE``: the laws, the plants, the fuzzy engine, AIR-2's maths, the simulations) imports
+  neither ROS 1's client libraries (rospy, actionlib ...) nor ROS 2's (rclpy ...), nor anything that does
+  (checked on the closure of its package imports);
+- ROS 2 code (``ros2/`` and the robots' ``ros2_*`` modules) reaches no ROS 1 library, and no other code
+  reaches a ROS 2 one;
+- ``ros/`` and ``ros2/`` import no robot (``servo/``, ``air2/``) and no ``lab/``;
 - nothing outside ``lab/`` imports ``lab/``;
 - there is no import cycle among the package's modules;
 - at most ``FLAT_MOST`` modules sit flat at the top of the package (every other one in the folder of its layer).
@@ -25,8 +28,12 @@ PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_contr
         'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',
         'tutorial_controller.air2.dead_reckoning', 'tutorial_controller.air2.filters',
         'tutorial_controller.air2.switcher', 'tutorial_controller.air2.sequencer',
-        'tutorial_controller.air2.motion_control']
-ROSPY = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros', 'rclpy')
+        'tutorial_controller.air2.motion_control', 'tutorial_controller.servo.simulation',
+        'tutorial_controller.air2.simulation', 'tutorial_controller.air2.messages',
+        'tutorial_controller.air2.odometry', 'tutorial_controller.process']
+ROS1 = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros')
+ROS2 = ('rclpy', 'rcl_interfaces', 'builtin_interfaces', 'ament_index_python', 'rosidl_runtime_py',
+        'tutorial_controller_interfaces')
 # the package's own top level: shared by every layer, so only what every layer needs
 FLAT_MOST = 4
 # generated at build time (messages, dynamic_reconfigure), not sources of this tree
@@ -101,15 +108,34 @@ def in_layer(module, layer):
     return module == prefix or module.startswith(prefix + '.')
 
 
+def reaches(internal, external, module, libraries):
+    """(library, through which module) for each of ``libraries`` that ``module`` imports, itself or on
+    the closure of its package imports."""
+    return [(hit, reached) for reached in sorted({module} | closure(internal, module))
+            for hit in sorted(set(external[reached]) & set(libraries))]
+
+
 def pure_violations(internal, external):
     bad = []
     for module in internal:
         if not any(module == p or module.startswith(p + '.') for p in PURE):
             continue
-        for reached in {module} | closure(internal, module):
-            hits = sorted(set(external[reached]) & set(ROSPY))
-            if hits:
-                bad.append('%s reaches %s through %s' % (module, ', '.join(hits), reached))
+        for hit, reached in reaches(internal, external, module, ROS1 + ROS2):
+            bad.append('%s reaches %s through %s' % (module, hit, reached))
+    return bad
+
+
+def is_ros2_code(module):
+    return in_layer(module, 'ros2') or module.rsplit('.', 1)[-1].startswith('ros2_')
+
+
+def middleware_violations(internal, external):
+    """ROS 2 code reaching a ROS 1 library, other code reaching a ROS 2 one."""
+    bad = []
+    for module in internal:
+        ros2 = is_ros2_code(module)
+        for hit, reached in reaches(internal, external, module, ROS1 if ros2 else ROS2):
+            bad.append('%s (%s) reaches %s through %s' % (module, 'ROS 2' if ros2 else 'not ROS 2', hit, reached))
     return bad
 
 
@@ -117,8 +143,9 @@ def layer_violations(internal):
     bad = []
     for module, deps in internal.items():
         for dep in deps:
-            if in_layer(module, 'ros') and any(in_layer(dep, layer) for layer in ('servo', 'air2', 'lab')):
-                bad.append('%s (ros/) imports %s' % (module, dep))
+            for adapter in ('ros', 'ros2'):
+                if in_layer(module, adapter) and any(in_layer(dep, layer) for layer in ('servo', 'air2', 'lab')):
+                    bad.append('%s (%s/) imports %s' % (module, adapter, dep))
             if in_layer(dep, 'lab') and not in_layer(module, 'lab'):
                 bad.append('%s imports %s (lab/ is not the runtime)' % (module, dep))
     return bad
@@ -164,6 +191,13 @@ def test_pure_modules_import_no_rospy(graph):
     assert pure_violations(*graph) == []
 
 
+def test_ros2_code_reaches_no_rospy_and_other_code_no_rclpy(graph):
+    internal, external = graph
+    assert 'rclpy' in external['tutorial_controller.ros2.node']
+    assert 'tutorial_controller.ros2.simulator' in internal['tutorial_controller.servo.ros2_sim']
+    assert middleware_violations(*graph) == []
+
+
 def test_ros_imports_no_robot_and_nothing_imports_lab(graph):
     assert layer_violations(graph[0]) == []
 
@@ -185,12 +219,36 @@ def test_pure_rule_fires():
         'tutorial_controller.pid reaches rospy through tutorial_controller.helper']
 
 
+def test_pure_rule_fires_on_rclpy_too():
+    internal = {'tutorial_controller.sim.clock': {'tutorial_controller.ros2.node'}, 'tutorial_controller.ros2.node': set()}
+    external = {'tutorial_controller.sim.clock': set(), 'tutorial_controller.ros2.node': {'rclpy'}}
+    assert pure_violations(internal, external) == [
+        'tutorial_controller.sim.clock reaches rclpy through tutorial_controller.ros2.node']
+
+
+def test_middleware_rules_fire():
+    internal = {'tutorial_controller.servo.ros2_sim': {'tutorial_controller.ros.simulator'},
+                'tutorial_controller.ros.simulator': set(),
+                'tutorial_controller.servo.sim_node': {'tutorial_controller.ros2.qos'},
+                'tutorial_controller.ros2.qos': set(),
+                'tutorial_controller.ros2.node': set()}
+    external = {'tutorial_controller.servo.ros2_sim': set(), 'tutorial_controller.ros.simulator': {'rospy'},
+                'tutorial_controller.servo.sim_node': {'rospy'}, 'tutorial_controller.ros2.qos': {'rclpy'},
+                'tutorial_controller.ros2.node': {'actionlib'}}
+    assert sorted(middleware_violations(internal, external)) == [
+        'tutorial_controller.ros2.node (ROS 2) reaches actionlib through tutorial_controller.ros2.node',
+        'tutorial_controller.servo.ros2_sim (ROS 2) reaches rospy through tutorial_controller.ros.simulator',
+        'tutorial_controller.servo.sim_node (not ROS 2) reaches rclpy through tutorial_controller.ros2.qos']
+
+
 def test_layer_rules_fire():
     internal = {'tutorial_controller.ros.node': {'tutorial_controller.servo.server'},
+                'tutorial_controller.ros2.node': {'tutorial_controller.air2.plant'},
                 'tutorial_controller.air2.server': {'tutorial_controller.lab.demo'}}
     assert sorted(layer_violations(internal)) == [
         'tutorial_controller.air2.server imports tutorial_controller.lab.demo (lab/ is not the runtime)',
-        'tutorial_controller.ros.node (ros/) imports tutorial_controller.servo.server']
+        'tutorial_controller.ros.node (ros/) imports tutorial_controller.servo.server',
+        'tutorial_controller.ros2.node (ros2/) imports tutorial_controller.air2.plant']
 
 
 def test_cycle_rule_fires():

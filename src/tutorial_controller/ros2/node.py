@@ -1,0 +1,158 @@
+"""Node start-up on rclpy, the same for every rclpy node of the package, as ``ros.node`` is on rospy:
+parameters declared from the specs and validated once (``ros2.params``); one answer to nonsense
+(``bad_parameter``: one FATAL line naming the parameter, then exit status ``params.BAD_PARAMETER_EXIT``);
+a bounded stop (``Stop``: SIGINT/SIGTERM end the node's loop, which says its last lines and shuts rclpy
+down; the exit watchdog ends the process if that has not happened within ``SHUTDOWN_DEADLINE`` wall s).
+
+``start(name, argv)`` makes the node; ``spin_in_background(node)`` runs its callbacks on a thread of their
+own (the main thread keeps the simulators' loop, or waits for the stop: ``spin_until_stopped``);
+``finish(node)`` tears down. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
+and builtin_interfaces/Time.
+"""
+import signal
+import sys
+import threading
+
+from tutorial_controller.params import BAD_PARAMETER_EXIT
+from tutorial_controller.process import exit_watchdog
+
+SHUTDOWN_DEADLINE = 1.0   # wall s from SIGINT/SIGTERM to the exit, at the latest
+
+
+class Stop(object):
+    """SIGINT and SIGTERM, handled in Python rather than by rclpy's own handlers (which shut the context down
+    at once, so that the node's last log lines, such as a simulator's run summary, fail to reach /rosout):
+    the handler sets ``requested`` and starts the exit watchdog; the main thread, in the loop (``running``)
+    or waiting on ``requested`` (``spin_until_stopped``: a lock wait, which a signal interrupts), ends the
+    node. One per process (``STOP``), as signal handlers are."""
+
+    def __init__(self):
+        self.requested = threading.Event()
+
+    def install(self, deadline=SHUTDOWN_DEADLINE):
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, self._handler(deadline))
+
+    def _handler(self, deadline):
+        def handler(signum, frame):
+            exit_watchdog.start(deadline, signum)
+            self.requested.set()
+        return handler
+
+
+STOP = Stop()
+
+
+def start(name, argv=None, namespace=None):
+    """rclpy initialised on ``argv`` (``--ros-args`` included), without its signal handlers (``Stop``),
+    and the node."""
+    import rclpy
+    from rclpy.node import Node
+    from rclpy.signals import SignalHandlerOptions
+    STOP.install()
+    rclpy.init(args=argv if argv is not None else sys.argv, signal_handler_options=SignalHandlerOptions.NO)
+    return Node(name, namespace=namespace, automatically_declare_parameters_from_overrides=False)
+
+
+def running(node):
+    """The loop's test: False once a stop signal came or rclpy's context is down."""
+    requested, ok = STOP.requested.is_set, node.context.ok
+    return lambda: ok() and not requested()
+
+
+def spin_until_stopped(node):
+    """The node's callbacks on their thread, until a stop signal (or rclpy's shutdown)."""
+    spin_in_background(node)
+    while node.context.ok() and not STOP.requested.wait(0.5):
+        pass
+
+
+def bad_parameter(node, error):
+    """Ends the node for a parameter it cannot run with (``error``: a ParamError or ValueError)."""
+    node.get_logger().fatal('bad parameter: %s' % error)
+    finish(node)
+    sys.exit(BAD_PARAMETER_EXIT)
+
+
+class Spinner(object):
+    """An executor for ``node`` on a thread of its own, until ``stop()``: the thread leaves the executor
+    before it is shut down (an executor shut down while its thread waits in it raises in that thread), and
+    is joined (one still in rclpy's wait as the interpreter exits aborts the process)."""
+
+    def __init__(self, node):
+        from rclpy.executors import SingleThreadedExecutor
+        self.executor = SingleThreadedExecutor(context=node.context)
+        self.executor.add_node(node)
+        self._stop = threading.Event()
+        self.thread = threading.Thread(target=self._spin, name='rclpy executor', daemon=True)
+        self.thread.start()
+
+    def _spin(self):
+        from rclpy.executors import ExternalShutdownException
+        try:
+            while not self._stop.is_set():
+                self.executor.spin_once(timeout_sec=0.1)
+        except ExternalShutdownException:
+            pass
+
+    def stop(self, timeout=SHUTDOWN_DEADLINE / 2):
+        self._stop.set()
+        self.thread.join(timeout)
+        self.executor.shutdown(timeout_sec=0)
+
+
+_spinners = []
+
+
+def spin_in_background(node):
+    """The node's callbacks (subscriptions, parameter services) on a thread of their own, until ``finish``."""
+    spinner = Spinner(node)
+    _spinners.append(spinner)
+    return spinner
+
+
+def finish(node):
+    """Ends the executor threads, the node and rclpy."""
+    import rclpy
+    while _spinners:
+        _spinners.pop().stop()
+    try:
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()
+
+
+def use_sim_time(node):
+    return bool(node.get_parameter('use_sim_time').value)
+
+
+def stamp(ns):
+    from builtin_interfaces.msg import Time
+    sec, nanosec = divmod(int(ns), 1000000000)
+    return Time(sec=sec, nanosec=nanosec)
+
+
+def nanoseconds(time_msg):
+    return time_msg.sec * 1000000000 + time_msg.nanosec
+
+
+def use_realtime(node, priority):
+    """Every thread of this node so far on SCHED_RR at ``priority``, said in one line; without the right to
+    it one warning, and the node runs normally scheduled (as ``ros.node.use_realtime``)."""
+    from tutorial_controller.ros.realtime import policy_of, use_round_robin
+    try:
+        count = use_round_robin(priority)
+    except OSError as error:
+        node.get_logger().warn('realtime_priority %d not applied (%s: needs CAP_SYS_NICE or an rtprio limit); '
+                               'normal scheduling' % (priority, error.strerror))
+        return
+    policy, got = policy_of()
+    node.get_logger().info('%d threads on %s priority %d' % (count, policy, got))
+
+
+class RclpyLog(object):
+    """A simulation's ``log`` (``info(text)``, ``warn(text)``) on a node's logger."""
+
+    def __init__(self, node):
+        logger = node.get_logger()
+        self.info, self.warn = logger.info, logger.warning

@@ -1,0 +1,28 @@
+"""A parameter a node cannot run with ends it with one FATAL line naming the parameter and exit status 2,
+as on ROS 1 (nothing else is said but PyBullet's own banner, printed as it loads)."""
+import pytest
+
+from conftest import Node
+from tutorial_controller.params import BAD_PARAMETER_EXIT
+
+CASES = [
+    ('tutorial_controller.servo.ros2_sim', [('command_mode', 'sideways')],
+     "~command_mode = 'sideways': must be one of position, velocity"),
+    ('tutorial_controller.servo.ros2_sim', [('encoder_rate', '0.0')], '~encoder_rate = 0.0: must be > 0'),
+    ('tutorial_controller.servo.ros2_sim', [('physics_rate', 'fast')], "~physics_rate: expected float, got 'fast'"),
+    ('tutorial_controller.servo.ros2_sim', [('realtime_priority', '100')],
+     '~realtime_priority = 100: must be within [0, 99]'),
+    ('tutorial_controller.air2.ros2_sim', [('start_latitude', '100.0')],
+     '~start_latitude = 100.0: must be within [-80, 80]'),
+    ('tutorial_controller.air2.ros2_odometry', [('max_gap', '-1.0')], '~max_gap = -1.0: must be > 0'),
+]
+
+
+@pytest.mark.parametrize('module, params, message', CASES, ids=[c[2].split(':')[0] for c in CASES])
+def test_one_fatal_line_and_exit_2(logs, module, params, message):
+    node = Node(logs, module, params)
+    status = node.wait(30.0)
+    lines = [line for line in node.output().splitlines() if line.strip() and not line.startswith('pybullet build time')]
+    node.stop()
+    assert status == BAD_PARAMETER_EXIT, (status, lines)
+    assert len(lines) == 1 and '[FATAL]' in lines[0] and lines[0].endswith('bad parameter: ' + message), lines
