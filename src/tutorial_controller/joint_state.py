@@ -1,4 +1,7 @@
-"""The one JointState reader (pure: it takes the message's arrays, not the message).
+"""The one JointState reader and writer (pure: the reader takes the message's arrays, the writer fills a
+message of either middleware's class, whose fields are named alike).
+
+``fill(msg, stamp, names, positions, velocities)`` fills a JointState (the stamp in the middleware's type).
 
 ``JointStateReader(joints).read(names, position=..., velocity=...)`` picks the named joints' values out
 of a JointState's parallel arrays, in the order of ``joints``. A message is refused (``JointStateError``,
@@ -46,3 +49,11 @@ def read_joint(names, positions, joint_name, reader=None):
     except JointStateError as error:
         return None, '%s: ignored' % error
     return value, None
+
+
+def fill(msg, stamp, names, positions, velocities):
+    msg.header.stamp = stamp
+    msg.name = list(names)
+    msg.position = [float(p) for p in positions]
+    msg.velocity = [float(v) for v in velocities]
+    return msg

@@ -70,9 +70,10 @@ def test_sim_and_odometry(nodes, probe):
     assert all(b - a == 20000000 for a, b in zip(stamps, stamps[1:])), 'joint_states off its 50 Hz grid'
     imu_stamps = [ns(m.header.stamp) for _, _, m in probe.messages(NS + '/imu')]
     assert all(b - a == 10000000 for a, b in zip(imu_stamps, imu_stamps[1:])), 'imu off its 100 Hz grid'
-    # one odometry per reading, with its stamp (but the latest, which may still be on its way)
+    # one odometry per reading, with its stamp, from its first on (it started after the simulator; the
+    # latest readings' may still be on their way)
     odom_by_stamp = {ns(m.header.stamp): m for _, _, m in probe.messages(NS + '/odom')}
-    assert set(stamps[5:-10]) <= set(odom_by_stamp)
+    assert {s for s in stamps[:-10] if s >= min(odom_by_stamp)} <= set(odom_by_stamp)
 
     # driving: the odometry's twist agrees with the ground truth's, paired by stamp (ROS 1's tolerances)
     truth_by_stamp = {ns(m.header.stamp): m for _, _, m in probe.messages(NS + '/ground_truth/odom')}

@@ -1,9 +1,11 @@
 """AIR-2's messages filled field by field (no rospy, no rclpy): rospy's and rclpy's message classes have
 the same field names, so each function takes a message of either and fills it; the stamp is the
-middleware's own time type, made by the caller.
+middleware's own time type, made by the caller. ``SimOutputs`` publishes the simulator's readings through
+either middleware's publishers.
 """
 import math
 
+from tutorial_controller import joint_state as joint_state_writer
 from tutorial_controller.air2.kinematics import JOINT_NAMES
 
 
@@ -11,14 +13,6 @@ def covariance(std):
     """A 3x3 diagonal covariance, row-major, as sensor_msgs/Imu wants it."""
     v = std * std
     return [v, 0.0, 0.0, 0.0, v, 0.0, 0.0, 0.0, v]
-
-
-def joint_state(msg, stamp, positions, velocities):
-    msg.header.stamp = stamp
-    msg.name = list(JOINT_NAMES)
-    msg.position = positions
-    msg.velocity = velocities
-    return msg
 
 
 def imu(msg, stamp, frame, reading, gyro_noise, accel_noise):
@@ -84,3 +78,38 @@ def odometry(msg, stamp, odom_frame, base_frame, pose, velocity):
     twist = msg.twist.twist
     twist.linear.x, twist.linear.y, twist.angular.z = (float(v) for v in velocity)
     return msg
+
+
+class SimOutputs(object):
+    """What ``Air2Simulation.run`` publishes, on either middleware: ``classes`` maps 'JointState', 'Imu',
+    'Odometry', 'TransformStamped', 'TFMessage' and 'Marker' to that middleware's message classes;
+    ``publishers`` maps 'joint_states', 'imu', 'ground_truth', 'tf' (None: no TF) and 'marker' to its
+    publishers; ``stamp(ns)`` makes its time type."""
+
+    def __init__(self, sim, classes, publishers, stamp):
+        self.sim, self.cfg, self.classes, self.publishers, self.stamp = sim, sim.cfg, classes, publishers, stamp
+
+    def scheduled(self):
+        """The ``outputs`` argument of ``Air2Simulation.run``."""
+        return {'joint_state': self.joint_states, 'imu': self.imu, 'ground_truth': self.ground_truth}
+
+    def joint_states(self, ns):
+        self.publishers['joint_states'].publish(joint_state_writer.fill(
+            self.classes['JointState'](), self.stamp(ns), JOINT_NAMES, *self.sim.plant.joint_states()))
+
+    def imu(self, ns):
+        cfg = self.cfg
+        self.publishers['imu'].publish(imu(self.classes['Imu'](), self.stamp(ns), cfg['base_frame'], self.sim.imu(),
+                                           cfg['imu_gyro_noise'], cfg['imu_accel_noise']))
+
+    def ground_truth(self, ns):
+        msg = ground_truth(self.classes['Odometry'](), self.stamp(ns), self.cfg['world_frame'],
+                           self.cfg['base_frame'], self.sim.ground_truth())
+        self.publishers['ground_truth'].publish(msg)
+        if self.publishers['tf'] is not None:
+            tf = transform_of(self.classes['TransformStamped'](), msg)
+            self.publishers['tf'].publish(self.classes['TFMessage'](transforms=[tf]))
+
+    def tank_marker(self):
+        self.publishers['marker'].publish(tank_marker(self.classes['Marker'](), self.cfg['world_frame'],
+                                                      self.cfg['tank_radius']))

@@ -35,16 +35,16 @@ class Ros2Air2Sim(object):
         from std_msgs.msg import Float64
         from visualization_msgs.msg import Marker
         self.node, self.cfg = node, cfg
-        self._msgs = dict(Imu=Imu, JointState=JointState, Odometry=Odometry, TransformStamped=TransformStamped,
-                          Marker=Marker)
         self.sim = Air2Simulation(cfg, use_sim_time, RclpyLog(node), sim_time_switch='use_sim_time')
-        self.plant = self.sim.plant
         readings = qos.readings()
-        self.joint_pub = node.create_publisher(JointState, 'joint_states', readings)
-        self.imu_pub = node.create_publisher(Imu, 'imu', readings)
-        self.truth_pub = node.create_publisher(Odometry, GROUND_TRUTH_TOPIC, readings)
-        self.tf_pub, self._TFMessage = tf_publisher(node, '/tf') if cfg['publish_tf'] else (None, None)
-        self.marker_pub = node.create_publisher(Marker, TANK_MARKER_TOPIC, qos.latched())
+        tf, TFMessage = tf_publisher(node, '/tf') if cfg['publish_tf'] else (None, None)
+        self.outputs = messages.SimOutputs(self.sim, dict(
+            JointState=JointState, Imu=Imu, Odometry=Odometry, TransformStamped=TransformStamped,
+            TFMessage=TFMessage, Marker=Marker), dict(
+            joint_states=node.create_publisher(JointState, 'joint_states', readings),
+            imu=node.create_publisher(Imu, 'imu', readings),
+            ground_truth=node.create_publisher(Odometry, GROUND_TRUTH_TOPIC, readings),
+            tf=tf, marker=node.create_publisher(Marker, TANK_MARKER_TOPIC, qos.latched())), stamp)
         self.clock_pub = ClockPublisher(node) if use_sim_time else None
         self.subscribers = [
             node.create_subscription(Float64, pattern % wheel, self._command_callback((kind, i)), qos.commands())
@@ -53,34 +53,10 @@ class Ros2Air2Sim(object):
     def _command_callback(self, key):
         return lambda msg: self.sim.hand_over(key, msg.data)
 
-    def publish_joint_states(self, ns):
-        positions, velocities = self.plant.joint_states()
-        self.joint_pub.publish(messages.joint_state(self._msgs['JointState'](), stamp(ns),
-                                                    [float(p) for p in positions], [float(v) for v in velocities]))
-
-    def publish_imu(self, ns):
-        cfg = self.cfg
-        self.imu_pub.publish(messages.imu(self._msgs['Imu'](), stamp(ns), cfg['base_frame'], self.sim.imu(),
-                                          cfg['imu_gyro_noise'], cfg['imu_accel_noise']))
-
-    def publish_ground_truth(self, ns):
-        msg = messages.ground_truth(self._msgs['Odometry'](), stamp(ns), self.cfg['world_frame'],
-                                    self.cfg['base_frame'], self.sim.ground_truth())
-        self.truth_pub.publish(msg)
-        if self.tf_pub is not None:
-            tf = messages.transform_of(self._msgs['TransformStamped'](), msg)
-            self.tf_pub.publish(self._TFMessage(transforms=[tf]))
-
-    def publish_tank_marker(self):
-        self.marker_pub.publish(messages.tank_marker(self._msgs['Marker'](), self.cfg['world_frame'],
-                                                     self.cfg['tank_radius']))
-
     def run(self, running):
         clock = self.node.get_clock()
-        self.sim.run(running, self.clock_pub.publish if self.clock_pub else None, self.publish_tank_marker,
-                     {'joint_state': self.publish_joint_states, 'imu': self.publish_imu,
-                      'ground_truth': self.publish_ground_truth},
-                     lambda: clock.now().nanoseconds)
+        self.sim.run(running, self.clock_pub.publish if self.clock_pub else None, self.outputs.tank_marker,
+                     self.outputs.scheduled(), lambda: clock.now().nanoseconds)
 
     def close(self):
         self.sim.close()

@@ -58,18 +58,18 @@ class Air2Sim(object):
         from std_msgs.msg import Float64
         from tf2_msgs.msg import TFMessage
         from visualization_msgs.msg import Marker
-        self._rospy = rospy
-        self._msgs = dict(Clock=Clock, Imu=Imu, JointState=JointState, Odometry=Odometry, TFMessage=TFMessage,
-                          TransformStamped=TransformStamped, Marker=Marker)
+        self._rospy, self._Clock = rospy, Clock
         self.cfg = cfg
         self.sim = Air2Simulation(cfg, use_sim_time, RospyLog(rospy))
         self.plant, self.clock = self.sim.plant, self.sim.clock
-
-        self.joint_pub = sync_publisher('joint_states', JointState, SIMULATOR_STALL_GUARD)
-        self.imu_pub = sync_publisher('imu', Imu, SIMULATOR_STALL_GUARD)
-        self.truth_pub = sync_publisher(GROUND_TRUTH_TOPIC, Odometry, SIMULATOR_STALL_GUARD)
-        self.tf_pub = sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD) if cfg['publish_tf'] else None
-        self.marker_pub = rospy.Publisher(TANK_MARKER_TOPIC, Marker, queue_size=1, latch=True)
+        self.outputs = messages.SimOutputs(self.sim, dict(
+            JointState=JointState, Imu=Imu, Odometry=Odometry, TransformStamped=TransformStamped,
+            TFMessage=TFMessage, Marker=Marker), dict(
+            joint_states=sync_publisher('joint_states', JointState, SIMULATOR_STALL_GUARD),
+            imu=sync_publisher('imu', Imu, SIMULATOR_STALL_GUARD),
+            ground_truth=sync_publisher(GROUND_TRUTH_TOPIC, Odometry, SIMULATOR_STALL_GUARD),
+            tf=sync_publisher('/tf', TFMessage, SIMULATOR_STALL_GUARD) if cfg['publish_tf'] else None,
+            marker=rospy.Publisher(TANK_MARKER_TOPIC, Marker, queue_size=1, latch=True)), stamp)
         self.clock_pub = None
         self._set_rostime = None
         if use_sim_time:
@@ -85,41 +85,16 @@ class Air2Sim(object):
     def _on_command(self, msg, key):
         self.sim.hand_over(key, msg.data)
 
-    # --- outputs ------------------------------------------------------------------------------------
     def publish_clock(self, ns):
         t = stamp(ns)
         if self._set_rostime is not None:
             self._set_rostime(t)
-        self.clock_pub.publish(self._msgs['Clock'](clock=t))
+        self.clock_pub.publish(self._Clock(clock=t))
 
-    def publish_joint_states(self, ns):
-        self.joint_pub.publish(messages.joint_state(self._msgs['JointState'](), stamp(ns),
-                                                    *self.plant.joint_states()))
-
-    def publish_imu(self, ns):
-        cfg = self.cfg
-        self.imu_pub.publish(messages.imu(self._msgs['Imu'](), stamp(ns), cfg['base_frame'], self.sim.imu(),
-                                          cfg['imu_gyro_noise'], cfg['imu_accel_noise']))
-
-    def publish_ground_truth(self, ns):
-        msg = messages.ground_truth(self._msgs['Odometry'](), stamp(ns), self.cfg['world_frame'],
-                                    self.cfg['base_frame'], self.sim.ground_truth())
-        self.truth_pub.publish(msg)
-        if self.tf_pub is not None:
-            tf = messages.transform_of(self._msgs['TransformStamped'](), msg)
-            self.tf_pub.publish(self._msgs['TFMessage'](transforms=[tf]))
-
-    def publish_tank_marker(self):
-        self.marker_pub.publish(messages.tank_marker(self._msgs['Marker'](), self.cfg['world_frame'],
-                                                     self.cfg['tank_radius']))
-
-    # --- the loop -----------------------------------------------------------------------------------
     def run(self):
         rospy = self._rospy
-        self.sim.run(lambda: not rospy.is_shutdown(), self.publish_clock, self.publish_tank_marker,
-                     {'joint_state': self.publish_joint_states, 'imu': self.publish_imu,
-                      'ground_truth': self.publish_ground_truth},
-                     lambda: rospy.get_rostime().to_nsec())
+        self.sim.run(lambda: not rospy.is_shutdown(), self.publish_clock, self.outputs.tank_marker,
+                     self.outputs.scheduled(), lambda: rospy.get_rostime().to_nsec())
 
     def close(self):
         self.sim.close()

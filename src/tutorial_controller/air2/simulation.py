@@ -21,7 +21,7 @@ from tutorial_controller import params as P
 from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.plant import PHYSICAL_PARAMS, Air2Plant, body_twist, default_urdf_path, imu_reading
 from tutorial_controller.ros.realtime import priority_param
-from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
+from tutorial_controller.sim.clock import Schedule, SimClock, run_summary, to_ns
 from tutorial_controller.sim.throttle import WallThrottle
 
 GROUND_TRUTH_TOPIC = 'ground_truth/odom'
@@ -155,12 +155,7 @@ class Air2Simulation(object):
         try:
             self._loop(running, publish_clock if self.use_sim_time else None, scheduled, now)
         finally:
-            wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
-            sim = self.clock.step_index * self.step_s
-            self.log.info('air2_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
-                          '(%.3f s per simulated s), %d pacing overruns' % (
-                              sim, wall, sim / wall if wall > 0 else math.inf, cpu, cpu / sim if sim > 0 else 0.0,
-                              self.clock.overruns))
+            self.log.info('air2_sim: ' + run_summary(self.clock, time.monotonic() - wall0, time.process_time() - cpu0))
 
     def _loop(self, running, publish_clock, scheduled, now):
         clock_schedule = self.schedules['clock']

@@ -10,6 +10,7 @@ clock). Parameters: ``servo.simulation.PARAMS``, declared with their ranges (``r
 
     python -m tutorial_controller.servo.ros2_sim --ros-args -p use_sim_time:=true -p command_mode:=position
 """
+from tutorial_controller import joint_state
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.node import stamp
 from tutorial_controller.ros2.simulator import ClockPublisher, RclpyLog, run_simulator
@@ -31,12 +32,8 @@ class Ros2ServoSim(object):
         self.sim.hand_over(msg.data)
 
     def publish_encoder(self, stamp_ns, position, velocity):
-        msg = self._JointState()
-        msg.header.stamp = stamp(stamp_ns)
-        msg.name = [self.joint_name]
-        msg.position = [float(position)]
-        msg.velocity = [float(velocity)]
-        self.encoder_pub.publish(msg)
+        self.encoder_pub.publish(joint_state.fill(self._JointState(), stamp(stamp_ns), [self.joint_name],
+                                                  [position], [velocity]))
 
     def run(self, running):
         clock = self.node.get_clock()

@@ -17,6 +17,7 @@ rclpy node; this module is its rospy transport. The subscriber callback only han
     The list that follows here (see ``pydoc``) is appended from the specs (``PARAMS``), so that it cannot
     drift from them: each name, its default and its meaning with the unit.
 """
+from tutorial_controller import joint_state
 from tutorial_controller.ros.publishers import SIMULATOR_STALL_GUARD, sync_publisher
 from tutorial_controller.ros.simulator import RospyLog, run_simulator, stamp, take_over_clock
 from tutorial_controller.servo.simulation import PARAMS, ServoSimulation
@@ -58,12 +59,8 @@ class ServoSim(object):
         if self._set_rostime is not None:
             # this node's own ROS time (its log stamps), at the encoder's rate rather than the clock's
             self._set_rostime(stamp(self.clock.now_ns))
-        msg = self._JointState()
-        msg.header.stamp = stamp(stamp_ns)
-        msg.name = [self.plant.joint_name]
-        msg.position = [position]
-        msg.velocity = [velocity]
-        self.encoder_pub.publish(msg)
+        self.encoder_pub.publish(joint_state.fill(self._JointState(), stamp(stamp_ns), [self.plant.joint_name],
+                                                  [position], [velocity]))
 
     def run(self):
         rospy = self._rospy

@@ -14,7 +14,6 @@ safe one: velocity 0, or hold the measured angle in position mode, with one warn
 controller is gone or cut off; the servo must not run on into its end stop).
 """
 import collections
-import math
 import random
 import threading
 import time
@@ -22,7 +21,7 @@ import time
 from tutorial_controller import params as P
 from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
-from tutorial_controller.sim.clock import Schedule, SimClock, to_ns
+from tutorial_controller.sim.clock import Schedule, SimClock, run_summary, to_ns
 from tutorial_controller.sim.throttle import WallThrottle
 from tutorial_controller.sim.watchdog import CommandWatchdog, timeout_steps
 
@@ -121,14 +120,11 @@ class ServoSimulation(object):
         try:
             self._loop(running, publish_clock if self.use_sim_time else None, publish, sample)
         finally:
-            wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
-            sim = self.clock.step_index * self.step_s
-            self.log.info('servo_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
-                          '(%.3f s per simulated s), %d pacing overruns, %d commands ignored, %d command timeouts '
-                          '(longest wait between commands in time %.3f s)' % (
-                              sim, wall, sim / wall if wall > 0 else math.inf, cpu, cpu / sim if sim > 0 else 0.0,
-                              self.clock.overruns, self.rejected, self.watchdog.stops,
-                              self.watchdog.longest_gap_steps * self.step_s))
+            self.log.info('servo_sim: %s, %d commands ignored, %d command timeouts (longest wait between commands '
+                          'in time %.3f s)' % (run_summary(self.clock, time.monotonic() - wall0,
+                                                           time.process_time() - cpu0),
+                                               self.rejected, self.watchdog.stops,
+                                               self.watchdog.longest_gap_steps * self.step_s))
 
     def _sampler(self, now_ns):
         plant, clock = self.plant, self.clock

@@ -31,6 +31,9 @@ Typical loop::
         if clock_out.due(k): publish_clock(clock.now_ns)
         if encoder.due(k): publish_encoder(clock.now_ns)
 
+``run_summary(clock, wall_s, cpu_s)``: a simulator's closing figures as a sentence (simulated and wall
+seconds, the real-time factor kept, CPU, pacing overruns).
+
 ``wall`` and ``sleep`` can be injected (both in seconds, ``wall`` monotonic) to test pacing without waiting.
 """
 import math
@@ -112,3 +115,10 @@ class Schedule(object):
 
     def due(self, step_index):
         return self.period_steps > 0 and step_index % self.period_steps == 0
+
+
+def run_summary(clock, wall_s, cpu_s):
+    sim = clock.step_index * clock.step_ns * 1e-9
+    return ('ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s (%.3f s per simulated s), '
+            '%d pacing overruns' % (sim, wall_s, sim / wall_s if wall_s > 0 else math.inf, cpu_s,
+                                    cpu_s / sim if sim > 0 else 0.0, clock.overruns))
