@@ -9,8 +9,10 @@ setup:
 viz-setup:
 	@bash tools/setup.sh --viz
 
+# the catkin workspace .ws, then the ROS 2 interface package (colcon, into .ws-ros2)
 build: setup
 	@bash tools/build.sh
+	@bash tools/build_ros2.sh
 
 # The chapter's experiments: PID (Fig. 11) and fuzzy (Fig. 20) servo steps, then AIR-2's five set-points
 # (Figs. 22-25). Plots and tables go to output/demo/ and output/air2/.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the catkin workspace .ws, then the ROS 2 interfaces (tools/build_ros2.sh). The workspace's
-# src/tutorial_controller is a folder of links to this checkout's entries (not one link to the checkout,
-# which would put .ws inside itself and loop rosrun's search).
+# Builds the catkin workspace .ws (`make build` then builds the ROS 2 interfaces: tools/build_ros2.sh).
+# Its src/tutorial_controller is a folder of links to this checkout's entries (not one link to the
+# checkout, which would put .ws inside itself and loop rosrun's search).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 ws=${WS:-$root/.ws}
@@ -21,4 +21,3 @@ PATH=/usr/bin:/bin:$PATH catkin_make ${BUILD_TARGET:+"$BUILD_TARGET"} -DPYTHON_E
   -DNODE_PYTHON_EXECUTABLE="$venv/bin/python3" -DCMAKE_BUILD_TYPE=Release \
   > "$ws/build.log" 2>&1 || { tail -n 60 "$ws/build.log"; echo "build: catkin_make failed (log: $ws/build.log)"; exit 1; }
 echo "build: workspace ready at $ws"
-bash "$root/tools/build_ros2.sh"

@@ -10,7 +10,7 @@ import sys
 import pytest
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..'))
-NODE_PYTHON = os.path.join(ROOT, '.venv', 'bin', 'python3')
+NODE_PYTHON = os.path.join(os.environ.get('VENV') or os.path.join(ROOT, '.venv'), 'bin', 'python3')   # as build.sh
 
 PROBE = r'''
 import os

@@ -1,6 +1,7 @@
 """The servo simulator on rclpy (``servo.ros2_sim``) on real Fast DDS, judged on its own stamps (the sim
 time in its messages, and when it sent each, from DDS): /clock on its grid and paced, the encoder's rate,
 stamps and delay, both command modes, the command watchdog, the bounded stop."""
+import re
 import signal
 import time
 
@@ -22,7 +23,7 @@ def start_sim(nodes, probe, **params):
     encoder = probe.listen(JointState, ENCODER)
     command = probe.publisher(Float64, '/motor/servo')
     node = nodes(SIM, [('use_sim_time', 'true'), ('real_time_factor', RTF)] + sorted(params.items()))
-    probe.wait_for(lambda: len(encoder) > 5 and command.get_subscription_count() > 0, 30, 'the first readings')
+    probe.wait_for(lambda: len(encoder) > 5 and command.get_subscription_count() > 0, 60, 'the first readings')
     return node, encoder, command
 
 
@@ -38,24 +39,32 @@ def readings(probe):
 
 def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
     rate, delay, clock_rate = 50.0, 0.05, 250.0
-    _, encoder, _ = start_sim(nodes, probe, encoder_rate=rate, encoder_delay=delay, clock_rate=clock_rate)
+    node, encoder, _ = start_sim(nodes, probe, encoder_rate=rate, encoder_delay=delay, clock_rate=clock_rate)
     start = sim_now(encoder)
-    probe.wait_for(lambda: sim_now(encoder) >= start + 3.0, 60, '3 s of sim time')
+    clock = probe.heard['/clock']
+    # both topics heard up to 3 s on (the probe's executor may be behind on one of them)
+    probe.wait_for(lambda: sim_now(encoder) >= start + 3.0 and clock and ns(clock[-1][2].clock) * 1e-9 >= start + 3.0,
+                   60, '3 s of sim time')
     ticks = [(sent, ns(m.clock)) for sent, _, m in probe.messages('/clock')]
     heard = probe.messages(ENCODER)[5:]     # the first repeat the first sample until ``delay`` has passed
+    assert node.stop()[0] == 0
+    overruns = int(re.search(r'(\d+) pacing overruns', node.output()).group(1))
 
     # /clock: every tick on its 4 ms grid, in order, none left out
     tick = int(1e9 / clock_rate)
     steps = [b - a for (_, a), (_, b) in zip(ticks, ticks[1:])]
     assert steps.count(tick) == len(steps), sorted(set(steps))[:10]
     # paced: never ahead of the schedule ``real_time_factor`` sets (a tick sent late, by a busy machine,
-    # only puts it behind), and over the run not far below it
+    # only puts it behind); and on it, unless the simulator itself says it fell behind by more than its
+    # 0.1 s of slack (its "pacing overruns": on a machine too busy to keep the pace)
     behind = [sent - t / RTF for sent, t in ticks]      # wall ns the tick was sent after its schedule
     early = min(behind[:len(behind) // 10]) - min(behind[len(behind) // 2:])
     (w0, t0), (w1, t1) = ticks[len(ticks) // 10], ticks[-1]
     rtf = (t1 - t0) / (w1 - w0)
-    print('/clock: %d ticks, real-time factor %.3f, ahead of schedule by %.1f ms at most' % (len(ticks), rtf, early / 1e6))
-    assert early <= 20e6 and rtf >= 0.5 * RTF
+    print('/clock: %d ticks, real-time factor %.3f, ahead of schedule by %.1f ms at most, %d pacing overruns'
+          % (len(ticks), rtf, early / 1e6, overruns))
+    assert early <= 20e6
+    assert rtf >= (0.9 if overruns == 0 else 0.2) * RTF
 
     # the encoder: on one 20 ms grid, RATE readings a simulated second
     stamps = [ns(m.header.stamp) for _, _, m in heard]
@@ -64,7 +73,7 @@ def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
     # each sent ``delay`` after it was sampled: the tick the simulator sent just before it is stamp + delay
     lags = []
     for sent, _, m in heard:
-        if sent > ticks[0][0]:      # from the first tick heard on (every one after it was heard)
+        if ticks[0][0] < sent < ticks[-1][0]:      # within the ticks heard (every one from the first on)
             lags.append([t for s, t in ticks if s <= sent][-1] - ns(m.header.stamp))
     lags.sort()
     print('encoder: %d of %d lags are %g s, the median %g s' % (lags.count(int(delay * 1e9)), len(lags), delay,

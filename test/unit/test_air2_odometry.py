@@ -45,3 +45,22 @@ def test_dead_reckoning_straight_and_round():
     pose = DeadReckoning(yaw=math.pi / 2)
     pose.update(0.0, 1.0, 0.0, 1.0)
     assert (pose.x, pose.y) == pytest.approx((-1.0, 0.0))
+
+
+def test_wheel_odometry_integrates_readings_and_skips_gaps():
+    from tutorial_controller.air2.odometry import PARAMS, WheelOdometry
+    from tutorial_controller.air2.kinematics import CrossKinematics
+    from tutorial_controller.params import validate
+    cfg = validate(PARAMS, {})
+    kin = CrossKinematics(cfg['half_span'], cfg['wheel_radius'])
+    steering, speeds = kin.inverse(0.1, 0.0, 0.0)
+    unreadable, gaps = [], []
+    odometry = WheelOdometry(cfg, unreadable.append, gaps.append)
+    reading = lambda t: odometry.update(int(t * 1e9), JOINT_NAMES, list(steering) + [0.0] * 4,   # noqa: E731
+                                        [0.0] * 4 + list(speeds))
+    for k in range(11):                       # 1 s at 10 Hz: 0.1 m
+        assert reading(0.1 * k) == pytest.approx((0.1, 0.0, 0.0), abs=1e-9)
+    assert odometry.pose.x == pytest.approx(0.1)
+    reading(0.1 * 10 + cfg['max_gap'] + 0.1)   # a gap longer than max_gap: not integrated, said once
+    assert odometry.pose.x == pytest.approx(0.1) and len(gaps) == 1 and 'not integrated' in gaps[0]
+    assert odometry.update(0, JOINT_NAMES[1:], [0.0] * 7, [0.0] * 7) is None and 'lacks' in unreadable[0]

@@ -65,3 +65,11 @@ def test_servo_sim_defaults_are_valid_and_as_documented():
 def test_servo_sim_refuses_nonsense(name, value):
     with pytest.raises(P.ParamError, match='~' + name):
         P.validate(SIM_PARAMS, {name: value})
+
+
+def test_bounds_are_the_closed_range_a_check_states():
+    assert P.Param('rate', 1.0, float, P.positive).bounds == (0, math.inf)     # 0 itself still fails the check
+    assert P.Param('gain', 1.0, float, P.non_negative).bounds == (0, math.inf)
+    assert P.Param('priority', 0, int, P.within(0, 99)).bounds == (0, 99)
+    assert P.Param('mode', 'a', str, P.one_of('a', 'b')).bounds is None
+    assert P.Param('mode', 'a', str, P.one_of('a', 'b')).check.choices == ('a', 'b')
