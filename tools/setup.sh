@@ -52,7 +52,7 @@ if [ "$(cat "$stamp2" 2>/dev/null)" != "$want2" ]; then
   # The wheels' exported CMake targets name the include folders of the machine that built them: point
   # them at Debian's Python headers and this venv's numpy, for the interface build.
   numpy_include=$("$venv2/bin/python" -c 'import numpy; print(numpy.get_include())')
-  grep -l '/opt/python/cp311-cp311/' "$venv2"/share/*/cmake/*.cmake 2>/dev/null | while read -r f; do
+  { grep -l '/opt/python/cp311-cp311/' "$venv2"/share/*/cmake/*.cmake || true; } | while read -r f; do
     sed -i -e "s#/opt/python/cp311-cp311/include/python3.11#/usr/include/python3.11#g" \
       -e "s#/opt/python/cp311-cp311/lib/python3.11/site-packages/numpy/_core/include#$numpy_include#g" "$f"
   done

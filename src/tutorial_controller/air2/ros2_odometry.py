@@ -12,7 +12,7 @@ from tutorial_controller.air2.odometry import PARAMS, WheelOdometry
 from tutorial_controller.air2.ros2_sim import tf_publisher
 from tutorial_controller.params import ParamError
 from tutorial_controller.ros2 import qos
-from tutorial_controller.ros2.node import bad_parameter, finish, nanoseconds, spin_until_stopped, start
+from tutorial_controller.ros2.node import bad_parameter, exit_now, finish, nanoseconds, spin_until_stopped, start
 from tutorial_controller.ros2.params import declare
 from tutorial_controller.sim.throttle import WallThrottle
 
@@ -55,6 +55,7 @@ def main(argv=None):
         spin_until_stopped(node)
     finally:
         finish(node)
+    exit_now()
 
 
 if __name__ == '__main__':

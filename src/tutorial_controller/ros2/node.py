@@ -6,7 +6,7 @@ down; the exit watchdog ends the process if that has not happened within ``SHUTD
 
 ``start(name, argv)`` makes the node; ``spin_in_background(node)`` runs its callbacks on a thread of their
 own (the main thread keeps the simulators' loop, or waits for the stop: ``spin_until_stopped``);
-``finish(node)`` tears down. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
+``finish(node)`` tears down, ``exit_now`` ends the process. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
 and builtin_interfaces/Time.
 """
 import signal
@@ -71,7 +71,17 @@ def bad_parameter(node, error):
     """Ends the node for a parameter it cannot run with (``error``: a ParamError or ValueError)."""
     node.get_logger().fatal('bad parameter: %s' % error)
     finish(node)
-    sys.exit(BAD_PARAMETER_EXIT)
+    exit_now(BAD_PARAMETER_EXIT)
+
+
+def exit_now(status=0):
+    """Ends the process once the node has stopped cleanly (``finish``): the interpreter's own teardown
+    after that (its modules, the middleware's static objects) took 0.18 s on an idle machine and seconds
+    on a busy one, out of the exit watchdog's reach (its thread is gone by then)."""
+    import os
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
 
 
 class Spinner(object):

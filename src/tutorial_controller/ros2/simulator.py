@@ -7,12 +7,10 @@ It is then set back to false on the node itself: the node that makes /clock need
 time source would subscribe it, at 1 kHz and more, on the node's executor thread); the node's messages
 carry the simulated time all the same.
 """
-import sys
-
 from tutorial_controller import params
 from tutorial_controller.ros2 import qos
-from tutorial_controller.ros2.node import (RclpyLog, bad_parameter, finish, running, spin_in_background, start,
-                                           use_realtime, use_sim_time)
+from tutorial_controller.ros2.node import (RclpyLog, bad_parameter, exit_now, finish, running, spin_in_background,
+                                           start, use_realtime, use_sim_time)
 from tutorial_controller.ros2.params import declare
 
 
@@ -52,11 +50,12 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     if cfg['realtime_priority']:
         use_realtime(node, cfg['realtime_priority'])
     spin_in_background(node)
+    status = 0
     try:
         sim.run(running(node))
     except pybullet.error as e:     # the physics server went away: the GUI window was closed, typically
         node.get_logger().fatal('PyBullet stopped: %s' % e)
-        sys.exit(1)
+        status = 1
     except Exception:
         if node.context.ok():
             raise
@@ -64,6 +63,7 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     finally:
         sim.close()
         finish(node)
+    exit_now(status)
 
 
 __all__ = ['ClockPublisher', 'RclpyLog', 'run_simulator']
