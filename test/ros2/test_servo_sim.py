@@ -56,7 +56,7 @@ def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
     assert steps.count(tick) == len(steps), sorted(set(steps))[:10]
     # paced: never ahead of the schedule ``real_time_factor`` sets (a tick sent late, by a busy machine,
     # only puts it behind); and on it, unless the simulator itself says it fell behind by more than its
-    # 0.1 s of slack (its "pacing overruns": on a machine too busy to keep the pace)
+    # 0.1 s of slack (its "pacing overruns": a machine too busy to keep the pace, at any factor)
     behind = [sent - t / RTF for sent, t in ticks]      # wall ns the tick was sent after its schedule
     early = min(behind[:len(behind) // 10]) - min(behind[len(behind) // 2:])
     (w0, t0), (w1, t1) = ticks[len(ticks) // 10], ticks[-1]
@@ -64,7 +64,7 @@ def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
     print('/clock: %d ticks, real-time factor %.3f, ahead of schedule by %.1f ms at most, %d pacing overruns'
           % (len(ticks), rtf, early / 1e6, overruns))
     assert early <= 20e6
-    assert rtf >= (0.9 if overruns == 0 else 0.2) * RTF
+    assert overruns > 0 or rtf >= 0.9 * RTF
 
     # the encoder: on one 20 ms grid, RATE readings a simulated second
     stamps = [ns(m.header.stamp) for _, _, m in heard]
@@ -85,20 +85,25 @@ def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
 def test_velocity_mode_follows_commands_and_the_watchdog_stops_the_servo(nodes, probe):
     timeout = 0.2
     _, encoder, command = start_sim(nodes, probe, command_mode='velocity', command_timeout=timeout)
-    # a speed that changes with every command, so that the last one shows as the final plateau
-    for k in range(40):
-        command.publish(Float64(data=1.0 + 0.01 * k))
+    # a speed that changes with every command, so that the last one shows as the final plateau; 20 commands
+    # below 0.7 rad/s, each held at most ``timeout`` (the watchdog stops the servo when the test is slow to
+    # send the next), cannot reach the end stop at 3.5 rad
+    for k in range(20):
+        command.publish(Float64(data=0.5 + 0.01 * k))
         time.sleep(0.02)
-    last = 1.0 + 0.01 * 39
+    last = 0.5 + 0.01 * 19
 
-    def stopped():
-        found = stop_after_last_command(readings(probe))
-        return found is not None and abs(found[1] - last) < 0.005 and sim_now(encoder) > found[2] + 0.3
-    probe.wait_for(stopped, 60, 'the servo to stop after the last command')
+    def settled():
+        top = [r for r in readings(probe) if abs(r[2] - last) < 0.005]
+        return top and sim_now(encoder) > top[-1][0] + timeout + 0.5
+    probe.wait_for(settled, 60, 'the servo to run at the last command and stop')
     heard = readings(probe)
-    plateau, speed, stopped_at, _ = stop_after_last_command(heard)
+    found = stop_after_last_command(heard)
+    assert found is not None, heard[-40:]
+    plateau, speed, stopped_at, _ = found
     print('last command %.3f rad/s held from %.3f s, at rest %.3f s later' % (speed, plateau, stopped_at - plateau))
-    assert max(r[2] for r in heard) == pytest.approx(last, abs=0.005)
+    assert speed == pytest.approx(last, abs=0.005), heard[-40:]
+    assert max(r[2] for r in heard) == pytest.approx(last, abs=0.005) and max(r[1] for r in heard) < 3.4
     # the last command reached the servo within one encoder period before the plateau's first reading; the
     # watchdog stops it ``timeout`` after that command, to the step
     period = 0.01
