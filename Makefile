@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest py38 bench fuzz mutants clean multimachine
+.PHONY: setup viz-setup build demo test unit rostest ros2-test py38 bench fuzz mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -9,8 +9,10 @@ setup:
 viz-setup:
 	@bash tools/setup.sh --viz
 
+# the catkin workspace .ws, then the ROS 2 interface package (colcon, into .ws-ros2)
 build: setup
 	@bash tools/build.sh
+	@bash tools/build_ros2.sh
 
 # The chapter's experiments: PID (Fig. 11) and fuzzy (Fig. 20) servo steps, then AIR-2's five set-points
 # (Figs. 22-25). Plots and tables go to output/demo/ and output/air2/.
@@ -21,12 +23,16 @@ demo: build
 test: build
 	@bash tools/run_tests.sh
 
-# Subsets, for development: the unit tests alone (no master), or the rostest suites alone.
+# Subsets, for development: the unit tests alone (no master), the rostest suites alone, or the ROS 2 tests
+# alone (rclpy on Fast DDS).
 unit: build
 	@bash tools/run_tests.sh --unit-only
 
 rostest: build
 	@bash tools/run_tests.sh --rostest-only
+
+ros2-test: build
+	@bash tools/run_tests.sh --ros2-only
 
 # Noetic's Python: .venv38 from a Python 3.8 interpreter (pyenv's), then every module compiled with it, the
 # stdlib APIs checked against 3.8, and the unit tests that need no ROS run with it (part of `make test`).
@@ -47,6 +53,8 @@ mutants: build
 	@/usr/bin/python3 tools/mutants.py
 
 clean:
+	rm -rf .ws .ws-ros2 output
+
 	rm -rf .ws .venv38 output
 
 # The multi-machine check (root: network namespaces; 2-4 min; not part of `make test`):

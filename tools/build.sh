@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the catkin workspace .ws. Its src/tutorial_controller is a folder of links to this checkout's
-# entries (not one link to the checkout, which would put .ws inside itself and loop rosrun's search).
+# Builds the catkin workspace .ws (`make build` then builds the ROS 2 interfaces: tools/build_ros2.sh).
+# Its src/tutorial_controller is a folder of links to this checkout's entries (not one link to the
+# checkout, which would put .ws inside itself and loop rosrun's search).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 ws=${WS:-$root/.ws}
@@ -10,7 +11,7 @@ mkdir -p "$pkg"
 find "$pkg" -maxdepth 1 -type l ! -exec test -e {} \; -delete   # links to entries that are gone
 for entry in "$root"/* "$root"/.ci; do
   name=$(basename "$entry")
-  case "$name" in .ws|.venv|output) continue ;; esac
+  case "$name" in .ws|.venv|.ws-ros2|.venv-ros2|output) continue ;; esac
   [ -e "$entry" ] && ln -sfn "$entry" "$pkg/$name"
 done
 cd "$ws"

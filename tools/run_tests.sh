@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Runs the whole suite: the unit tests (pytest, no master), the Python 3.8 check (tools/py38.sh) and every
-# test/rostest/*.test with rostest
-# (each starts its own master on a free port, so they run side by side), TEST_JOBS at a time (default 3:
-# a rostest mostly waits on simulated time, so three keep two cores busy). Longest first (by its
-# time-limit), so the last to finish are short. The scenarios of PLAIN run a second time with the nodes on
-# the public rospy/actionlib API only (transport_tuning:=false; jobs 'name@plain'). Ends with one line
-# 'summary: N passed, N failed'.
-# Options: --unit-only, --rostest-only, or names of .test files to run only those ('name.test@plain': the
-# plain run of one). TEST_JOBS=1: one by one.
+# Runs the whole suite: the unit tests (pytest, no master), the Python 3.8 check (tools/py38.sh), the ROS 2
+# tests (pytest over test/ros2 under the ROS 2 venv: rclpy on Fast DDS, a ROS domain of their own) and every
+# test/rostest/*.test with rostest (each starts its own master on a free port, so they run side by side),
+# TEST_JOBS at a time (default 3: a rostest mostly waits on simulated time, so three keep two cores busy).
+# Longest first (by its time-limit), so the last to finish are short. The scenarios of PLAIN run a second
+# time with the nodes on the public rospy/actionlib API only (transport_tuning:=false; jobs 'name@plain').
+# Ends with one line 'summary: N passed, N failed'.
+# Options: --unit-only, --rostest-only, --ros2-only, or names of .test files to run only those
+# ('name.test@plain': the plain run of one). TEST_JOBS=1: one by one.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${TEST_OUTPUT:-$root/output/test}
@@ -19,15 +19,16 @@ PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid
        air2_control_bad_input air2_control_time_jump)
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
-run_unit=1; run_ros=1; only=()
+run_unit=1; run_ros=1; run_ros2=1; only=()
 for a in "$@"; do
   case "$a" in
-    --unit-only) run_ros=0 ;;
-    --rostest-only) run_unit=0 ;;
+    --unit-only) run_ros=0; run_ros2=0 ;;
+    --rostest-only) run_unit=0; run_ros2=0 ;;
+    --ros2-only) run_unit=0; run_ros=0 ;;
     *) only+=("$a") ;;
   esac
 done
-[ ${#only[@]} -gt 0 ] && run_unit=0
+[ ${#only[@]} -gt 0 ] && run_unit=0 && run_ros2=0
 
 # One job (a subshell) writes '<passed> <failed> <seconds> <CPU seconds>' to $out/<name>.counts, the CPU
 # being its processes' user + system time (rostest reaps its nodes, so theirs is included); its output
@@ -37,13 +38,14 @@ cpu_seconds() {   # $1: `times` output (this job's shell, then its children): th
 import re, sys
 print("%.1f" % sum(float(m) * 60 + float(s) for m, s in re.findall(r"(\d+)m([\d.]+)s", sys.stdin.read())))'
 }
-pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second catkin build) or py38
-  local name=$1 start=$(date +%s) dir=unit
+pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second catkin build), ros2 (test/ros2) or py38
+  local name=$1 start=$(date +%s) dir=unit env=env.sh
   [ "$name" = install ] && dir=install_space
+  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh
   if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
     bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   else
-    "$root/tools/env.sh" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+    TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
       --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   fi
   local rc=$? p=0 f=1
@@ -76,6 +78,7 @@ rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tu
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit py38)
+[ $run_ros2 -eq 1 ] && names+=(ros2)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
@@ -89,7 +92,8 @@ fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ "$name" != ros2 ] \
+      && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -103,6 +107,7 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
+  [ "$name" = ros2 ] && what="ROS 2 tests (pytest, rclpy on Fast DDS)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -117,7 +122,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  case "$name" in unit|install|py38) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|py38|ros2) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -131,7 +136,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install|py38) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|py38|ros2) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/${1%@plain}.test" \
          "$(results_base "$1")/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'
