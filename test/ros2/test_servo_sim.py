@@ -11,7 +11,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from conftest import STOP_BOUND, ns
-from tutorial_controller.sim.watchdog import stop_after_last_command
+from tutorial_controller.lab.stop_trace import stop_after_last_command
 
 SIM = 'tutorial_controller.servo.ros2_sim'
 ENCODER = '/sensor/encoder/servo'
