@@ -204,13 +204,30 @@ def test_arrivals_on_the_wall_clock():
 def test_log_budget_one_line_per_period_with_the_count_left_out():
     from tutorial_controller.control.log_lines import LogBudget
     wall = FakeWall(0.0)
-    budget = LogBudget(period=1.0, wall=wall)
+    budget = LogBudget(period=1.0, clock=wall)
     assert budget.take('preempt') == (True, 0)
     assert budget.take('preempt') == (False, None)
     assert budget.take('abort') == (True, 0)   # kinds are separate
     assert budget.take('preempt') == (False, None)
     wall.now = 1.0
     assert budget.take('preempt') == (True, 2)
+
+
+def test_log_budget_lets_a_line_out_when_its_clock_went_back():
+    """On ROS time (the action client's feedback lines), a simulator restart sends the clock back: the next
+    line goes out at once, as rospy's throttle does, instead of waiting for the old time to come again."""
+    from tutorial_controller.control.log_lines import LogBudget
+    ros = FakeWall(50.0)
+    budget = LogBudget(period=1.0, clock=ros)
+    assert budget.take('feedback')[0]
+    ros.now = 50.5
+    assert not budget.take('feedback')[0]
+    ros.now = 0.2                   # the restart
+    assert budget.take('feedback')[0]
+    ros.now = 0.7
+    assert not budget.take('feedback')[0]
+    ros.now = 1.2
+    assert budget.take('feedback')[0]
 
 
 def test_log_lines_are_written_in_order_by_their_own_thread():

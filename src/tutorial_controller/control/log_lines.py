@@ -1,10 +1,12 @@
 """Log lines off the control path: a budget per kind of line, and a thread that writes them.
 
-A log line takes milliseconds (rosout's serialization, the log file, a terminal), and the lines of goal ends
-come from the control thread. ``LogLines(name, write)`` keeps at most
-one line per ``period`` wall s for each kind (``LogBudget``; the count of those left out goes into the next)
-and hands them to a thread of its own (``LineWriter``), which calls ``write(error, text)``; at most ``most``
-wait, the rest are counted in ``dropped``. No middleware here: the adapter supplies ``write``.
+A log line takes milliseconds (rosout's serialization, the log file), and a terminal that stops reading
+(Ctrl-S, a paused or slow remote terminal) holds the thread that writes it until it reads again. So no
+loop or middleware callback writes its lines itself: ``LineWriter`` is a thread that does (the control
+server's goal ends, the action client's lines, the simulator's warnings). ``LogLines(name, write)`` keeps
+at most one line per ``period`` wall s for each kind (``LogBudget``; the count of those left out goes into
+the next) and hands them to its ``LineWriter``, which calls ``write(error, text)``; at most ``most`` wait,
+the rest are counted in ``dropped``. No middleware here: the adapter supplies ``write``.
 """
 import collections
 import threading
@@ -14,16 +16,19 @@ LOG_PERIOD_S = 1.0      # wall s: at most one line per kind of goal end
 
 
 class LogBudget(object):
-    """At most one line per ``period`` wall s for each kind; the lines left out are counted into the next."""
+    """At most one line per ``period`` s of ``clock`` (wall s by default) for each kind; the lines left out
+    are counted into the next. A clock that went back (ROS time at a simulator restart) lets the next line
+    out at once, as rospy's ``log*_throttle`` does."""
 
-    def __init__(self, period=LOG_PERIOD_S, wall=time.monotonic):
-        self.period, self._wall = period, wall
+    def __init__(self, period=LOG_PERIOD_S, clock=time.monotonic):
+        self.period, self._clock = period, clock
         self._last, self._left_out = {}, {}
 
     def take(self, kind):
         """(True, lines left out since the last one) when a line may go out now, else (False, None)."""
-        now = self._wall()
-        if now - self._last.get(kind, -self.period) >= self.period:
+        now = self._clock()
+        last = self._last.get(kind)
+        if last is None or now - last >= self.period or now < last:
             self._last[kind] = now
             return True, self._left_out.pop(kind, 0)
         self._left_out[kind] = self._left_out.get(kind, 0) + 1
