@@ -23,6 +23,7 @@ import threading
 import time
 
 from tutorial_controller import params as P
+from tutorial_controller.control.log_lines import LineWriter
 from tutorial_controller.sim.watchdog import CommandWatchdog, timeout_steps
 from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.ros.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
@@ -100,6 +101,8 @@ class ServoSim(object):
         self._pending = None
         self._warn_bad = WallThrottle(2.0)
         self._warn_timeout = WallThrottle(2.0)
+        self._lines = LineWriter('servo_sim log')   # the loop's warnings: a stopped terminal must not stop it
+        self._lines.start()
         self.rejected = 0
         self.watchdog = CommandWatchdog(timeout_steps(cfg['command_timeout'], self.step_s))
 
@@ -172,6 +175,7 @@ class ServoSim(object):
         finally:
             wall, cpu = time.monotonic() - wall0, time.process_time() - cpu0
             sim = self.clock.step_index * self.step_s
+            self._lines.flush(0.5)
             rospy.loginfo('servo_sim: ran %.3f s simulated in %.3f s wall (real-time factor %.2f), CPU %.3f s '
                           '(%.3f s per simulated s), %d pacing overruns, %d commands ignored, %d command timeouts '
                           '(longest wait between commands in time %.3f s)',
@@ -192,15 +196,15 @@ class ServoSim(object):
                 else:
                     self.rejected += 1
                     if self._warn_bad():
-                        rospy.logwarn('servo_sim: ignored a non-finite command on /motor/servo (%r); keeping %g '
-                                      '(%d ignored so far)', command, plant.command, self.rejected)
+                        self._lines.put(rospy.logwarn, 'servo_sim: ignored a non-finite command on /motor/servo (%r); '
+                                        'keeping %g (%d ignored so far)', command, plant.command, self.rejected)
             elif watchdog.expired(clock.step_index):
                 plant.hold()
                 if self._warn_timeout():
-                    rospy.logwarn('servo_sim: no command on /motor/servo for %g s (~command_timeout): %s (%d '
-                                  'timeouts so far)', self.cfg['command_timeout'],
-                                  'holding %.4f rad' % plant.command if self.cfg['command_mode'] == 'position'
-                                  else 'stopped (velocity 0)', watchdog.stops)
+                    self._lines.put(rospy.logwarn, 'servo_sim: no command on /motor/servo for %g s (~command_timeout): '
+                                    '%s (%d timeouts so far)', self.cfg['command_timeout'],
+                                    'holding %.4f rad' % plant.command if self.cfg['command_mode'] == 'position'
+                                    else 'stopped (velocity 0)', watchdog.stops)
             plant.step()
             k = clock.tick()
             if delayed:
