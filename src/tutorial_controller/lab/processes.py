@@ -9,11 +9,18 @@ A driver's own patience is wall-clock (``wait_until``); everything it records is
   free port; returns (process, env for the processes that talk to it).
 - ``stop_process(process)``: SIGINT to its process group (roslaunch stops its nodes), SIGKILL after a
   timeout. ``Running(*processes)``: a context manager that does that on exit.
+- ``Terminal()``: a pseudo-terminal such as roslaunch runs in, read by a thread of its own as a terminal
+  emulator reads it; ``start_process(command, terminal=...)`` / ``start_launch(..., terminal=...)`` put a
+  process's output on it (with ``output:=screen`` its nodes write there too). ``stop()`` / ``resume()``
+  are the terminal's Ctrl-S / Ctrl-Q: while it is stopped, a write to it waits.
 """
 import os
+import pty
 import signal
 import socket
 import subprocess
+import termios
+import threading
 import time
 
 HEADLESS_SIM_TIME = {'use_sim_time': 'true', 'gui': 'false', 'output': 'log'}
@@ -34,10 +41,54 @@ def free_port():
         return sock.getsockname()[1]
 
 
-def start_process(command, env=None):
-    """In its own process group (see stop_process), its output discarded."""
-    return subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+def start_process(command, env=None, terminal=None):
+    """In its own process group (see stop_process), its output discarded (or on ``terminal``)."""
+    if terminal is None:
+        return subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
+    return subprocess.Popen(command, env=env, stdin=terminal.fd, stdout=terminal.fd, stderr=terminal.fd,
                             start_new_session=True)
+
+
+class Terminal(object):
+    """See the module docstring. ``text()``: all that was written to it and read so far."""
+    STOP, START = b'\x13', b'\x11'   # XOFF and XON, what Ctrl-S and Ctrl-Q send
+
+    def __init__(self):
+        self._master, self.fd = pty.openpty()
+        attributes = termios.tcgetattr(self.fd)
+        attributes[0] |= termios.IXON            # output flow control, as a terminal's line discipline has
+        termios.tcsetattr(self.fd, termios.TCSANOW, attributes)
+        self._lock = threading.Lock()
+        self._chunks = []
+        self._reader = threading.Thread(target=self._read, name='terminal', daemon=True)
+        self._reader.start()
+
+    def _read(self):
+        while True:
+            try:
+                chunk = os.read(self._master, 65536)
+            except OSError:          # closed
+                return
+            if not chunk:
+                return
+            with self._lock:
+                self._chunks.append(chunk)
+
+    def text(self):
+        with self._lock:
+            return b''.join(self._chunks).decode('utf-8', 'replace')
+
+    def stop(self):
+        os.write(self._master, self.STOP)
+
+    def resume(self):
+        os.write(self._master, self.START)
+
+    def close(self):
+        self.resume()
+        os.close(self.fd)
+        os.close(self._master)
 
 
 def stop_process(process, timeout=20.0):
@@ -55,8 +106,8 @@ def _launch_command(launch_file, args, defaults=True):
     return ['tutorial_controller', launch_file] + ['%s:=%s' % kv for kv in sorted(args.items())]
 
 
-def start_launch(launch_file, **args):
-    return start_process(['roslaunch'] + _launch_command(launch_file, args))
+def start_launch(launch_file, terminal=None, **args):
+    return start_process(['roslaunch'] + _launch_command(launch_file, args), terminal=terminal)
 
 
 def launch_on_own_master(launch_file, **args):
