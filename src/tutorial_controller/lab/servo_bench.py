@@ -11,9 +11,10 @@ import time
 
 from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
 from tutorial_controller.ros.tuning import Tuning, readers
-from tutorial_controller.lab.processes import Running, start_launch, start_process, wait_until
+from tutorial_controller.lab.processes import Running, Terminal, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench
+SWITCH_ROUNDS = 2        # runs of each output, interleaved (goal_switch_latency)
 LOOP_SECONDS = 60.0      # 100 Hz loop run: period, CPU and RSS figures
 FAST_LOOP_SECONDS = 10.0  # 1 kHz loop run
 RTF_SECONDS = 10.0       # simulator real-time-factor window
@@ -30,7 +31,8 @@ def percentile(values, q):
 
 def summary_ms(seconds):
     return {'n': len(seconds), 'median_ms': round(1000 * percentile(seconds, 50), 3),
-            'p1_ms': round(1000 * percentile(seconds, 1), 3), 'p99_ms': round(1000 * percentile(seconds, 99), 3),
+            'p1_ms': round(1000 * percentile(seconds, 1), 3), 'p90_ms': round(1000 * percentile(seconds, 90), 3),
+            'p99_ms': round(1000 * percentile(seconds, 99), 3),
             'max_ms': round(1000 * max(seconds), 3), 'mean_ms': round(1000 * sum(seconds) / len(seconds), 3)}
 
 
@@ -81,9 +83,16 @@ def wait_for_node(node_name, timeout=60.0):
         raise RuntimeError('%s did not come up' % node_name)
 
 
-def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=None):
+def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=None, ready=None):
     """Publishes /cmd_pos setpoints; returns latencies to the first /control/error with each, and the
-    statuses of the replaced goals (``result_class``: the action's ActionResult, Tutorial's by default)."""
+    statuses of the replaced goals (``result_class``: the action's ActionResult, Tutorial's by default).
+    ``ready()``, if given, is called once the client and the simulator run, before the first setpoint."""
+    latencies, preempted = switch_latencies(switches, action, result_class, ready)
+    return dict(summary_ms(latencies), replaced_goals=switches, replaced_goals_preempted=preempted)
+
+
+def switch_latencies(switches=SWITCHES, action='pid_control', result_class=None, ready=None):
+    """``measure_goal_switches``' measurement: (the latencies in s, how many replaced goals ended PREEMPTED)."""
     import rospy
     from geometry_msgs.msg import Vector3
     from std_msgs.msg import Float64
@@ -98,6 +107,8 @@ def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=
             raise RuntimeError('no client on /cmd_pos')
         if not encoder.wait_running(READY_S, 60.0):   # else the first goal is aborted: "no reading yet"
             raise RuntimeError('no encoder readings')
+        if ready is not None:
+            ready()
         latencies = []
         for n in range(switches + 1):
             setpoint = round((0.3 + 0.005 * n) * (1 if n % 2 else -1), 4)
@@ -116,15 +127,50 @@ def measure_goal_switches(switches=SWITCHES, action='pid_control', result_class=
         encoder.close()
         cmd_pos.unregister()
     from actionlib_msgs.msg import GoalStatus
-    preempted = sum(1 for status, _ in ended if status == GoalStatus.PREEMPTED)
-    return dict(summary_ms(latencies), replaced_goals=switches, replaced_goals_preempted=preempted)
+    return latencies, sum(1 for status, _ in ended if status == GoalStatus.PREEMPTED)
+
+
+# How the nodes' output goes: as launched (``output`` screen, the default: on the terminal roslaunch runs
+# in), on that terminal stopped (Ctrl-S: every write to it waits until it reads again), or to log files.
+OUTPUTS = ('screen', 'screen_stopped', 'log')
+
+
+def switches_with_output(output, switches=SWITCHES):
+    """One tutorial.launch run of ``measure_goal_switches`` with the nodes' output as ``output`` says."""
+    terminal = Terminal()
+    stop = terminal.stop if output == 'screen_stopped' else None
+    try:
+        with Running(start_launch('tutorial.launch', terminal=terminal, real_time_factor='1',
+                                  output='log' if output == 'log' else 'screen')):
+            try:
+                return switch_latencies(switches, ready=stop)
+            finally:
+                terminal.resume()   # before the stop: roslaunch and its nodes write as they end
+    finally:
+        terminal.close()
 
 
 def goal_switch_latency():
     """/cmd_pos publish -> first /control/error with the new setpoint, through TutorialClient, at 100 Hz,
-    sim time at real-time factor 1 (tutorial.launch)."""
-    with Running(start_launch('tutorial.launch', real_time_factor='1')):
-        return dict(measure_goal_switches(), server='servo_server (goal callback)')
+    sim time at real-time factor 1 (tutorial.launch, headless), with the nodes' output as launched (screen,
+    on a terminal this bench reads as a terminal emulator does), on that terminal stopped (Ctrl-S) and to
+    log files: SWITCH_ROUNDS runs of each, interleaved; the switches of all runs of an output together, the
+    median of each run, and the ratios of the medians to log's."""
+    latencies = {output: [] for output in OUTPUTS}
+    run_medians = {output: [] for output in OUTPUTS}
+    preempted = {output: 0 for output in OUTPUTS}
+    for _ in range(SWITCH_ROUNDS):
+        for output in OUTPUTS:
+            run, replaced = switches_with_output(output)
+            latencies[output] += run
+            run_medians[output].append(round(1000 * percentile(run, 50), 3))
+            preempted[output] += replaced
+    figures = {output: dict(summary_ms(latencies[output]), run_medians_ms=run_medians[output],
+                            replaced_goals=SWITCH_ROUNDS * SWITCHES, replaced_goals_preempted=preempted[output])
+               for output in OUTPUTS}
+    log = figures['log']['median_ms']
+    return dict(figures, server='servo_server (goal callback)',
+                median_ratio_to_log={output: round(figures[output]['median_ms'] / log, 3) for output in OUTPUTS})
 
 
 def goal_switch_latency_stock():
