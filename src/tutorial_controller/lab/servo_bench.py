@@ -331,5 +331,13 @@ def sim_real_time_factor():
     return {'real_time_factor': round((sim1 - sim0) / (wall1 - wall0), 2), 'wall_seconds': round(wall1 - wall0, 2)}
 
 
+def servo_sim_cpu():
+    """servo_sim's CPU at 1 kHz physics in tutorial.launch (real time, a goal held) with /clock at 1 kHz (the
+    default) and at 200 Hz, both launches at once on masters of their own (``lab.side_by_side``): each
+    node's CPU % of a core per window, the simulator's CPU ms per simulated s and its ratio to 1 kHz's."""
+    from tutorial_controller.lab import side_by_side
+    return side_by_side.run([('clock_1000hz', None, {}), ('clock_200hz', None, {'clock_rate': '200'})])
+
+
 BENCHES = [(f.__name__, f) for f in (goal_switch_latency, goal_switch_latency_stock, server_loop_100hz,
-                                     server_loop_1khz, server_soak_10min, sim_real_time_factor)]
+                                     server_loop_1khz, server_soak_10min, sim_real_time_factor, servo_sim_cpu)]
