@@ -173,6 +173,22 @@ MUTANTS = [
            '                        tracker.handle_tracker = None',
            '                        pass',
            ['action_goals_freed.test'], 'finished goals wait for a full GC (their tracker-deleter cycle)'),
+    # --- nothing waits on the terminal ---------------------------------------------------------------
+    Mutant('client-line-in-actionlib-thread', SRC + 'ros/goal_client.py',
+           "        self._lines.put(rospy.loginfo, 'Goal just went active...')",
+           "        rospy.loginfo('Goal just went active...')",
+           ['terminal_stopped.test'], "the client's active line written in actionlib's status thread: a stopped "
+           'terminal holds it, and the transitions of the goals sent meanwhile are missed'),
+    Mutant('sim-warning-in-the-loop', SRC + 'servo/sim_node.py',
+           "                    self._lines.put(rospy.logwarn, 'servo_sim: no command on /motor/servo for %g s",
+           "                    rospy.logwarn('servo_sim: no command on /motor/servo for %g s",
+           ['terminal_stopped.test'], "servo_sim's loop writes the watchdog's warning: a stopped terminal stops "
+           'the physics and /clock'),
+    Mutant('log-budget-clock-back-ignored', SRC + 'control/log_lines.py',
+           'if last is None or now - last >= self.period or now < last:',
+           'if last is None or now - last >= self.period:',
+           ['test/unit/test_control_timing.py'], 'after a simulator restart the feedback line waits for the old '
+           'ROS time to come again'),
 ]
 
 
