@@ -1,9 +1,9 @@
 """Log lines off the control path: a budget per kind of line, and a thread that writes them.
 
 A log line takes milliseconds (rosout's serialization, the log file), and a terminal that stops reading
-(Ctrl-S, a paused or slow remote terminal) holds the thread that writes it until it reads again. So no
-loop or middleware callback writes its lines itself: ``LineWriter`` is a thread that does (the control
-server's goal ends, the action client's lines, the simulator's warnings). ``LogLines(name, write)`` keeps
+(Ctrl-S, a paused or slow remote terminal) holds the thread that writes it until it reads again. So a
+loop or a middleware callback hands its lines to ``LineWriter``, a thread that writes them (the control
+server's goal ends, the action client's lines, the servo simulator's warnings). ``LogLines(name, write)`` keeps
 at most one line per ``period`` wall s for each kind (``LogBudget``; the count of those left out goes into
 the next) and hands them to its ``LineWriter``, which calls ``write(error, text)``; at most ``most`` wait,
 the rest are counted in ``dropped``. No middleware here: the adapter supplies ``write``.
