@@ -64,7 +64,8 @@ class Air2Sim(object):
         self._rospy, self._Clock = rospy, Clock
         self.cfg = cfg
         self.tuning = Tuning(cfg['transport_tuning'])
-        self.sim = Air2Simulation(cfg, use_sim_time, RospyLog(rospy))
+        self.log = RospyLog(rospy)
+        self.sim = Air2Simulation(cfg, use_sim_time, self.log)
         self.plant, self.clock = self.sim.plant, self.sim.clock
         self.outputs = messages.SimOutputs(self.sim, dict(
             JointState=JointState, Imu=Imu, Odometry=Odometry, TransformStamped=TransformStamped,
@@ -102,6 +103,7 @@ class Air2Sim(object):
 
     def close(self):
         self.sim.close()
+        self.log.flush()
 
 
 def main(argv=None):

@@ -37,7 +37,8 @@ class ServoSim(object):
         from std_msgs.msg import Float64
         self._rospy, self._JointState = rospy, JointState
         self.tuning = Tuning(cfg['transport_tuning'])
-        self.sim = ServoSimulation(cfg, use_sim_time, RospyLog(rospy))
+        self.log = RospyLog(rospy)
+        self.sim = ServoSimulation(cfg, use_sim_time, self.log)
         self.plant, self.clock = self.sim.plant, self.sim.clock
         self.encoder_pub = publisher(self.tuning, '/sensor/encoder/servo', JointState, SIMULATOR_STALL_GUARD)
         self.clock_pub = None
@@ -73,6 +74,7 @@ class ServoSim(object):
 
     def close(self):
         self.sim.close()
+        self.log.flush()
 
 
 def main(argv=None):
