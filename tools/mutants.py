@@ -50,7 +50,7 @@ MUTANTS = [
            'return self.kp * error + self.ki * err_sum + self.kd * derivative',
            'return self.kp * error + self.kd * derivative',
            ['test/unit/test_pid.py', 'pid_integral.test'], 'a dead integral term'),
-    Mutant('servo-server-no-dt', SRC + 'servo/server.py',
+    Mutant('servo-server-no-dt', SRC + 'servo/control.py',
            'command = self.law.update(setpoint, position, dt)',
            'command = self.law.update(setpoint, position, 0.0)',
            ['pid_integral.test'], 'the server hands the law no time step: it never integrates'),
@@ -228,10 +228,10 @@ MUTANTS = [
            "        rospy.loginfo('Goal just went active...')",
            ['terminal_stopped.test'], "the client's active line written in actionlib's status thread: a stopped "
            'terminal holds it, and the transitions of the goals sent meanwhile are missed'),
-    Mutant('sim-warning-in-the-loop', SRC + 'servo/sim_node.py',
-           "                    self._lines.put(rospy.logwarn, 'servo_sim: no command on /motor/servo for %g s",
-           "                    rospy.logwarn('servo_sim: no command on /motor/servo for %g s",
-           ['terminal_stopped.test'], "servo_sim's loop writes the watchdog's warning: a stopped terminal stops "
+    Mutant('sim-warning-in-the-loop', SRC + 'ros/simulator.py',
+           "    def warn(self, text):\n        self._lines.put(self._rospy.logwarn, text)\n",
+           "    def warn(self, text):\n        self._rospy.logwarn(text)\n",
+           ['terminal_stopped.test'], "the simulator's loop writes its warnings itself: a stopped terminal stops "
            'the physics and /clock'),
     Mutant('log-budget-clock-back-ignored', SRC + 'control/log_lines.py',
            'if last is None or now - last >= self.period or now < last:',

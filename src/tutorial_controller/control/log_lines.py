@@ -102,5 +102,9 @@ class LogLines(object):
             more = ' (and %d more like it in the last %g s)' % (left_out, self.period) if left_out else ''
             self._writer.put(self._write, error, text + more)
 
+    def put(self, function, *args):
+        """Any other line, off the caller's thread and outside the budget."""
+        self._writer.put(function, *args)
+
     def flush(self, timeout):
         return self._writer.flush(timeout)

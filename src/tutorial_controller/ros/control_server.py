@@ -143,7 +143,7 @@ class ControlServer(object):
 
     def _time_jumped(self, now_ns):
         now = rospy.Time(*divmod(now_ns, 1000000000))
-        rospy.logwarn('%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
+        self._lines.put(rospy.logwarn, '%s: ROS time moved backwards to %.3f s', rospy.get_name(), now.to_sec())
         self._status.after_jump(now)
         return self._lifecycle.clock_jumped(now_ns)
 

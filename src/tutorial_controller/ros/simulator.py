@@ -10,9 +10,6 @@ class RospyLog(object):
     """A simulation's ``log`` (``info(text)``, ``warn(text)``) on rospy, written by a thread of its own: a
     terminal that does not read (``output="screen"``, Ctrl-S) must not stop the simulation's loop and its
     /clock. ``flush(timeout)`` waits (wall s) for the lines still to be written."""
-from tutorial_controller.control.log_lines import LineWriter
-
-SHUTDOWN_LOG_S = 0.5    # wall s a stopping simulator waits for its last lines (its summary among them)
 
     def __init__(self, rospy):
         self._rospy = rospy
@@ -40,9 +37,6 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     exit ``node.BAD_PARAMETER_EXIT``), build ``sim_class(cfg, use_sim_time)``, put its threads on SCHED_RR if
     ``~realtime_priority`` says so (a simulator stands in for hardware, which a busy controller machine
     does not slow down), run it until shutdown, close it."""
-from tutorial_controller.control.log_lines import LineWriter
-
-SHUTDOWN_LOG_S = 0.5    # wall s a stopping simulator waits for its last lines (its summary among them)
     import sys
     import pybullet
     import rospy
