@@ -1,6 +1,6 @@
 """The chapter's PID law (ControllerServer::PIDController), pure Python, no rospy.
 
-Control-law interface (shared with the fuzzy law, called by ``servo_server.ServoActionServer``):
+Control-law interface (shared with the fuzzy law, called by ``servo.control.ServoControl``):
 
 ``law.reset(measurement)``
     A goal starts, or the server takes over again (after a ROS time jump). Re-arms the time step so

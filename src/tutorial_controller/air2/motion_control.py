@@ -14,8 +14,7 @@ Feedback, as in the chapter:
   of error); its theta_dot comes from the same encoder odometry. Not from the IMU: with the steering
   fixed (side-slip constraint), the only wheel-speed change that keeps the four wheels kinematically
   consistent is a common scale of xi; an IMU correction of theta_dot alone is not one, so the wheels
-  fight and slip (measured: ground-truth x_dot off by up to 18 % as the heading turned; with the
-  encoder odometry 0.6 %).
+  would fight and slip (the ground truth with each feedback: docs/benchmarks.md).
 
 Each wheel-speed controller sees its own wheel's share of the body-velocity error: the error of the
 feedback components, mapped through the kinematics onto the wheel's rolling direction. Its output corrects

@@ -11,10 +11,11 @@ applied at the wheel's centre so it makes no torque about the axle) and one phys
 Actuators, as on the robot: a servo per steering joint (position control, capped speed and torque) and a
 brushless motor per wheel (velocity control, capped torque). A wheel commanded to speed 0 is held
 (``wheel_hold``): by default by a brake, velocity control at 0 with the motor's full torque, with enough
-solver iterations (150) that it does not creep (with fewer, a velocity hold creeps; docs/air2_sim.md). The alternative, ``position``, holds the angle the wheel had when the command came by
-PyBullet position control; it creeps least with the front wheel pointing straight up or across the slope,
-but at other headings the four stiff holds and the contacts' friction build internal forces that slip:
-at 15 degrees off the slope the robot turned 20 degrees and slid 24 mm in 10 s (docs/air2_sim.md).
+solver iterations (150) that it does not creep (with fewer, a velocity hold creeps; docs/air2_sim.md).
+The alternative, ``position``, holds the angle the wheel had when the command came by PyBullet position
+control; it creeps least with the front wheel pointing straight up or across the slope, but at other
+headings the four stiff holds and the contacts' friction build internal forces until a contact slips and
+the robot slides and turns (docs/air2_sim.md; the figures: docs/benchmarks.md).
 """
 import math
 

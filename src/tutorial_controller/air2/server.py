@@ -23,20 +23,20 @@ the servos at their last commands.
 A ROS time jump back (a simulator restart) aborts the active goal ("ROS time jumped back ..."), stops the
 wheels and resets the sequencer and motion controllers (the new world starts from its measured steering);
 readings received before the jump are dropped, so a new goal waits for fresh ones, and new goals on the
-new clock are taken (``ros.restartable_action_server``).
+new clock are taken (``ros.control_server``).
 
 :ROS Parameters:
     ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or any of odom, imu,
     joint_states makes no progress for that long.
     ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority
-    (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
+    (ahead of every normally scheduled process: a goal flood on a busy machine does not delay the
     loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
     scheduling; 0: normal scheduling.
     ``~transport_tuning`` (bool, true): rospy/actionlib transport tuning (``ros.tuning``); false: public API
     only, the same behaviour at more CPU and latency.
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
-    sent at once); 0: every control step. Feedback at 100 Hz doubled the server's CPU for no reader.
+    sent at once); 0: every control step, which costs the server CPU for no reader (docs/benchmarks.md).
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
     ``~linear_threshold`` (float, 0.002), ``~angular_threshold`` (float, 0.005): m/s, rad/s above which
     the switcher counts a component as commanded.

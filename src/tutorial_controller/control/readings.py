@@ -16,8 +16,8 @@ Each reading's arrival on the wall clock is kept too (``arrivals``), for the wal
 
 A reading's age in ROS time is also no more than its age on the wall clock times the pace of ROS time
 times ``PACE_MARGIN``: a process whose ROS time lagged when the reading came in (its clock thread behind
-the reader, then catching up) would otherwise take a reading 4 wall ms old for one 0.576 s old (seen at
-5x under load, at a goal's first step). The pace (ROS s per wall s, or None when unknown) comes from
+the reader, then catching up) would otherwise take a reading a few wall ms old for one half a second
+old, even at a goal's first step. The pace (ROS s per wall s, or None when unknown) comes from
 ``pace_from(pace)``: the control server gives its clock's (``control.timing.ClockPace``), which sees
 every /clock batch whether a sensor speaks or not, so the bound holds from a goal's first step.
 """
@@ -87,8 +87,7 @@ class Readings(object):
         Why a new reading is capped too: a process descheduled as a whole wakes to a clock thread, a
         reader thread and the control thread racing. The reader may hand over a reading that waited
         while ROS time still read the old value, then the clock jumps: ``now - at`` is then the time the
-        process did not run, not silence (seen under load at 5x: "silent for 0.524 s" for a reading
-        taken that very step)."""
+        process did not run, not silence, even for a reading taken that very step."""
         pace = self._pace()
         wall_now = self._wall()
         with self._lock:
@@ -122,8 +121,8 @@ class Readings(object):
 
         ``clock``: a function giving ROS time now, called after the readings were taken, so that a
         reading that came in between ``now`` and then is not taken for one from before a jump. (Read
-        before them, a reading could come in, stamped later, between the two: seen under load as "no
-        reading since ROS time jumped back" with no jump.)"""
+        before them, a reading could come in, stamped later, between the two, and read as "no reading
+        since ROS time jumped back" with no jump.)"""
         pace = self._pace()
         wall_now = self._wall()
         with self._lock:

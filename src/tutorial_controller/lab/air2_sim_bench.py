@@ -1,7 +1,7 @@
 """Speed of the AIR-2 simulator: bare physics, and the whole headless launch with every topic at its rate.
 
-``bench_air2_sim()`` returns a dict of what it measured (the lead's ``rosrun tutorial_controller bench``
-prints it). The launch part starts ``air2_sim.launch`` (simulator, odometry, robot_state_publisher) with
+``bench_air2_sim()`` returns a dict of what it measured (``rosrun tutorial_controller bench`` prints it).
+The launch part starts ``air2_sim.launch`` (simulator, odometry, robot_state_publisher) with
 ``real_time_factor:=0`` (as fast as possible) on a master of its own, and a probe process that subscribes
 to every output the way the controllers would; it measures simulated seconds per wall second between
 two ground-truth stamps. Wall-clock use is the bench's own business: it times, it does not pace.

@@ -1,9 +1,8 @@
 """Real-time scheduling of a process's threads (Linux ``SCHED_RR``), with no rospy.
 
 A control loop that shares two cores with the clients flooding it waits for the CPU like any other
-process: at normal priority the kernel's run queue sets part of its lateness (a goal flood on the 2-core
-test machine: 97-99 % of the 100 Hz steps kept, gaps of 14-23 ms; 97-100 % and 11-20 ms on ``SCHED_RR``,
-also with two more busy processes). Under ``SCHED_RR`` the server's threads run as soon as they are
+process: at normal priority the kernel's run queue sets part of its lateness (the goal flood's figures
+at both priorities: docs/benchmarks.md). Under ``SCHED_RR`` the server's threads run as soon as they are
 woken, ahead of every normally scheduled process; the kernel's real-time throttling
 (``/proc/sys/kernel/sched_rt_runtime_us``, 95 % by default) still leaves the rest of the machine its
 share if a bug made one spin. Every thread of the process is switched, not only the

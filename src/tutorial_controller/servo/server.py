@@ -26,7 +26,7 @@ goals on the new clock.
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or the encoder makes
     no progress for that long (a dead simulator stops /clock: ROS time timeouts never fire).
     ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority
-    (ahead of every normally scheduled process: a goal flood on a busy machine no longer delays the
+    (ahead of every normally scheduled process: a goal flood on a busy machine does not delay the
     loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
     scheduling; 0: normal scheduling.
     ``~transport_tuning`` (bool, true): rospy/actionlib transport tuning (``ros.tuning``); false: public API

@@ -12,8 +12,8 @@ Server (``actionlib.ActionServer``, after ``start()``):
   of 1000 statuses each. Here finished goals stay ``keep_s`` s, and the status goes out through
   ``coalesce(publish)`` (at most one per interval). The lean publish also breaks the cycle between a
   dropped StatusTracker and its HandleTrackerDeleter (Python holds C++'s weak pointer strongly), so
-  reference counting frees a finished goal at once instead of at a rare full collection (2 MB per
-  2000-goal flood otherwise). Plain: actionlib's status list.
+  reference counting frees a finished goal at once instead of at a rare full collection (otherwise a
+  goal flood leaves megabytes behind: docs/benchmarks.md). Plain: actionlib's status list.
 - ``forget_cancels_after(tuning, server, now)``: after a jump back to ``now``, a cancel-all stamped before it
   would cancel every new goal stamped before the old time; its stamp is brought back to ``now``.
 

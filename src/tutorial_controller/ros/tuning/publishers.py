@@ -185,7 +185,7 @@ def publisher(tuning, topic, msg_class, stall_guard=None, reconnect=True):
 
     Synchronous (no ``queue_size``): rospy's queued publishers hand every message to a writer thread per
     connection and yield the GIL after each one; at 1000 clock messages per simulated second that costs
-    the loop five times the CPU of writing to the sockets directly (docs/benchmarks.md). The messages are
+    the loop several times the CPU of writing to the sockets directly (docs/benchmarks.md). The messages are
     small and rospy subscribers drain their sockets continuously, so a write does not block; for the one
     that stops reading, the ``stall_guard``.
     """
