@@ -31,14 +31,14 @@ class Air2TimeJump(unittest.TestCase):
         first = probe.send(SPEED, 0.0, 0.0)
         self.assertTrue(probe.wait_phase(first, 'driving', 20), 'x_dot never drives')
         self.assertTrue(probe.hold(1.0))
-        # waited for, not sampled: this node may hear the commands later than the feedback (seen idle with
-        # three tests side by side: the wheels' last command heard was still below 0.5 rad/s)
+        # waited for, not sampled: this node may hear the commands later than the feedback, so the last
+        # wheel command it has heard can still be short of the goal's speed
         self.assertTrue(wait_until(lambda: any(abs(w or 0.0) > 0.5 for w in self.last_wheel_commands(probe)), 10),
                         'the wheels are not driven: %s' % self.last_wheel_commands(probe))
 
         rosnode.kill_nodes(['/air2/air2_sim'])   # roslaunch respawns it, its clock from 0
         # judged on the server's evidence: at 4x this node may reconnect to the new /clock only after it
-        # has passed the time it was at (seen under load: 1 s after the server), so its own clock never goes back
+        # has passed the time it was at, so its own clock need not go back
         status, text, ok = probe.wait_terminal(first, 30)
         with probe.lock:   # the old world's records share ROS times with the new world's
             del probe.joints[:], probe.truth[:]

@@ -92,7 +92,7 @@ class OpenLoop(unittest.TestCase):
     def test_3_a_stopped_odometry_node_loses_no_reading(self):
         # stopped as a starved process is (SIGSTOP), then resumed: every reading the simulator published
         # meanwhile is still integrated and published with its stamp (with rospy's 100-reading queue, the
-        # first read after the pause kept the last 100 of the 170 it brought)
+        # first read after the pause would keep only the last 100 of the readings it brings)
         pid = node_pid(rospy.resolve_name('air2_odometry'))
         self.assertTrue(wait_until(lambda: self.probe.latest('odom') is not None, 30))
         before = self.probe.latest('joints')[0]

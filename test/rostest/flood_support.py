@@ -24,7 +24,7 @@ class FloodRecorder(object):
         self.results = {}    # goal id -> (status, text)
         self.feedback = []   # (server stamp s, goal id, wall arrival s: time.monotonic)
         # synchronous: a goal has left this node when send returns (a queued publisher's writer thread, run
-        # late by a starved test, delayed one 88 ms past its stamp)
+        # late by a starved test, can send it many periods after its stamp)
         from tutorial_controller.ros.tuning import Tuning, publisher
         self.goal_pub = publisher(Tuning(True), action + '/goal', TutorialActionGoal)
         self.last_send_s = 0.0   # wall s the last send took, from reading the stamp to the goal's leaving
@@ -118,8 +118,8 @@ class StealMeter(object):
     """Samples each CPU's steal time (``/proc/stat``: time the hypervisor ran something else while this
     virtual machine's CPU was ready to run) every ``interval`` wall s, in a thread of its own, from
     ``start()`` to ``stop()``. A gap in the control loop that the machine had no CPU for is no fault of the
-    server: on the 2-core test VM, under load, the hypervisor took one CPU for 100 ms now and then (10
-    jiffies of steal in one 0.1 s sample), and that 100 ms was a 104 ms gap in the server's steps.
+    server: on a loaded virtual machine the hypervisor can take a CPU away for a whole sample (100 ms of
+    steal in one 0.1 s sample), and the server's steps then show a gap as long.
     ``most_stolen(wall0, wall1)``: the most steal (s) any one CPU had within that wall window; on a machine
     without steal (bare metal) always 0."""
 

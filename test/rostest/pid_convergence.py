@@ -49,7 +49,7 @@ class Convergence(unittest.TestCase):
 
         def check_step(handle, setpoint, m):
             # the chapter's law itself leaves -0.063 rad after the 2.0 step (ideal_servo_errors), against a band
-            # of 0.07; steps a loaded server skips move it by up to the model band (-0.0735 seen in a suite run)
+            # of 0.07; steps a loaded server skips move it by up to the model band
             self.assertLessEqual(abs(m['steady_state_error']), CONVERGED_BAND + MODEL_BAND,
                                  'step to %.2f: %r' % (setpoint, m))
             self.assertLessEqual(m['overshoot_pct'], 10.0, 'step to %.2f: %r' % (setpoint, m))

@@ -33,7 +33,7 @@ CLOCK_TICK = 0.001      # s: the /clock period, the resolution of every stamp
 MIN_STEP_SHARE = 0.95
 MAX_GAP = 2 * PERIOD + CLOCK_TICK
 MAX_TAKEOVER = PERIOD + 2 * CLOCK_TICK   # two stamps: the goal's (this node's clock) and the step's
-MAX_RSS_GROWTH = 2 * 2 ** 20        # the bound: met since the goals are freed (0.86-1.25 MB)
+MAX_RSS_GROWTH = 2 * 2 ** 20        # what a flood may leave behind (freed goals: docs/benchmarks.md)
 MAX_RSS_GROWTH_AGAIN = 1 * 2 ** 20   # the second flood
 
 

@@ -61,8 +61,8 @@ class GoalSwitch(unittest.TestCase):
         ordered = sorted(takeover)
         print('server: new goal\'s first step after the replaced goal\'s end: median %.4f s, max %.4f s'
               % (ordered[len(ordered) // 2], ordered[-1]))
-        # the median: a loaded machine can stall the server inside one goal callback for tens of ms
-        # (measured: 46 ms once at load 15), which is the OS, not a later tick; the stock pattern's ~0.1 s
+        # the median: a loaded machine can stall the server inside one goal callback for tens of ms,
+        # which is the OS, not a later tick; the stock pattern's ~0.1 s
         # would put every switch, so the median, far beyond one period
         self.assertGreaterEqual(ordered[0], -1e-6, takeover)
         self.assertLessEqual(ordered[len(ordered) // 2], PERIOD + 1e-6, takeover)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Falling behind the clock is not silence: at 10x real time, with the default ~sensor_timeout
 (0.5 s of ROS time, 50 ms of wall time), goals through /cmd_pos every simulated second for 200 simulated
-seconds: none is ABORTED (before, 13 of 720 were: "encoder silent" while the encoder was fine). The
-simulator's achieved real-time factor is printed."""
+seconds: none is ABORTED (a server that counted the steps it did not run as silence would abort some
+"encoder silent" while the encoder is fine). The simulator's achieved real-time factor is printed."""
 import time
 import unittest
 
@@ -36,8 +36,8 @@ class HighRtf(unittest.TestCase):
         print('rtf 10: %d goals, %d results, %d aborted, achieved real-time factor %.2f' % (
             GOALS, len(results), len(aborted), rtf))
         self.assertEqual(aborted, [])
-        # on a loaded shared machine the simulator falls short of 10x (2.98 seen): still far beyond the
-        # 1x at which a 0.5 s timeout is 0.5 wall s; below 2.5 the scenario was not tested
+        # on a loaded shared machine the simulator falls short of 10x: above 2.5 still far beyond the
+        # 1x at which a 0.5 s timeout is 0.5 wall s; below it the scenario was not tested
         self.assertGreater(rtf, 2.5, 'the simulator did not run fast: the scenario was not tested')
 
 

@@ -26,7 +26,7 @@ class Integral(unittest.TestCase):
         handle = probe.send(SETPOINT)
         self.assertTrue(probe.wait_active(handle))
         # judged on the server's own steps (its per-step feedback: stamp and position), not on when this
-        # test heard /control/error: under load those arrivals bunch up and lag (44 of the 200 seen)
+        # test heard /control/error: under load those arrivals bunch up and lag
         key = goal_id(handle)
 
         def held():

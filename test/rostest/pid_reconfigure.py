@@ -32,8 +32,8 @@ class Reconfigure(unittest.TestCase):
         jumps = [abs(b[2] - a[2]) for a, b in zip(window, window[1:])]
         self.assertGreater(len(window), 3, window)
         # the bound: half the P term's step alone (dkp * e) that a change without the integral's absorption
-        # makes, at least 0.1. A step that comes late (a loaded machine: 0.117 after skipped steps, at e 0.34)
-        # moves the command by several steps' worth; a bump by dkp * e + dki * errSum, twice the bound or more
+        # makes, at least 0.1. A step that comes late (a loaded machine skips steps) moves the command by
+        # several steps' worth; a bump by dkp * e + dki * errSum, twice the bound or more
         bound = max(0.1, 0.5 * (3.0 - 1.5) * abs(error))
         self.assertLess(max(jumps), bound, 'a bump at the gain change (error %.4f, bound %.3f): %r' % (
             error, bound, jumps))

@@ -29,8 +29,8 @@ class Settle(unittest.TestCase):
         # settled for 0.3 s of simulated time, by the server's own stamps (its per-step feedback; the times
         # this test hears /control/error bunch up under load): the goal's last run of steps within the
         # tolerance spans 0.3 s, less one period (a feedback stamp is its publishing time, up to a period
-        # after the step's). Under load the server skips the steps it is a period late for (1 step in the
-        # last 0.29 s seen, 3 side by side at 5x): the run's ends are the evidence, not its count.
+        # after the step's). Under load the server skips the steps it is a period late for: the run's ends
+        # are the evidence, not its count.
         ended = probe.ended_at(handle)
         with probe.lock:
             mine = [s for s in probe.steps if s[0] == goal_id(handle)]

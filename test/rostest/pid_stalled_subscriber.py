@@ -6,7 +6,7 @@ control step. Two raw TCPROS subscribers connect to them and never read; their s
 seconds. The controller must go on: goals keep settling until the server has dropped both stalled
 connections (its stall guard: a bounded send buffer and a send timeout), and /control/error shows no long
 gap. Without the guard the control thread blocks on the first full socket for good: no goal settles after
-that (seen: goal 96, once Linux had grown the send buffer to its 4 MB)."""
+that (once Linux has grown the send buffer to its 4 MB, some minutes of goals into the run)."""
 import time
 import unittest
 

@@ -64,8 +64,8 @@ def publishers_send_to_me(topic):
     """True once every node the master lists as publishing ``topic`` sends it to this node (``sends_to_me``).
     A subscriber counts a connection once the publisher's header came, but rospy's publisher writes that
     header before it adds the connection to those it publishes to (``topic_connection_handler``), so a
-    message published in between is not sent: seen, a goal's abort command right after the probe counted
-    its connection."""
+    message published in between is not sent (a goal's abort command right after the probe counted its
+    connection, say)."""
     import rosgraph
     publishers = dict(rosgraph.Master(rospy.get_name()).getSystemState()[0]).get(topic, [])
     return bool(publishers) and all(sends_to_me(node, topic) for node in publishers)

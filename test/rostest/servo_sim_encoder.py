@@ -21,7 +21,7 @@ class EncoderModel(SimTestCase):
         first = self.probe.encoder_between(start + 0.5, start + 2.0)[0][1]
         stamps = [r[1] for r in self.probe.encoder_between(first, first + 1.0 - 0.5 / RATE)]
         # every reading on the 1/RATE grid, and the window holds RATE of them; under both cores' load the
-        # probe has missed one (49, a 40 ms gap), so up to two missed are allowed: a wrong rate still fails
+        # probe can miss one, so up to two missed are allowed: a wrong rate still fails
         # (on the grid but 100 or 25 a second, or off the grid)
         self.assertTrue(all(abs(round((b - a) * RATE) - (b - a) * RATE) < 1e-4 and round((b - a) * RATE) >= 1
                             for a, b in zip(stamps, stamps[1:])), stamps)
@@ -57,9 +57,9 @@ class EncoderModel(SimTestCase):
             first = next(r for r in self.probe.encoder if r[0] >= before and r[4][0] > 1.0)
         # it was sampled after the command was sent, and test_2 shows readings arrive DELAY after their
         # sampling: together, the command shows up DELAY later. Judged on the reading's own stamp only: the
-        # time this test hears one reading is its clock's, which lags the simulator's (seen: heard 0.030 s
-        # after sending while the simulator had run 0.05 s; heard at 13.02 s a reading stamped 13.03 s), so
-        # the clock read before sending is no later than the simulator's when the command left
+        # time this test hears one reading is its clock's, which lags the simulator's (it can hear a reading
+        # at a time before the reading's own stamp), so the clock read before sending is no later than the
+        # simulator's when the command left
         self.assertGreaterEqual(first[1], before)
         self.probe.send(0.0)
 

@@ -42,8 +42,8 @@ class SimProbe(object):
         # and for our command publisher to be connected to the simulator
         ok = ok and wait_until(lambda: self.command.get_num_connections() > 0, timeout)
         if ok and self._clock_sub is not None:
-            # the /clock connection is rospy's time subscriber's, with its queue of 1: a busy test node kept
-            # 173 of 1000 ticks once; from the first tick heard (the connection is there) it keeps all
+            # the /clock connection is rospy's time subscriber's, with its queue of 1: a busy test node would
+            # lose most ticks; from the first tick heard (the connection is there) it keeps all
             ok = wait_until(lambda: self.clock, timeout)
             rostest_support.receive_every_message(self._clock_sub)
         return ok

@@ -42,7 +42,7 @@ class VelocityMode(SimTestCase):
             self.assertEqual((len(position), len(velocity)), (1, 1))
             self.assertTrue(math.isfinite(position[0]) and math.isfinite(velocity[0]))
         # fresh (sampled when published): a stale reading cannot be heard before its age has passed, so the
-        # promptest of the 100 shows it; the median measured this test's own lag too (6 ms at 5x under load)
+        # promptest of the 100 shows it; the median would hold this test's own lag too
         lags = sorted(r[0] - r[1] for r in readings)
         self.assertLess(lags[0], 0.005, lags[:5])
 

@@ -107,7 +107,7 @@ class ServoProbe(ActionProbe):
 
     def wait_for_encoder(self, timeout=30.0):
         """True once the encoder talks and the server listens to it (hearing it here does not mean the
-        server has: on a loaded machine a first goal was ABORTED "no reading yet", rightly), plus READY_S
+        server has: on a loaded machine a first goal can be ABORTED "no reading yet", rightly), plus READY_S
         of simulated time for the server's first readings."""
         from sensor_msgs.msg import JointState
         try:
@@ -192,7 +192,7 @@ class EncoderRelay(object):
         ``since_wall``) and now: a loaded machine starves this process too, and the server then rightly
         finds the encoder silent. Read on the wall clock too, at the pace ROS time kept meanwhile: a starved
         process's own ROS time can stand still across its silence (its /clock catches up after the readings
-        it passes on in a burst; seen: 0.040 s on ROS time where the server heard nothing for 0.161 wall s)."""
+        it passes on in a burst), so a short silence on ROS time can be a long one on the wall clock."""
         now, now_wall = rospy.get_rostime().to_sec(), time.monotonic()
         passed = [(t, wall) for t, wall in self.sent if wall > since_wall]
         times = [since] + [t for t, _ in passed] + [now]
@@ -219,8 +219,8 @@ class EncoderRelay(object):
         mode = self.mode
         if mode == 'malformed':   # every kind, in place of the reading
             bad_ones = self.malformed(msg)
-        elif mode == 'mixed':     # one kind per reading, in turn: six messages a reading were more than a
-            bad_ones = [self.malformed(msg)[self._bad % 5]]   # loaded 5x run of this relay could pass on
+        elif mode == 'mixed':     # one kind per reading, in turn: six messages a reading are more than a
+            bad_ones = [self.malformed(msg)[self._bad % 5]]   # loaded 5x run of this relay can pass on
             self._bad += 1
         else:
             bad_ones = []

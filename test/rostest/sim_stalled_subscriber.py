@@ -8,7 +8,7 @@ Judged on what this test's own (rospy) subscribers receive: the readings' stamps
 simulated time with none missing, and the simulated time they advance per wall second from the stall on
 against the same in the seconds before (side by side, so that the machine's load cancels out). Without the
 guard the simulator blocks in its socket write once a stalled socket is full: its clock and readings stop
-for everyone (seen: "the readings stopped")."""
+for everyone."""
 import threading
 import time
 import unittest
@@ -23,7 +23,7 @@ from rostest_support import StalledSubscriber, wait_until
 
 PATIENCE = 120.0        # wall s for the stalled sockets to fill and be dropped
 BEFORE = AFTER = 5.0    # wall s watched before the stall and after the drops
-MIN_PACE_RATIO = 0.5    # of the pace before: a blocked simulator has none; the load of a shared machine moves it by 20 %
+MIN_PACE_RATIO = 0.5    # of the pace before: a blocked simulator has none; load alone moves it far less
 MAX_WALL_GAP = 1.0      # s between two readings arriving (a blocked simulator: for ever)
 
 
