@@ -36,8 +36,8 @@ class LivePlotPng(unittest.TestCase):
         start, end = (float(t) for t in re.search(r'over ROS time ([\d.]+) to ([\d.]+) s', result.stdout).groups())
         self.assertAlmostEqual(end - start, DURATION, places=3)
         # judged against the steps the server stamped in that span (each publishes one /control/error),
-        # not against 100 Hz: under load the server skips the steps it is a period late for, up to a
-        # third of them. live_plot times a sample on arrival, a little after the server's stamp, so its span
+        # not against 100 Hz: under load the server skips the steps it is a period late for, many
+        # of them. live_plot times a sample on arrival, a little after the server's stamp, so its span
         # is shifted against the server's by the delivery lag; 0.75 leaves 0.75 s of the 3 s for that.
         served = len([s for s in probe.steps if start <= s[1] <= end])
         print('live_plot recorded %r; the server stamped %d steps in its span' % (counts, served))

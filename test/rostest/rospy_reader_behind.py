@@ -4,7 +4,7 @@
 rospy reads a message off the socket, then deserializes it and runs the callbacks in the same reader
 thread. While that thread holds a message it has read (it lost the CPU or the GIL; here: its callback
 blocks), the kernel's socket is empty, so "bytes waiting" alone would call the sensor silent. At 10x real
-time, on a loaded machine, that made a live encoder look silent."""
+time, on a loaded machine, that would make a live encoder look silent."""
 import threading
 import unittest
 
