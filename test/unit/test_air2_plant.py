@@ -90,7 +90,7 @@ def test_limits_come_from_the_urdf_and_its_geometry_is_checked(make_plant):
 
 @pytest.mark.parametrize('heading', [0.0, 15.0, 45.0, 90.0])
 def test_held_wheels_keep_it_on_the_vertical_wall_at_any_heading(make_plant, heading):
-    # 15 degrees is where a position hold slipped and turned (24 mm, 20 degrees in 10 s)
+    # 15 degrees is where a position hold (wheel_hold: position) slips and turns
     plant = make_plant(start_heading=heading)
     run(plant, 1.0)
     start, start_q = plant.base_state()[:2]

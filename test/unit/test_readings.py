@@ -1,4 +1,4 @@
-"""Sensor freshness (readings.Readings): what makes a reading unfit to control with, in ROS seconds."""
+"""Sensor freshness (control.readings.Readings): what makes a reading unfit to control with, in ROS seconds."""
 from tutorial_controller.control.readings import Readings, Sensor
 
 

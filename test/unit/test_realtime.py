@@ -30,7 +30,7 @@ try:
     for tid in os.listdir('/proc/self/task'):
         try:
             outcome['threads'].append(policy_of(int(tid)))
-        except ProcessLookupError:   # a thread that ended after the listing (seen: the joined one)
+        except ProcessLookupError:   # a thread that ended after the listing (the joined one, say)
             pass
     outcome['started_later'] = later[0]
 finally:   # else the workers wait for ever and the child with them
@@ -67,7 +67,7 @@ def run_child(prefix=(), python=sys.executable):
                              stderr=subprocess.PIPE, text=True, env={'PATH': '/usr/bin:/bin'})
     try:
         out, err = child.communicate(timeout=30)
-    except subprocess.TimeoutExpired:   # once in a suite run (never alone): say where it was stuck
+    except subprocess.TimeoutExpired:   # a child stuck on a busy machine: say where it was stuck
         state = _state_of(child.pid)
         child.kill()
         out, err = child.communicate()
@@ -106,8 +106,8 @@ print(json.dumps(outcome))
 
 @pytest.mark.skipif(not may_use_realtime(), reason='needs CAP_SYS_NICE or an rtprio limit')
 def test_a_thread_that_ended_meanwhile_is_skipped():
-    # seen in the loaded suite: "~realtime_priority 10 not applied (No such process)", the whole server
-    # left normally scheduled because one of rospy's short-lived threads ended during the switch
+    # else "~realtime_priority 10 not applied (No such process)": the whole server left normally
+    # scheduled because one of rospy's short-lived threads ended during the switch
     child = subprocess.run([sys.executable, '-c', ENDED_CHILD], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            text=True, cwd='/', env={'PATH': '/usr/bin:/bin'}, timeout=30)
     assert child.returncode == 0, child.stderr

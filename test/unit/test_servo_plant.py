@@ -173,7 +173,8 @@ def test_bad_construction_is_a_clear_error(tmp_path):
 
 
 def test_the_chapter_pid_converges_only_on_velocity_commands():
-    """The issue's facts: kp 1.5, ki 0.1, integral clamped to +-pi, output to +-pi, at 100 Hz, 1 rad step."""
+    """The chapter's PID on this plant: kp 1.5, ki 0.1, integral clamped to +-pi, output to +-pi, at 100 Hz,
+    1 rad step."""
     def pid_step_response(mode):
         with ServoPlant(command_mode=mode, time_step=STEP) as plant:
             integral, peak, t90 = 0.0, -math.inf, None

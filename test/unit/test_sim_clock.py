@@ -95,7 +95,7 @@ def test_real_pacing_against_the_real_clock():
         clock.tick()
     elapsed = time.monotonic() - start
     # 0.5 s simulated at 5x = 0.1 s. Pacing may only be late (the machine's load), never early; the upper
-    # bound tells 5x from 1x (0.5 s) with room for a busy machine (0.2015 s seen in CI)
+    # bound tells 5x from 1x (0.5 s) with room for a busy machine
     assert 0.1 <= elapsed < 0.35
 
 
