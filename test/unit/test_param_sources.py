@@ -101,12 +101,21 @@ def test_the_check_fires():
         'x: ~mode is not documented']
 
 
+def docs_table(page):
+    """The parameter table of ``docs/<page>`` (rows ``| `~name` | default | ...``) as docstring mentions."""
+    text = open(os.path.join(ROOT, 'docs', page)).read()
+    rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
+    return '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
+
+
 def test_servo_sim_docs_table_matches_the_specs():
     from tutorial_controller.servo.sim_node import PARAMS
-    text = open(os.path.join(ROOT, 'docs', 'servo_sim.md')).read()
-    rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
-    table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
-    assert check_mentions(table, PARAMS, 'docs/servo_sim.md') == []
+    assert check_mentions(docs_table('servo_sim.md'), PARAMS, 'docs/servo_sim.md') == []
+
+
+def test_pid_docs_table_matches_the_specs():
+    from tutorial_controller.servo.pid_node import NODE_PARAMS
+    assert check_mentions(docs_table('pid.md'), NODE_PARAMS, 'docs/pid.md') == []
 
 
 def test_pid_cfg_defaults_and_bounds_are_the_specs():
