@@ -57,7 +57,7 @@ def test_chapter_clamp_is_on_err_sum_not_on_ki_times_err_sum():
     for _ in range(1000):
         out = law.update(1.0, 0.0, 0.01)   # errSum would reach 10 without the clamp
     assert law.err_sum == pytest.approx(math.pi)
-    assert out == pytest.approx(0.1 * math.pi)   # the 0.31 cap the issue measures
+    assert out == pytest.approx(0.1 * math.pi)   # the 0.31 cap: the chapter clamps errSum, not ki * errSum
 
 
 def test_integral_carries_over_a_reset():
