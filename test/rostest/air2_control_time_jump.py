@@ -56,7 +56,8 @@ class Air2TimeJump(unittest.TestCase):
                                    20), 'no readings from the restarted simulator')
         self.assertTrue(probe.hold(0.5))
         second = probe.send(SPEED, 0.0, 0.0)
-        self.assertTrue(probe.wait_active(second), STATE_NAMES.get(probe.status(second)))
+        self.assertTrue(probe.wait_active(second), "%s: %s" % (STATE_NAMES.get(probe.status(second)),
+                                                               second.get_goal_status_text()))
         self.assertTrue(probe.wait_phase(second, 'driving', 20), 'the goal after the jump never drives')
         self.assertTrue(probe.hold(3.0))
         end = rospy.get_rostime().to_sec()
