@@ -15,7 +15,6 @@ controller is gone or cut off; the servo must not run on into its end stop).
 """
 import collections
 import random
-import threading
 import time
 
 from tutorial_controller import params as P
@@ -78,8 +77,7 @@ class ServoSimulation(object):
         self._samples = collections.deque(maxlen=self.delay_steps + 1)
         self._rng = random.Random(cfg['seed'])
         self._noise = cfg['encoder_noise']
-        self._lock = threading.Lock()
-        self._pending = None
+        self._pending = collections.deque(maxlen=1)   # the latest command; append and pop are atomic
         self._warn_bad = WallThrottle(2.0)
         self._warn_timeout = WallThrottle(2.0)
         self.rejected = 0
@@ -87,13 +85,7 @@ class ServoSimulation(object):
 
     # --- commands (a callback only hands over; the loop applies) ------------------------------------
     def hand_over(self, value):
-        with self._lock:
-            self._pending = value
-
-    def _take_command(self):
-        with self._lock:
-            value, self._pending = self._pending, None
-        return value
+        self._pending.append(value)
 
     # --- the loop -----------------------------------------------------------------------------------
     def run(self, running, publish_clock, publish_encoder, now_ns):
@@ -133,11 +125,15 @@ class ServoSimulation(object):
         return lambda: (now_ns(), plant.position, plant.velocity)
 
     def _loop(self, running, publish_clock, publish, sample):
-        plant, clock, watchdog, log = self.plant, self.clock, self.watchdog, self.log
+        # The loop runs a thousand times a simulated second and more: what it calls is looked up once.
+        plant, clock, watchdog, log, pending = self.plant, self.clock, self.watchdog, self.log, self._pending
+        step, tick, expired = plant.step, clock.tick, watchdog.expired
+        clock_every = self.clock_schedule.period_steps if publish_clock is not None else 0
+        encoder_every = self.encoder_schedule.period_steps
         delayed = self.delay_steps > 0
         while running():
-            command = self._take_command()
-            if command is not None:
+            if pending:
+                command = pending.pop()
                 if plant.set_command(command):
                     watchdog.commanded(clock.step_index)
                 else:
@@ -145,7 +141,7 @@ class ServoSimulation(object):
                     if self._warn_bad():
                         log.warn('servo_sim: ignored a non-finite command on /motor/servo (%r); keeping %g '
                                  '(%d ignored so far)' % (command, plant.command, self.rejected))
-            elif watchdog.expired(clock.step_index):
+            elif expired(clock.step_index):
                 plant.hold()
                 if self._warn_timeout():
                     log.warn('servo_sim: no command on /motor/servo for %g s (~command_timeout): %s (%d '
@@ -153,13 +149,13 @@ class ServoSimulation(object):
                                                    'holding %.4f rad' % plant.command
                                                    if self.cfg['command_mode'] == 'position'
                                                    else 'stopped (velocity 0)', watchdog.stops))
-            plant.step()
-            k = clock.tick()
+            step()
+            k = tick()
             if delayed:
                 self._samples.append(sample())
-            if publish_clock is not None and self.clock_schedule.due(k):
+            if clock_every and k % clock_every == 0:
                 publish_clock(clock.now_ns)
-            if self.encoder_schedule.due(k):
+            if encoder_every and k % encoder_every == 0:
                 publish(self._samples[0] if delayed else sample())
 
     def close(self):
