@@ -148,8 +148,8 @@ MUTANTS = [
            ['test/unit/test_dashboard_server.py', 'dashboard_air2.test'],
            'the WebSocket that drives the robot opens without the token'),
     Mutant('sensor-timeout-ignored', SRC + 'control/readings.py',
-           'if age > timeout and not (',
-           'if False and not (',
+           '            if age > timeout:\n',
+           '            if False:\n',
            ['test/unit/test_readings.py', 'pid_encoder_timeout.test'], 'a silent sensor never aborts a goal'),
     # --- the goal lifecycle (control/lifecycle.py) and its rospy adapter ------------------------------
     Mutant('safe-command-skipped-on-cancel', SRC + 'control/lifecycle.py',
@@ -214,10 +214,6 @@ MUTANTS = [
            '        return min(self.due_ns, status_due_ns)\n',
            ['test/unit/test_control_timing.py'], 'the status heartbeat wakes the control thread off the step '
            'grid: the next step a period late'),
-    Mutant('reader-behind-socket-only', SRC + 'ros/tuning/readers.py',
-           '            if mark is not None and conn.stat_bytes > mark:\n',
-           '            if False:\n',
-           ['rospy_reader_behind.test'], 'a reading read off the socket but not yet handed over counts as silence'),
     Mutant('status-tracker-cycle-kept', SRC + 'ros/tuning/actions.py',
            '                    tracker.handle_tracker = None',
            '                    pass',

@@ -264,14 +264,3 @@ def test_coalesced_status_holds_back_and_flushes():
     assert sent == [0.0, 0.02] and not status.pending
     status.flush()           # nothing pending: nothing sent
     assert sent == [0.0, 0.02]
-
-
-def test_a_reading_waiting_in_the_socket_is_not_silence():
-    readings = encoder_readings()
-    readings.put('position', 0.1, 10.00)
-    waiting = [True]
-    readings.watch('position', lambda: waiting[0])
-    assert readings.fresh(11.0, 0.5) == ([0.1], None)   # the reader thread is behind, not the encoder
-    waiting[0] = False
-    values, problem = readings.fresh(11.0, 0.5)
-    assert values is None and 'encoder silent' in problem

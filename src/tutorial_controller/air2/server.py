@@ -88,7 +88,7 @@ from tutorial_controller.joint_state import JointStateError, JointStateReader
 from tutorial_controller.resources import package_file
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.node import read_private, run_node
-from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
+from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, publisher
 
 ACTION_NAME = 'air2_control'
 CONTROL_CONFIG = package_file('config', 'air2_control.yaml')
@@ -174,8 +174,7 @@ class Air2ControlServer(ControlServer):
         for key, msg_class, callback, queue_size in (('odom', Odometry, self._on_odometry, 1),
                                                      ('imu', Imu, self._on_imu, 10),
                                                      ('joint_states', JointState, self._on_joint_states, 1)):
-            sub = rospy.Subscriber(key, msg_class, callback, queue_size=queue_size, tcp_nodelay=True)
-            self._readings.watch(key, ReaderBehind(self.tuning, sub).behind)
+            rospy.Subscriber(key, msg_class, callback, queue_size=queue_size, tcp_nodelay=True)
 
     # --- sensors (their own threads; only leaf locks) ---------------------------------------------
     def _on_odometry(self, msg):

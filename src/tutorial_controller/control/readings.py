@@ -9,9 +9,6 @@ max_gap)`` at every step it actually runs, and a sensor's silence grows by at mo
 A controller descheduled for a while (at 10x real time, 50 wall ms are 0.5 s of ROS time) wakes to a
 clock that ran ahead of readings still waiting in its sockets: counted that way, the steps it did not run
 do not count as silence. ``stop_stepping()`` (no goal) goes back to the plain age ``now - arrival``.
-And a sensor whose next message is already on its way (``watch(key, waiting)``: ``waiting()`` true while
-its reader holds a message not handed over yet, in the socket or read off it) is not silent, however old
-its last reading: its reader thread is behind.
 Each reading's arrival on the wall clock is kept too (``arrivals``), for the wall-clock liveness check.
 
 A reading's age in ROS time is also no more than its age on the wall clock times the pace of ROS time
@@ -48,7 +45,6 @@ class Readings(object):
         self._count = {s.key: 0 for s in self._sensors}
         self._wall_at = {s.key: None for s in self._sensors}
         self._silence = None   # while stepping: key -> (count seen, silence s); with self._stepped_at
-        self._waiting = {}
         self._pace = lambda: None
 
     def pace_from(self, pace):
@@ -69,10 +65,6 @@ class Readings(object):
         if pace is not None and age > 0:
             age = min(age, max(0.0, wall_now - wall_at) * pace * PACE_MARGIN)
         return age
-
-    def watch(self, key, waiting):
-        """``waiting()``: whether a message of ``key`` waits unread (its socket holds bytes)."""
-        self._waiting[key] = waiting
 
     def arrivals(self):
         """(sensor's ``silent`` name, wall time of its last message or None) for each sensor."""
@@ -140,7 +132,7 @@ class Readings(object):
                 return None, 'no %s since ROS time jumped back' % sensor.missing
             if sensor.key in silence:
                 age = min(age, silence[sensor.key][1])
-            if age > timeout and not (sensor.key in self._waiting and self._waiting[sensor.key]()):
+            if age > timeout:
                 # the wall age too: ROS time runs at the simulator's pace, and the two tell apart a dead
                 # sensor from a process that saw ROS time late
                 return None, '%s silent for %.3f s (~sensor_timeout %.3f s; its last reading came %.3f wall s ago)' % (

@@ -30,8 +30,7 @@ CPU_SECONDS = 30.0
 WARM_UP_SECONDS = 5.0
 TARGETS = {'pid_idle': 0.8, 'fuzzy_idle': 0.8, 'pid_active': 1.3, 'fuzzy_active': 1.4}
 # the features of the tuning that act on a control server's CPU (ros.tuning.door.FEATURES)
-SERVER_FEATURES = ('sync-publishers', 'sync-results', 'status-timer', 'status-list', 'clock-batching',
-                   'reader-behind')
+SERVER_FEATURES = ('sync-publishers', 'sync-results', 'status-timer', 'status-list', 'clock-batching')
 
 
 class Variant(object):

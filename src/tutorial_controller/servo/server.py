@@ -56,7 +56,7 @@ from std_msgs.msg import Float64
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
-from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
+from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, publisher
 from tutorial_controller.servo.control import COMMAND_MODES, ENCODER_TOPIC, ServoControl
 
 SERVO_PARAMS = CONTROL_PARAMS + [
@@ -82,8 +82,7 @@ class ServoActionServer(ControlServer):
         # plain, rospy's queued publishers write from threads of their own.
         self._command_pub = publisher(self.tuning, '/motor/servo', Float64, CONTROLLER_STALL_GUARD)
         self._error_pub = publisher(self.tuning, '/control/error', Vector3, CONTROLLER_STALL_GUARD)
-        encoder = rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state, queue_size=1, tcp_nodelay=True)
-        control.readings.watch('position', ReaderBehind(self.tuning, encoder).behind)
+        rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state, queue_size=1, tcp_nodelay=True)
 
     @property
     def law(self):

@@ -11,7 +11,7 @@ What the tuning does, each in one module (what it buys is measured in docs/bench
 
 - ``publishers``: synchronous publishers with TCP_NODELAY and a stall guard (plain: rospy's queued ones);
 - ``clock``: one wake-up per control step on /clock (``SO_RCVLOWAT``), the simulator's own clock;
-- ``readers``: a sensor reading in flight is not silence, batched reads, raw bytes;
+- ``readers``: batched reads of a fast topic, raw bytes;
 - ``actions``: actionlib's results synchronous, its status list bounded and its status timer replaced by
   the control thread's (the timer dies when ROS time jumps back), a pre-jump cancel-all forgotten; an
   action client without feedback.
@@ -19,7 +19,6 @@ What the tuning does, each in one module (what it buys is measured in docs/bench
 from tutorial_controller.ros.tuning.door import TUNING_PARAM, Tuning, feature
 from tutorial_controller.ros.tuning.publishers import (CONTROLLER_STALL_GUARD, SIMULATOR_STALL_GUARD, StallGuard,
                                                        make_synchronous, publisher)
-from tutorial_controller.ros.tuning.readers import ReaderBehind
 
-__all__ = ['CONTROLLER_STALL_GUARD', 'ReaderBehind', 'SIMULATOR_STALL_GUARD', 'StallGuard', 'TUNING_PARAM', 'Tuning',
+__all__ = ['CONTROLLER_STALL_GUARD', 'SIMULATOR_STALL_GUARD', 'StallGuard', 'TUNING_PARAM', 'Tuning',
            'feature', 'make_synchronous', 'publisher']

@@ -29,7 +29,6 @@ FEATURES = {
     'last-cancel': 'a cancel-all from before a jump back of ROS time forgotten',
     'clock-batching': 'one wake-up per control step on /clock',
     'clock-take-over': "the simulator's own clock",
-    'reader-behind': 'a sensor reading in flight is not silence',
     'batched-reads': 'batched reads of a fast topic',
     'raw-reads': 'raw reads of a topic (AnyMsg bytes)',
     'client-feedback': 'an action client without feedback',

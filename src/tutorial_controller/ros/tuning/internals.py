@@ -5,8 +5,8 @@ ros_comm's and actionlib's noetic-devel branches have the same attribute with th
 their sources: ros_comm 845f74602, rospy 1.16.0 and later; actionlib 3558eb3, 1.14.1; every entry is also
 in the first Noetic releases, rospy 1.15.0 and actionlib 1.13.0). One difference in behaviour: before rospy
 1.15.12 ``recv_buff`` did not take EAGAIN as "nothing yet", so the dashboard's batched reads
-(``readers.receive_batch``) need 1.15.12 or later. ``test/unit/test_tuning_internals.py`` asserts that the installed rospy and actionlib still
-have every one, so an upgrade that drops one fails ``make unit`` in seconds; at run time the feature that
+(``readers.receive_batch``) need 1.15.12 or later. ``test/unit/test_tuning_internals.py`` asserts that the
+installed rospy and actionlib still have every one, so an upgrade that drops one fails ``make unit`` in seconds; at run time the feature that
 needs it would fall back to its plain path (``door.feature``).
 """
 import collections
@@ -28,8 +28,6 @@ REQUIRED = [
     Internal('rospy.topics', '_PublisherImpl', 'add_subscriber_listener', 'attr', 'sync-publishers', True),
     Internal('rospy.impl.tcpros_base', 'TCPROSTransport', 'socket', 'source', 'sync-publishers', True),
     Internal('rospy.impl.transport', 'Transport', 'stat_bytes', 'source', 'clock-batching', True),
-    Internal('rospy.impl.tcpros_base', 'TCPROSTransport', 'header', 'source', 'reader-behind', True),
-    Internal('rospy.topics', '_SubscriberImpl', 'add_callback', 'attr', 'reader-behind', True),
     Internal('rospy.impl.simtime', None, '_clock_sub', 'source', 'clock-take-over', True),
     Internal('rospy.rostime', None, '_set_rostime', 'attr', 'clock-take-over', True),
     Internal('rospy.msg', 'AnyMsg', '_buff', 'source', 'raw-reads', True),
@@ -51,7 +49,6 @@ REQUIRED = [
              'client-feedback', True),
     Internal('actionlib.action_client', 'ActionClient', 'feedback_sub', 'source',
              'client-feedback', True),
-    Internal('rospy.impl.tcpros_base', 'TCPROSTransport', '_connection_header', 'source', 'reader-behind', True),
 ]
 
 
