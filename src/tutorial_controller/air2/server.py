@@ -1,15 +1,16 @@
 """AIR-2's scheduled fuzzy controllers as an ActionLib server (node ``air2_server``, action ``air2_control``).
 
-The ROS glue of ``motion_control.ScheduledFuzzyControl`` (switcher, stop-steer-drive sequencer and the
-three motion controllers of 8 fuzzy controllers each). A goal is the chapter's xi_G (body x_dot, y_dot,
-theta_dot); it runs until preempted, as the chapter's servers do (opt-in success with ``~goal_tolerance``).
+The rospy wiring of ``goal_control.Air2Control`` (``motion_control.ScheduledFuzzyControl``: switcher,
+stop-steer-drive sequencer and the three motion controllers of 8 fuzzy controllers each) on the package's
+control server (``ros.control_server``, the goal lifecycle's rospy adapter): odometry, IMU and joint states
+into its readings, its wheel speeds and steering angles onto the wheels' and servos' command topics. A goal
+is the chapter's xi_G (body x_dot, y_dot, theta_dot); it runs until preempted, as the chapter's servers do
+(opt-in success with ``~goal_tolerance``).
 
-Goals are taken in the goal callback (the package's control-server base, ``ros.control_server``, as for
-the servo): a new goal preempts the running one and its first step is computed at once; a control thread
-on ROS time runs the following steps. Because
-the control state (sequencer phase, servo commands) lives on across goals, a new goal at any moment -
-mid-steering included - continues from where the actuators are: the wheels only drive once every servo
-is at the new goal's angle. Every goal ends in a terminal state with a reason:
+A new goal preempts the running one within one control period. Because the control state (sequencer phase,
+servo commands) lives on across goals, a new goal at any moment, mid-steering included, continues from
+where the actuators are: the wheels only drive once every servo is at the new goal's angle. Every goal ends
+in a terminal state with a reason:
 
 * aborted: a non-finite goal or one beyond ``~max_linear_speed``/``~max_angular_speed``; odometry, IMU or
   joint_states older than ``~sensor_timeout`` (at the start or at any step); the server shutting down;
@@ -21,20 +22,14 @@ Every end but a preemption by a new goal stops the wheels (speed 0, which the si
 the servos at their last commands.
 
 A ROS time jump back (a simulator restart) aborts the active goal ("ROS time jumped back ..."), stops the
-wheels and resets the sequencer and motion controllers (the new world starts from its measured steering);
-readings received before the jump are dropped, so a new goal waits for fresh ones, and new goals on the
-new clock are taken (``ros.control_server``).
+wheels, and the next goal starts a new world from its measured steering (sequencer and motion controllers
+reset); readings received before the jump are dropped, so a new goal waits for fresh ones, and new goals on
+the new clock are taken.
 
 :ROS Parameters:
-    ``~rate`` (float, 100.0): control rate, Hz (ROS time), within [1, 1000].
-    ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or any of odom, imu,
-    joint_states makes no progress for that long.
-    ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority
-    (ahead of every normally scheduled process: a goal flood on a busy machine does not delay the
-    loop by the kernel's run queue); needs CAP_SYS_NICE or an rtprio limit, else one warning and normal
-    scheduling; 0: normal scheduling.
-    ``~transport_tuning`` (bool, true): rospy/actionlib transport tuning (``ros.tuning``); false: public API
-    only, the same behaviour at more CPU and latency.
+    ``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~transport_tuning``: every control server's
+    (``ros.control_server.CONTROL_PARAMS``, documented in ``servo.server``); the liveness timeout watches
+    ROS time and each of odom, imu, joint_states.
     ``~feedback_rate`` (float, 20.0): action feedback messages per second (a change of mode or phase is
     sent at once); 0: every control step, which costs the server CPU for no reader (docs/benchmarks.md).
     ``~sensor_timeout`` (float, 0.5): s of silence of odom, imu or joint_states that aborts the goal.
