@@ -47,7 +47,8 @@ the new clock are taken.
     ``~resteer_threshold`` (float, 0.05): rad of steering change made while driving.
     ``~imu_time_constant`` (float, 0.5): s, low-pass filter of the IMU's theta_dot.
     ``~wheel_definition``, ``~steering_definition`` (str, config/fuzzy/air2_wheel_speed.yaml,
-    config/fuzzy/air2_steering.yaml): the fuzzy definitions, YAML or fuzzylite .fll (QtFuzzyLite).
+    config/fuzzy/air2_steering.yaml): the fuzzy definitions, YAML, fuzzylite .fll (QtFuzzyLite), MATLAB .fis
+    or IEC 61131-7 .fcl.
     ``~gains`` (dict, the tuned gains of config/air2_control.yaml): per mode, ``{wheel: g, steering: g}``
     replacing a definition's law gain ({}: the definitions' own law gains).
     ``~goal_tolerance`` (float, 0.0): fraction of each commanded component; > 0 enables success once the

@@ -2,12 +2,13 @@
 
 The generic ``ServoActionServer`` (the same goals, feedback, /control/error, tolerance/settle and
 bad-input handling as the PID server) runs the ``IncrementalFuzzyLaw`` on a controller compiled from a
-definition file (config/fuzzy/servo.yaml by default; a QtFuzzyLite ``.fll`` works too). The law's output is the servo's target angle, so
+definition file (config/fuzzy/servo.yaml by default; QtFuzzyLite's ``.fll``, MATLAB's ``.fis`` and IEC
+61131-7 ``.fcl`` work too). The law's output is the servo's target angle, so
 ``~command_mode`` defaults to position here (on velocity commands it does not converge cleanly).
 
 :ROS Parameters:
-    ``~definition`` (str, ''): path of the fuzzy definition, YAML (.yaml/.yml) or fuzzylite FLL (.fll, as
-    QtFuzzyLite saves it); '' = the package's config/fuzzy/servo.yaml. A file the engine cannot run is
+    ``~definition`` (str, ''): path of the fuzzy definition, by its extension: YAML (.yaml/.yml), fuzzylite
+    FLL (.fll, as QtFuzzyLite saves it), MATLAB FIS (.fis) or IEC 61131-7 FCL (.fcl); '' = the package's config/fuzzy/servo.yaml. A file the engine cannot run is
     refused at start with one message naming the feature and its line (the node exits, status 2).
     ``~out_of_range`` (str, 'zero'): 'zero' (an input outside its range fires nothing: fuzzylite, the
     original) or 'clamp' (the input is clamped to the range: scikit-fuzzy).
@@ -30,7 +31,7 @@ from tutorial_controller.servo.control import COMMAND_MODES
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
 
 DEFINITION_PARAMS = [
-    Param('definition', '', str, None, 'fuzzy definition .yaml or .fll; empty = config/fuzzy/servo.yaml'),
+    Param('definition', '', str, None, 'fuzzy definition .yaml, .fll, .fis or .fcl; empty = config/fuzzy/servo.yaml'),
     Param('out_of_range', 'zero', str, one_of(*OUT_OF_RANGE_MODES)),
 ]
 # The fuzzy law drives a position servo: same servo params as the PID server, position commands by default.
