@@ -8,7 +8,7 @@ from geometry_msgs.msg import Twist
 from tutorial_controller.lab import air2_experiment as experiment
 from tutorial_controller.air2.client import twist_problem
 from tutorial_controller.air2.goal_control import relative_error
-from tutorial_controller.air2.server import _is_gains
+from tutorial_controller.air2.server_settings import _is_gains
 
 R, WHEEL = 7.5, 0.05
 AXES = experiment.AXES

@@ -16,8 +16,10 @@ ROOT = os.path.join(os.path.dirname(__file__), '..', '..')
 
 
 def fuzzy_node_specs(module):
+    from tutorial_controller.servo.control import with_command_mode
+    from tutorial_controller.servo.fuzzy_settings import DEFINITION_PARAMS, law_params
     definition = load_definition(package_definition_path('servo'))
-    return module.DEFINITION_PARAMS + module.law_params(definition) + module.FUZZY_SERVO_PARAMS
+    return DEFINITION_PARAMS + law_params(definition) + with_command_mode(module.SERVO_PARAMS, 'position')
 
 
 NODES = {   # module -> its specs
@@ -128,7 +130,8 @@ def test_dashboard_docs_table_matches_the_specs():
 
 
 def test_pid_cfg_defaults_and_bounds_are_the_specs():
-    from tutorial_controller.servo.pid_node import GAIN_MAX, NODE_PARAMS
+    from tutorial_controller.servo.pid_node import NODE_PARAMS
+    from tutorial_controller.servo.pid_params import GAIN_MAX
     specs = {spec.name: spec for spec in NODE_PARAMS}
     text = open(os.path.join(ROOT, 'cfg', 'Pid.cfg')).read()
     entries = re.findall(r'gen\.add\("(\w+)",\s*double_t,\s*0,\s*"[^"]*",\s*([-\d.e]+),\s*([-\d.e]+),\s*([-\d.e]+)\)',

@@ -4,7 +4,8 @@ The ROS glue of ``motion_control.ScheduledFuzzyControl`` (switcher, stop-steer-d
 three motion controllers of 8 fuzzy controllers each). A goal is the chapter's xi_G (body x_dot, y_dot,
 theta_dot); it runs until preempted, as the chapter's servers do (opt-in success with ``~goal_tolerance``).
 
-Goals are taken in the goal callback (the package's control-server base, ``ros.control_server``, as for
+The params, the controller and the sensor handling are ``air2.server_settings``' (the rclpy server,
+``air2.ros2_server``, shares them). Goals are taken in the goal callback (the package's control-server base, ``ros.control_server``, as for
 the servo): a new goal preempts the running one and its first step is computed at once; a control thread
 on ROS time runs the following steps. Because
 the control state (sequencer phase, servo commands) lives on across goals, a new goal at any moment -
@@ -68,86 +69,21 @@ new clock are taken (``ros.control_server``).
 :Action: ``air2_control`` (MotionControl): goal xi_G, feedback xi_R (the active controller's feedback),
     mode, phase and per-wheel set-points, result ``ok``.
 """
-import math
-import threading
-
 import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller import params as P
-from tutorial_controller.air2 import motion_control as mc
-from tutorial_controller.air2.filters import LowPass, SampleClock
-from tutorial_controller.air2.kinematics import (GEOMETRY_PARAMS, STEER_COMMAND, STEER_JOINTS, WHEEL_COMMAND,
-                                                 WHEEL_JOINTS, WHEELS, CrossKinematics)
-from tutorial_controller.air2.sequencer import StopSteerDrive
 from tutorial_controller.air2.goal_control import SENSORS, Air2Control
-from tutorial_controller.air2.switcher import Switcher
-from tutorial_controller.joint_state import JointStateError, JointStateReader
-from tutorial_controller.resources import package_file
+from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
+from tutorial_controller.air2.server_settings import (ACTION_NAME, AIR2_SETTINGS, Air2Inputs,  # noqa: F401
+                                                      build_control)
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.node import read_private, run_node
 from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
 
-ACTION_NAME = 'air2_control'
-CONTROL_CONFIG = package_file('config', 'air2_control.yaml')
-
-
-def tuned_gains(path=CONTROL_CONFIG):
-    """The per-mode law gains tuned for the shipped definitions (config/air2_control.yaml's ``gains``)."""
-    import yaml
-    with open(path) as config:
-        return yaml.safe_load(config)['gains']
-
-
-def _is_file(value):
-    import os
-    return None if os.path.isfile(value) else 'no such file'
-
-
-def _is_gains(value):
-    if not isinstance(value, dict):
-        return 'must be a mapping mode -> {wheel: gain, steering: gain}'
-    for mode, gains in value.items():
-        if mode not in mc.MOTION_MODES or not isinstance(gains, dict) or set(gains) - {'wheel', 'steering'}:
-            return 'entry %r: expected one of %s -> {wheel: g, steering: g}' % (mode, ', '.join(mc.MOTION_MODES))
-        for gain in gains.values():
-            if isinstance(gain, bool) or not isinstance(gain, (int, float)) or not (math.isfinite(gain) and gain > 0):
-                return 'entry %r: gains must be finite numbers > 0' % mode
-    return None
-
-
-SERVER_PARAMS = CONTROL_PARAMS + [
-    P.Param('feedback_rate', 20.0, float, P.non_negative, 'action feedback per s; 0: every step'),
-    P.Param('sensor_timeout', 0.5, float, P.positive, 's of sensor silence that aborts a goal'),
-    P.Param('linear_threshold', 0.002, float, P.positive, 'm/s'),
-    P.Param('angular_threshold', 0.005, float, P.positive, 'rad/s'),
-    P.Param('max_linear_speed', 0.1, float, P.positive, 'm/s'),
-    P.Param('max_angular_speed', 0.2, float, P.positive, 'rad/s'),
-    P.Param('max_wheel_speed', 4.0, float, P.positive, 'rad/s'),
-    P.Param('stop_speed', 0.05, float, P.positive, 'rad/s'),
-    P.Param('stop_timeout', 1.0, float, P.non_negative, 's; 0: wait for the encoders for ever'),
-    P.Param('steer_tolerance', 0.03, float, P.positive, 'rad'),
-    P.Param('resteer_threshold', 0.05, float, P.positive, 'rad'),
-    P.Param('imu_time_constant', 0.5, float, P.positive, 's'),
-    P.Param('wheel_definition', package_file('config', 'fuzzy', 'air2_wheel_speed.yaml'), str, _is_file),
-    P.Param('steering_definition', package_file('config', 'fuzzy', 'air2_steering.yaml'), str, _is_file),
-    P.Param('gains', P.Lazy(tuned_gains), dict, _is_gains, 'mode -> {wheel, steering} law gains'),
-    P.Param('goal_tolerance', 0.0, float, P.non_negative, 'fraction of the set-point; 0: until preempted'),
-    P.Param('settle_time', 1.0, float, P.non_negative, 's'),
-] + GEOMETRY_PARAMS
-
-
-def build_control(settings):
-    """The pure controller from validated settings (also used by the bench)."""
-    kinematics = CrossKinematics(settings['half_span'], settings['wheel_radius'])
-    switcher = Switcher(settings['linear_threshold'], settings['angular_threshold'],
-                        settings['max_linear_speed'], settings['max_angular_speed'])
-    sequencer = StopSteerDrive(settings['stop_speed'], settings['steer_tolerance'], settings['resteer_threshold'],
-                               settings['stop_timeout'])
-    return mc.build(kinematics, switcher, sequencer, settings['wheel_definition'],
-                    settings['steering_definition'], settings['gains'], settings['max_wheel_speed'])
+SERVER_PARAMS = CONTROL_PARAMS + AIR2_SETTINGS
 
 
 class Air2ControlServer(ControlServer):
@@ -164,10 +100,7 @@ class Air2ControlServer(ControlServer):
         ControlServer.__init__(self, ACTION_NAME, MotionControlAction, goal_control, self._send, settings,
                                '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % settings['rate'])
         self._readings = goal_control.readings
-        self._imu_lock = threading.Lock()      # leaf lock of the IMU filter's state
-        self._imu_filter = LowPass(settings['imu_time_constant'])
-        self._imu_clock = SampleClock()        # the filter's dt: header stamps, else reception times
-        self._joint_reader = JointStateReader(STEER_JOINTS + WHEEL_JOINTS)
+        self._inputs = Air2Inputs(goal_control.readings, settings)
         guard = CONTROLLER_STALL_GUARD
         self._wheel_pubs = [publisher(self.tuning, WHEEL_COMMAND % w, Float64, guard) for w in WHEELS]
         self._steer_pubs = [publisher(self.tuning, STEER_COMMAND % w, Float64, guard) for w in WHEELS]
@@ -180,34 +113,18 @@ class Air2ControlServer(ControlServer):
     # --- sensors (their own threads; only leaf locks) ---------------------------------------------
     def _on_odometry(self, msg):
         twist = msg.twist.twist
-        xi = (twist.linear.x, twist.linear.y, twist.angular.z)
-        if not all(math.isfinite(v) for v in xi):
-            rospy.logwarn_throttle(WARN_PERIOD, '%s: non-finite odometry %r ignored' % (rospy.get_name(), xi))
-            return
-        self._readings.put('odom', xi, rospy.get_rostime().to_sec())
+        self._warn(self._inputs.odometry((twist.linear.x, twist.linear.y, twist.angular.z),
+                                         rospy.get_rostime().to_sec()))
 
     def _on_imu(self, msg):
-        received = rospy.get_rostime().to_sec()
-        with self._imu_lock:
-            dt = self._imu_clock.step(msg.header.stamp.to_sec(), received)
-            if dt is None:   # time jumped back: restart the filter
-                self._imu_filter.reset()
-                dt = 0.0
-            value = self._imu_filter.update(msg.angular_velocity.z, dt)
-        if value is None:
-            rospy.logwarn_throttle(WARN_PERIOD, '%s: non-finite IMU theta_dot ignored' % rospy.get_name())
-            return
-        self._readings.put('imu', value, received)
+        self._warn(self._inputs.imu(msg.header.stamp.to_sec(), msg.angular_velocity.z, rospy.get_rostime().to_sec()))
 
     def _on_joint_states(self, msg):
-        try:
-            joints = self._joint_reader.read(msg.name, position=msg.position, velocity=msg.velocity)
-        except JointStateError as error:
-            rospy.logwarn_throttle(WARN_PERIOD, '%s: joint_states ignored: %s' % (rospy.get_name(), error))
-            return
-        steers = len(STEER_JOINTS)
-        reading = (joints['position'][:steers], joints['velocity'][:steers], joints['velocity'][steers:])
-        self._readings.put('joint_states', reading, rospy.get_rostime().to_sec())
+        self._warn(self._inputs.joint_states(msg.name, msg.position, msg.velocity, rospy.get_rostime().to_sec()))
+
+    def _warn(self, problem):
+        if problem:
+            rospy.logwarn_throttle(WARN_PERIOD, '%s: %s' % (rospy.get_name(), problem))
 
     # --- the control thread -----------------------------------------------------------------------
     def _send(self, output):

@@ -14,42 +14,33 @@ pure ``control.lifecycle.GoalLifecycle``'s; this module only translates:
   the law's step included, runs in that one thread, under ``lock``, which a law's owner also takes to
   change it live (dynamic_reconfigure);
 - the control thread is woken when ROS time reaches the next step (``StepClock``), when an event comes,
-  and every ``LIVENESS_POLL_S`` wall s while a goal runs; the action status goes out from it too
-  (``ActionStatus``);
+  and every ``control_loop.LIVENESS_POLL_S`` wall s while a goal runs; the action status goes out from it too
+  (``ActionStatus``). The thread itself is the pure ``control.control_loop.ControlLoop``, which the rclpy
+  adapter (``ros2.control_server``) shares;
 - at shutdown the active goal ends ABORTED and the safe command goes out.
 
-Params every server reads (``CONTROL_PARAMS``, documented in each node): ``~rate`` within [``RATE_MIN``,
-``RATE_MAX``] Hz, ``~liveness_timeout`` (wall s), ``~realtime_priority`` (0: normal scheduling; 1-99: every
+Params every server reads (``CONTROL_PARAMS``: ``control.server_params.SERVER_PARAMS`` and the tuning's,
+documented in each node): ``~rate`` within [1, 1000] Hz, ``~liveness_timeout`` (wall s), ``~realtime_priority`` (0: normal scheduling; 1-99: every
 thread of the server on ``SCHED_RR``, see ``ros.realtime``) and ``~transport_tuning`` (``ros.tuning``).
 """
-import collections
 import threading
-import time
 
 import actionlib
 import rospy
 
-from tutorial_controller.control.lifecycle import Accept, Command, End, Feedback, GoalLifecycle, Log, Outcome
+from tutorial_controller.control.control_loop import ControlLoop
+from tutorial_controller.control.lifecycle import GoalLifecycle, Outcome
 from tutorial_controller.control.log_lines import LogLines
-from tutorial_controller.params import Param, positive, within
+from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.ros.action_status import ActionStatus
 from tutorial_controller.ros.node import use_realtime
-from tutorial_controller.ros.realtime import priority_param
 from tutorial_controller.ros.step_clock import StepClock
 from tutorial_controller.ros.tuning import TUNING_PARAM, Tuning
 
 WARN_PERIOD = 5.0   # s between repeated warnings about bad sensor messages (rospy's throttle: ROS time)
-RATE_MIN, RATE_MAX = 1.0, 1000.0   # Hz: below, one step a second is no control; above, rospy cannot keep up
-LIVENESS_POLL_S = 0.1   # wall s between liveness checks while a goal runs and ROS time stands still
-IDLE_POLL_S = 1.0       # wall s between looks at the clock without a goal (a jump back wakes it at once)
 SHUTDOWN_LOG_S = 0.5    # wall s the shutdown waits for the goal-end lines still to be written
 
-CONTROL_PARAMS = [
-    Param('rate', 100.0, float, within(RATE_MIN, RATE_MAX), 'control rate, Hz (ROS time)'),
-    Param('liveness_timeout', 2.0, float, positive, 'wall s without ROS time or sensor progress that abort a goal'),
-    priority_param("the server's"),
-    TUNING_PARAM,
-]
+CONTROL_PARAMS = SERVER_PARAMS + [TUNING_PARAM]
 
 
 def describe_goal(goal):
@@ -59,7 +50,7 @@ def describe_goal(goal):
     return values[0] if len(values) == 1 else '(%s)' % ', '.join(values)
 
 
-class ControlServer(object):
+class ControlServer(ControlLoop):
     """See the module docstring. ``ready_text``: what the ready line says of the server."""
 
     def __init__(self, action_name, action_class, controller, send, settings, ready_text=''):
@@ -70,20 +61,19 @@ class ControlServer(object):
         self._ready_text = ready_text or '%.0f Hz' % settings['rate']
         self._realtime_priority = settings['realtime_priority']
         period_ns = int(round(1e9 / settings['rate']))
-        self._lifecycle = GoalLifecycle(controller, period_ns, settings['liveness_timeout'], describe_goal)
-        self._liveness_poll = min(LIVENESS_POLL_S, settings['liveness_timeout'] / 4.0)
         spec = action_class()
         self._result_class = type(spec.action_result.result)
         self._feedback_class = type(spec.action_feedback.feedback)
         self._server = actionlib.ActionServer(action_name, action_class, self._on_goal, self._on_cancel,
                                               auto_start=False)
         self._status = ActionStatus(self._server, self.tuning)
-        self._clock = StepClock(period_ns, self.tuning)
-        controller.readings.pace_from(self._clock.pace)
-        self._events = collections.deque()   # from actionlib's threads; append and popleft are atomic
+        clock = StepClock(period_ns, self.tuning)
+        controller.readings.pace_from(clock.pace)
+        ControlLoop.__init__(self, GoalLifecycle(controller, period_ns, settings['liveness_timeout'], describe_goal),
+                             clock, settings['liveness_timeout'])
         self._lines = LogLines('%s_log' % action_name, self._write_line)
-        self.lock = threading.Lock()
-        self._thread = threading.Thread(target=self._run, name='%s_loop' % action_name, daemon=True)
+        self._thread = threading.Thread(target=self.run, args=(lambda: not rospy.is_shutdown(),),
+                                        name='%s_loop' % action_name, daemon=True)
 
     def start(self):
         rospy.on_shutdown(self._on_shutdown)
@@ -97,48 +87,17 @@ class ControlServer(object):
 
     # --- actionlib's threads: hand over, wake --------------------------------------------------------------
     def _on_goal(self, handle):
-        self._events.append(('goal', handle))
-        self._clock.wake()
+        goal_id = handle.get_goal_id()
+        self.goal(goal_id.id, handle, handle.get_goal(), goal_id.stamp.secs * 1000000000 + goal_id.stamp.nsecs)
 
     def _on_cancel(self, handle):
-        self._events.append(('cancel', handle))
-        self._clock.wake()
+        self.cancel(handle.get_goal_id().id, handle)
 
     # --- the control thread ------------------------------------------------------------------------------
-    def _run(self):
-        while not rospy.is_shutdown():
-            with self.lock:
-                if self._lifecycle.shutting_down:
-                    return
-                due, timeout = self._next_wake()
-            self._clock.wait(due, timeout)
-            with self.lock:
-                self._handle_events()
+    def _status_due_ns(self):
+        return self._status.due_ns()
 
-    def _next_wake(self):
-        """(ROS ns of the next wake-up or None, wall timeout): a goal's wake-ups are its steps only."""
-        lifecycle = self._lifecycle
-        if self._events or (lifecycle.active is None and lifecycle.waiting_for_step()):
-            return None, 0.0
-        timeout = self._liveness_poll if lifecycle.active is not None else IDLE_POLL_S
-        return lifecycle.wake_up_ns(self._status.due_ns()), timeout
-
-    def _handle_events(self):
-        lifecycle, actions = self._lifecycle, []
-        jump = self._clock.take_jump()
-        if jump is not None:
-            actions += self._time_jumped(jump)
-        now_ns = self._clock.now_ns()
-        while self._events:
-            kind, handle = self._events.popleft()
-            goal_id = handle.get_goal_id()
-            if kind == 'goal':
-                stamp_ns = goal_id.stamp.secs * 1000000000 + goal_id.stamp.nsecs
-                actions += lifecycle.goal_received(goal_id.id, handle, handle.get_goal(), stamp_ns, now_ns)
-            else:
-                actions += lifecycle.cancel_requested(goal_id.id)
-        actions += lifecycle.tick(now_ns, time.monotonic())
-        self._carry_out(actions)
+    def _beat(self, now_ns):
         self._status.beat(now_ns)
 
     def _time_jumped(self, now_ns):
@@ -147,19 +106,11 @@ class ControlServer(object):
         self._status.after_jump(now)
         return self._lifecycle.clock_jumped(now_ns)
 
-    def _carry_out(self, actions):
-        for action in actions:
-            kind = type(action)
-            if kind is Command:
-                self._send(action.payload)
-            elif kind is Feedback:
-                action.handle.publish_feedback(self._feedback_class(**action.payload))
-            elif kind is Accept:
-                action.handle.set_accepted('goal accepted')
-            elif kind is End:
-                self._end(action.handle, action.outcome, action.reason)
-            elif kind is Log:
-                self._lines.line(action.kind, action.error, action.text)
+    def _feedback(self, handle, payload):
+        handle.publish_feedback(self._feedback_class(**payload))
+
+    def _accept(self, handle):
+        handle.set_accepted('goal accepted')
 
     def _end(self, handle, outcome, reason):
         result = self._result_class()
@@ -175,7 +126,4 @@ class ControlServer(object):
         (rospy.logerr if error else rospy.loginfo)('%s: %s', rospy.get_name(), text)
 
     def _on_shutdown(self):
-        with self.lock:
-            self._carry_out(self._lifecycle.shutdown())
-        self._clock.wake()
-        self._lines.flush(SHUTDOWN_LOG_S)
+        self.shut_down(SHUTDOWN_LOG_S)

@@ -14,14 +14,13 @@ socket's low-water mark to the messages still to come before the next step (at m
 them; without a goal one period, so a goal never waits longer than that for its second step). Only the
 receive thread sets the mark, after each batch: a mark lowered while a read waits does not shorten that
 read (Linux fixed its target when it began), so one set from the control thread could only come late.
-On wall time it waits on a condition with the time left to the step as timeout.
+On wall time it waits on a condition with the time left to the step as timeout. The waiting, the jumps and
+the pace are ``control.step_alarm.StepAlarm``'s (the rclpy adapter's clock is the same alarm).
 """
-import threading
-import time
-
 import rospy
 
-from tutorial_controller.control.timing import ClockPace, ClockPeriod, JumpDetector, messages_until
+from tutorial_controller.control.step_alarm import StepAlarm
+from tutorial_controller.control.timing import ClockPeriod, messages_until
 from tutorial_controller.ros.tuning.clock import CLOCK_MESSAGE_BYTES, ClockBatching
 
 
@@ -29,20 +28,13 @@ def _ns(t):
     return t.secs * 1000000000 + t.nsecs
 
 
-class StepClock(object):
+class StepClock(StepAlarm):
     def __init__(self, period_ns, tuning, use_sim_time=None):
-        self.period_ns = int(period_ns)
         if use_sim_time is None:
             use_sim_time = bool(rospy.get_param('/use_sim_time', False))
-        self.use_sim_time = use_sim_time
-        self._cond = threading.Condition()
-        self._due = None
-        self._woken = False
-        self._jumps = JumpDetector()
-        self._jump = None          # ns of a jump back not yet taken
+        StepAlarm.__init__(self, period_ns, use_sim_time, lambda: _ns(rospy.get_rostime()))
         self._mark = None          # messages per wake-up last set
         self._clock_period = ClockPeriod(CLOCK_MESSAGE_BYTES)
-        self._pace = ClockPace()
         self._batching = None
         if use_sim_time:
             from rosgraph_msgs.msg import Clock
@@ -51,17 +43,11 @@ class StepClock(object):
 
     # --- the receive thread of /clock --------------------------------------------------------------
     def _on_clock(self, msg):
-        now = _ns(msg.clock)
-        wall = time.monotonic()
-        with self._cond:
-            self._pace.observe(wall, now)
-            if self._jumps.observe(now):
-                self._jump = now
-                self._cond.notify_all()
-            if self._batching.on:
-                self._set_mark(now)
-            if self._due is not None and now >= self._due:
-                self._cond.notify_all()
+        self.on_clock(_ns(msg.clock))
+
+    def _after_clock(self, now):
+        if self._batching.on:
+            self._set_mark(now)
 
     def _set_mark(self, now):
         """With ``_cond`` held: the receive thread's next wake-up at the next step."""
@@ -78,51 +64,3 @@ class StepClock(object):
         if mark != self._mark:
             self._batching.set_mark(mark)
             self._mark = mark
-
-    # --- the control thread ------------------------------------------------------------------------
-    def now_ns(self):
-        with self._cond:
-            now = self._now()
-            if not self.use_sim_time and self._jumps.observe(now):
-                self._jump = now
-            return now
-
-    def _now(self):
-        """With ``_cond`` held: the latest /clock this clock has seen on sim time (rospy's until then)."""
-        if self.use_sim_time and self._jumps.latest_ns is not None:
-            return self._jumps.latest_ns
-        return _ns(rospy.get_rostime())
-
-    def wait(self, due_ns, wall_timeout):
-        deadline = None if wall_timeout is None else time.monotonic() + wall_timeout
-        with self._cond:
-            self._due = due_ns
-            while not self._woken and self._jump is None:
-                now = self._now()
-                if due_ns is not None and now >= due_ns:
-                    break
-                timeout = None if deadline is None else deadline - time.monotonic()
-                if not self.use_sim_time and due_ns is not None:
-                    to_step = (due_ns - now) / 1e9
-                    timeout = to_step if timeout is None else min(timeout, to_step)
-                if timeout is not None and timeout <= 0:
-                    break
-                self._cond.wait(timeout)
-            self._woken = False
-
-    def wake(self):
-        with self._cond:
-            self._woken = True
-            self._cond.notify_all()
-
-    def pace(self):
-        if not self.use_sim_time:
-            return 1.0
-        with self._cond:
-            return self._pace.pace()
-
-    def take_jump(self):
-        """The time (ns) ROS time jumped back to, once, or None."""
-        with self._cond:
-            jump, self._jump = self._jump, None
-            return jump

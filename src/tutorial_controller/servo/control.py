@@ -1,5 +1,7 @@
 """The servo's goal control, pure (no middleware): whether a goal can be run, one control step of a law,
-the settle check, the command that leaves the actuator safe. ``servo.server`` wires it to rospy.
+the settle check, the command that leaves the actuator safe, and the servo's params (``SERVO_SETTINGS``,
+which every servo server reads beside its middleware's server params). ``servo.server`` wires it to rospy,
+``servo.ros2_server`` to rclpy.
 """
 import collections
 import math
@@ -8,6 +10,7 @@ from tutorial_controller.control.controller import Controller
 from tutorial_controller.control.lifecycle import Outcome, Step
 from tutorial_controller.control.readings import Readings, Sensor
 from tutorial_controller.control.settle import SettleCheck
+from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
 
 COMMAND_MODES = ('velocity', 'position')
 
@@ -34,6 +37,22 @@ def safe_command(command_mode, measurement):
 
 
 ENCODER_TOPIC = '/sensor/encoder/servo'
+COMMAND_TOPIC, ERROR_TOPIC = '/motor/servo', '/control/error'
+
+SERVO_SETTINGS = [
+    Param('joint_name', 'servo_joint', str, lambda v: None if v else 'must not be empty'),
+    Param('command_mode', 'velocity', str, one_of(*COMMAND_MODES)),
+    Param('position_limits', [-math.pi, math.pi], list, ordered_pair),
+    Param('sensor_timeout', 0.5, float, positive, 's of encoder silence that aborts a goal'),
+    Param('goal_tolerance', 0.0, float, non_negative, 'rad; 0 = run until preempted'),
+    Param('settle_time', 0.5, float, non_negative, 's within goal_tolerance to succeed'),
+]
+
+
+def with_command_mode(specs, default):
+    """``specs`` with ``command_mode`` defaulting to ``default`` (the fuzzy law drives a position servo)."""
+    return [Param('command_mode', default, str, one_of(*COMMAND_MODES)) if p.name == 'command_mode' else p
+            for p in specs]
 
 
 class ServoOutput(collections.namedtuple('ServoOutput', 'command error')):

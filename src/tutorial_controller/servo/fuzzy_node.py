@@ -16,66 +16,32 @@ definition file (config/fuzzy/servo.yaml by default; a QtFuzzyLite ``.fll`` work
     Plus every ``servo.server.SERVO_PARAMS`` entry (``~rate``, ``~liveness_timeout``, ``~realtime_priority``, ``~transport_tuning``, ``~joint_name``, ``~command_mode``
     (default 'position' here), ``~position_limits``, ``~sensor_timeout``, ``~goal_tolerance``, ``~settle_time``).
 
-Topics: see ``servo.server`` (/sensor/encoder/servo in; /motor/servo, /control/error out).
+Topics: see ``servo.server`` (/sensor/encoder/servo in; /motor/servo, /control/error out). The params and
+the law are ``servo.fuzzy_settings``', which the rclpy node shares.
 """
-import math
-
 import rospy
 
-from tutorial_controller.fuzzy import (OUT_OF_RANGE_MODES, IncrementalFuzzyLaw, compile_definition, load_definition,
-                                       package_definition_path)
-from tutorial_controller.params import Param, ParamError, one_of, ordered_limits, positive
 from tutorial_controller.ros.node import read_private, run_node
-from tutorial_controller.servo.control import COMMAND_MODES
+from tutorial_controller.servo import fuzzy_settings
+from tutorial_controller.servo.fuzzy_settings import make_law, position_warning, ready_text
 from tutorial_controller.servo.server import SERVO_PARAMS, ServoActionServer
-
-DEFINITION_PARAMS = [
-    Param('definition', '', str, None, 'fuzzy definition .yaml or .fll; empty = config/fuzzy/servo.yaml'),
-    Param('out_of_range', 'zero', str, one_of(*OUT_OF_RANGE_MODES)),
-]
-# The fuzzy law drives a position servo: same servo params as the PID server, position commands by default.
-FUZZY_SERVO_PARAMS = [Param('command_mode', 'position', str, one_of(*COMMAND_MODES)) if p.name == 'command_mode'
-                      else p for p in SERVO_PARAMS]
-
-
-def law_params(definition):
-    """The law's params, their defaults taken from the definition's law section (limits it leaves open
-    default to the servo's +-pi: a position command must be finite)."""
-    low, high = (limit if math.isfinite(limit) else math.copysign(math.pi, limit) for limit in definition.law_limits)
-    return [Param('gain', definition.law_gain, float, positive, 'output increment per unit of fuzzy output'),
-            Param('output_min', low), Param('output_max', high)]
 
 
 def load_settings(read=read_private):
     """(definition, settings) from the node's private params; ParamError on anything unusable."""
-    first = read(DEFINITION_PARAMS)
-    path = first['definition'] or package_definition_path('servo')
-    try:
-        definition = load_definition(path).with_out_of_range(first['out_of_range'])
-    except (OSError, ValueError) as error:
-        raise ParamError('~definition %r: %s' % (path, error))
-    settings = dict(first, definition=path)
-    settings.update(read(law_params(definition) + FUZZY_SERVO_PARAMS))
-    ordered_limits(settings['output_min'], settings['output_max'])
-    return definition, settings
-
-
-def make_law(definition, settings):
-    return IncrementalFuzzyLaw(compile_definition(definition), gain=settings['gain'],
-                               limits=(settings['output_min'], settings['output_max']))
+    return fuzzy_settings.load_settings(read, SERVO_PARAMS)
 
 
 def make_server():
     from tutorial_controller.msg import FuzzyControlAction
     definition, settings = load_settings()
     law = make_law(definition, settings)
-    if settings['command_mode'] != 'position':
-        rospy.logwarn('%s: the fuzzy law outputs a target angle; ~command_mode %s will not hold it',
-                      rospy.get_name(), settings['command_mode'])
+    warning = position_warning(settings)
+    if warning:
+        rospy.logwarn('%s: %s', rospy.get_name(), warning)
     server = ServoActionServer('fuzzy_control', FuzzyControlAction, law, settings)
     server.start()
-    rospy.loginfo('%s: fuzzy controller %r from %s (out_of_range %s, gain %.6g)', rospy.get_name(),
-                  definition.name, settings['definition'], definition.out_of_range, settings['gain'])
+    rospy.loginfo('%s: %s', rospy.get_name(), ready_text(definition, settings))
     return server
 
 

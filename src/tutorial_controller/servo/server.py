@@ -46,27 +46,17 @@ goals on the new clock.
     ``/control/error`` (geometry_msgs/Vector3): x setpoint, y feedback, z error, every step.
 :Action: ``<action_name>`` with goal ``position``, feedback ``position``, result ``ok``.
 """
-import math
-
 import rospy
 from geometry_msgs.msg import Vector3
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.joint_state import JointStateReader, read_joint
-from tutorial_controller.params import Param, non_negative, one_of, ordered_pair, positive
 from tutorial_controller.ros.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
 from tutorial_controller.ros.tuning import CONTROLLER_STALL_GUARD, ReaderBehind, publisher
-from tutorial_controller.servo.control import COMMAND_MODES, ENCODER_TOPIC, ServoControl
+from tutorial_controller.servo.control import COMMAND_TOPIC, ENCODER_TOPIC, ERROR_TOPIC, SERVO_SETTINGS, ServoControl
 
-SERVO_PARAMS = CONTROL_PARAMS + [
-    Param('joint_name', 'servo_joint', str, lambda v: None if v else 'must not be empty'),
-    Param('command_mode', 'velocity', str, one_of(*COMMAND_MODES)),
-    Param('position_limits', [-math.pi, math.pi], list, ordered_pair),
-    Param('sensor_timeout', 0.5, float, positive, 's of encoder silence that aborts a goal'),
-    Param('goal_tolerance', 0.0, float, non_negative, 'rad; 0 = run until preempted'),
-    Param('settle_time', 0.5, float, non_negative, 's within goal_tolerance to succeed'),
-]
+SERVO_PARAMS = CONTROL_PARAMS + SERVO_SETTINGS
 
 
 class ServoActionServer(ControlServer):
@@ -80,8 +70,8 @@ class ServoActionServer(ControlServer):
         self._joint_reader = JointStateReader([settings['joint_name']])
         # A stalled subscriber cannot block the control step: tuned, its writes time out (the stall guard);
         # plain, rospy's queued publishers write from threads of their own.
-        self._command_pub = publisher(self.tuning, '/motor/servo', Float64, CONTROLLER_STALL_GUARD)
-        self._error_pub = publisher(self.tuning, '/control/error', Vector3, CONTROLLER_STALL_GUARD)
+        self._command_pub = publisher(self.tuning, COMMAND_TOPIC, Float64, CONTROLLER_STALL_GUARD)
+        self._error_pub = publisher(self.tuning, ERROR_TOPIC, Vector3, CONTROLLER_STALL_GUARD)
         encoder = rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state, queue_size=1, tcp_nodelay=True)
         control.readings.watch('position', ReaderBehind(self.tuning, encoder).behind)
 
