@@ -200,10 +200,11 @@ MUTANTS = [
            "        return self.enabled and name not in self._off",
            "        return name not in self._off",
            ['test/unit/test_tuning_internals.py'], '~transport_tuning false still reaches into rospy'),
-    Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'ros/step_clock.py',
+    Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'control/step_alarm.py',
            "            self._due = due_ns\n",
            "            self._due = due_ns\n"
-           "            if self._batching is not None and self._batching.on and self._jumps.latest_ns is not None:\n"
+           "            if getattr(self, '_batching', None) is not None and self._batching.on \\\n"
+           "                    and self._jumps.latest_ns is not None:\n"
            "                self._set_mark(self._jumps.latest_ns)\n",
            ['step_clock_wake.test'], "the control thread lowers /clock's mark under the receive thread's "
            'waiting read: a wake-up a tick early comes 9 ticks late'),
@@ -224,8 +225,8 @@ MUTANTS = [
            ['action_goals_freed.test'], 'finished goals wait for a full GC (their tracker-deleter cycle)'),
     # --- nothing waits on the terminal ---------------------------------------------------------------
     Mutant('client-line-in-actionlib-thread', SRC + 'ros/goal_client.py',
-           "        self._lines.put(rospy.loginfo, 'Goal just went active...')",
-           "        rospy.loginfo('Goal just went active...')",
+           "    def _on_active(self):\n        self._lines.active()\n",
+           "    def _on_active(self):\n        rospy.loginfo('Goal just went active...')\n",
            ['terminal_stopped.test'], "the client's active line written in actionlib's status thread: a stopped "
            'terminal holds it, and the transitions of the goals sent meanwhile are missed'),
     Mutant('sim-warning-in-the-loop', SRC + 'ros/simulator.py',

@@ -6,7 +6,7 @@ import pytest
 from geometry_msgs.msg import Twist
 
 from tutorial_controller.lab import air2_experiment as experiment
-from tutorial_controller.air2.client import twist_problem
+from tutorial_controller.air2.goal_control import twist_problem
 from tutorial_controller.air2.goal_control import relative_error
 from tutorial_controller.air2.server_settings import _is_gains
 

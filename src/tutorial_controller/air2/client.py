@@ -11,24 +11,12 @@ frame), which preempts the one before.
 :ROS Parameters:
     ``~feedback_log_period`` (float, 1.0): s between feedback log lines.
 """
-import math
-
 from geometry_msgs.msg import Twist
 
+from tutorial_controller.air2.goal_control import feedback_text, twist_problem
+from tutorial_controller.air2.server import ACTION_NAME
 from tutorial_controller.ros.goal_client import TopicGoalClient
 from tutorial_controller.ros.node import run_node
-from tutorial_controller.air2.server import ACTION_NAME
-
-
-def twist_problem(twist):
-    """Why a Twist cannot become a goal, or None."""
-    values = (twist.linear.x, twist.linear.y, twist.linear.z, twist.angular.x, twist.angular.y, twist.angular.z)
-    if not all(math.isfinite(v) for v in values):
-        return 'cmd_vel %r is not finite' % (values,)
-    if any(v != 0.0 for v in (twist.linear.z, twist.angular.x, twist.angular.y)):
-        return 'cmd_vel has linear.z/angular.x/angular.y %r: AIR-2 moves only in its tangent plane' % (
-            (twist.linear.z, twist.angular.x, twist.angular.y),)
-    return None
 
 
 class Air2Client(TopicGoalClient):
@@ -44,8 +32,7 @@ class Air2Client(TopicGoalClient):
         return MotionControlGoal(x_dot=twist.linear.x, y_dot=twist.linear.y, theta_dot=twist.angular.z), None
 
     def feedback_text(self, fb):
-        return 'Got Feedback: xi_R (%.4f, %.4f, %.4f), %s motion, %s' % (
-            fb.x_dot, fb.y_dot, fb.theta_dot, fb.mode, fb.phase)
+        return feedback_text(fb)
 
 
 def main():

@@ -98,3 +98,19 @@ class Air2Control(Controller):
     def stopping(self):
         self.control.stop()
         return Air2Output(None, (0.0,) * 4)
+
+
+def twist_problem(twist):
+    """Why a Twist cannot become a goal, or None."""
+    values = (twist.linear.x, twist.linear.y, twist.linear.z, twist.angular.x, twist.angular.y, twist.angular.z)
+    if not all(math.isfinite(v) for v in values):
+        return 'cmd_vel %r is not finite' % (values,)
+    if any(v != 0.0 for v in (twist.linear.z, twist.angular.x, twist.angular.y)):
+        return 'cmd_vel has linear.z/angular.x/angular.y %r: AIR-2 moves only in its tangent plane' % (
+            (twist.linear.z, twist.angular.x, twist.angular.y),)
+    return None
+
+
+def feedback_text(fb):
+    """The client's feedback line."""
+    return 'Got Feedback: xi_R (%.4f, %.4f, %.4f), %s motion, %s' % (fb.x_dot, fb.y_dot, fb.theta_dot, fb.mode, fb.phase)

@@ -89,6 +89,7 @@ class LogLines(object):
 
     def __init__(self, name, write, period=LOG_PERIOD_S):
         self._budget = LogBudget(period)
+        self._lock = threading.Lock()   # ``line`` may come from more than one thread (a leaf lock)
         self._writer = LineWriter(name)
         self._write = write
         self.period = period
@@ -97,7 +98,8 @@ class LogLines(object):
         self._writer.start()
 
     def line(self, kind, error, text):
-        go, left_out = self._budget.take(kind)
+        with self._lock:
+            go, left_out = self._budget.take(kind)
         if go:
             more = ' (and %d more like it in the last %g s)' % (left_out, self.period) if left_out else ''
             self._writer.put(self._write, error, text + more)

@@ -54,6 +54,12 @@ class StepAlarm(object):
                 self._jump = now
             return now
 
+    def time_ns(self):
+        """This clock's ROS time, for stamping a reading in a receive thread (no jump check: that is the
+        control thread's, in ``now_ns``)."""
+        with self._cond:
+            return self._now()
+
     def _now(self):
         """With ``_cond`` held: the latest /clock this clock has seen on sim time (the middleware's until then)."""
         if self.use_sim_time and self._jumps.latest_ns is not None:

@@ -5,7 +5,8 @@ this class waits for the server, sends each goal (which preempts the one before)
 doneCb / activeCb / feedbackCb do, feedback throttled (``~feedback_log_period`` s of ROS time). A message
 that cannot become a goal is logged as an error and nothing is sent.
 
-The lines are written by a thread of their own (``control.log_lines.LineWriter``): actionlib calls the
+The lines (``control.client_lines``, shared with the rclpy clients) are written by a thread of their own
+(``control.log_lines.LineWriter``): actionlib calls the
 callbacks in the threads that read the server's status, feedback and result, and /cmd_pos's thread sends
 the goals. A terminal that stops reading (Ctrl-S) holds only the writer; actionlib's threads, held in a
 line, missed the transitions of every goal sent meanwhile and then replayed stale ones as errors.
@@ -17,24 +18,22 @@ import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
 
-from tutorial_controller.control.log_lines import LineWriter, LogBudget
-from tutorial_controller.params import Param, non_negative
+from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
+from tutorial_controller.control.log_lines import LineWriter
 from tutorial_controller.ros.node import read_private
 
 STATE_NAMES = {value: name for name, value in vars(GoalStatus).items() if name.isupper()}
-CLIENT_PARAMS = [Param('feedback_log_period', 1.0, float, non_negative)]
-SHUTDOWN_LOG_S = 0.5    # wall s the shutdown waits for the lines still to be written
 
 
 class TopicGoalClient(object):
     def __init__(self, action_name, action_class, topic, msg_class, queue_size=100):
         self._settings = read_private(CLIENT_PARAMS)
         self._name = rospy.get_name()
-        self._lines = LineWriter('%s log' % self._name)
-        self._lines.start()
-        rospy.on_shutdown(lambda: self._lines.flush(SHUTDOWN_LOG_S))
-        self._feedback_budget = LogBudget(self._settings['feedback_log_period'],
-                                          clock=lambda: rospy.get_rostime().to_sec())
+        writer = LineWriter('%s log' % self._name)
+        writer.start()
+        rospy.on_shutdown(lambda: writer.flush(SHUTDOWN_LOG_S))
+        self._lines = ClientLines(writer, rospy.loginfo, rospy.logerr, self._settings['feedback_log_period'],
+                                  clock=lambda: rospy.get_rostime().to_sec())
         self._client = actionlib.SimpleActionClient(action_name, action_class)
         rospy.loginfo('%s Waiting For Server...', self._name)
         while not self._client.wait_for_server(rospy.Duration(5.0)):
@@ -54,20 +53,18 @@ class TopicGoalClient(object):
     def _on_message(self, msg):
         goal, problem = self.goal_from(msg)
         if problem:   # this thread sends the next goal: it does not wait on the terminal either
-            self._lines.put(rospy.logerr, '%s: %s: no goal sent', self._name, problem)
+            self._lines.refused(self._name, problem)
             return
         self._client.send_goal(goal, done_cb=self._on_done, active_cb=self._on_active,
                                feedback_cb=self._on_feedback)
 
     # --- actionlib's threads: the lines go to the writer ----------------------------------------------
     def _on_done(self, state, result):
-        self._lines.put(rospy.loginfo, 'Finished in state [%s]: %s', STATE_NAMES.get(state, state),
-                        self._client.get_goal_status_text())
-        self._lines.put(rospy.loginfo, 'Result: %i', result.ok if result is not None else 0)
+        self._lines.done(STATE_NAMES.get(state, state), self._client.get_goal_status_text(),
+                         result.ok if result is not None else 0)
 
     def _on_active(self):
-        self._lines.put(rospy.loginfo, 'Goal just went active...')
+        self._lines.active()
 
     def _on_feedback(self, feedback):
-        if self._feedback_budget.take('feedback')[0]:
-            self._lines.put(rospy.loginfo, self.feedback_text(feedback))
+        self._lines.feedback(lambda: self.feedback_text(feedback))

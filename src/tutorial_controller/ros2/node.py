@@ -63,6 +63,11 @@ def running(node):
 def spin_until_stopped(node):
     """The node's callbacks on their thread, until a stop signal (or rclpy's shutdown)."""
     spin_in_background(node)
+    wait_until_stopped(node)
+
+
+def wait_until_stopped(node):
+    """Until a stop signal (or rclpy's shutdown)."""
     while node.context.ok() and not STOP.requested.wait(0.5):
         pass
 

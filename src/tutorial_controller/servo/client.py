@@ -9,12 +9,11 @@ another action; logging and throttling are ``ros.goal_client.TopicGoalClient``'s
 :ROS Parameters:
     ``~feedback_log_period`` (float, 1.0): s between feedback log lines.
 """
-import math
-
 from std_msgs.msg import Float64
 
 from tutorial_controller.ros.goal_client import TopicGoalClient
 from tutorial_controller.ros.node import run_node
+from tutorial_controller.servo.control import feedback_text, setpoint_problem
 
 
 class ServoClient(TopicGoalClient):
@@ -23,14 +22,15 @@ class ServoClient(TopicGoalClient):
         TopicGoalClient.__init__(self, action_name, action_class, '/cmd_pos', Float64)
 
     def goal_from(self, msg):
-        if not math.isfinite(msg.data):
-            return None, '/cmd_pos %r is not a finite angle' % msg.data
+        problem = setpoint_problem(msg.data)
+        if problem:
+            return None, problem
         goal = self._goal_class()
         goal.position = msg.data
         return goal, None
 
     def feedback_text(self, feedback):
-        return 'Got Feedback of Progress to Goal: position: %f' % feedback.position
+        return feedback_text(feedback)
 
 
 def run(node_name, action_name, action_class, goal_class):

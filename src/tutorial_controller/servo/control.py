@@ -25,6 +25,16 @@ def goal_problem(setpoint, position_limits):
     return None
 
 
+def setpoint_problem(value):
+    """Why a /cmd_pos value cannot become a goal, or None (the clients' check)."""
+    return None if math.isfinite(value) else '/cmd_pos %r is not a finite angle' % value
+
+
+def feedback_text(feedback):
+    """The chapter client's feedback line."""
+    return 'Got Feedback of Progress to Goal: position: %f' % feedback.position
+
+
 def safe_command(command_mode, measurement):
     """The command that leaves the servo at rest: zero speed, or hold the measured angle."""
     if command_mode == 'velocity':

@@ -1,0 +1,117 @@
+"""The chapter's ControllerClient on rclpy, generalised as ``ros.goal_client`` is on rospy: each message on a
+topic becomes a goal of an action, which preempts the one before; the chapter's lines
+(``control.client_lines``) are written by a thread of their own, not in the executor's.
+
+``run_client(node_name, action_name, action_type, topic, msg_class, goal_from, feedback_text, argv)`` is a
+client node's whole ``main()``: ``goal_from(msg)`` gives (goal, None) or (None, why the message cannot
+become a goal), ``feedback_text(feedback)`` the feedback line. As actionlib's SimpleActionClient does, the
+client follows its newest goal only: a goal replaced by a newer one says nothing more.
+
+What differs from ROS 1: a ROS 2 result carries no status text, so "Finished in state [...]" names the
+state only (the server's log line gives the reason); the active line comes when the server accepts the goal
+(it is taken within one control period); ``~feedback_log_period`` runs on the node's clock (wall time
+unless ``use_sim_time``).
+"""
+import functools
+
+from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
+from tutorial_controller.control.log_lines import LineWriter
+
+SERVER_WAIT_S = 5.0   # wall s between the "still waiting" lines
+
+
+def state_names():
+    from action_msgs.msg import GoalStatus
+    return {value: name[len('STATUS_'):] for name, value in vars(GoalStatus).items() if name.startswith('STATUS_')}
+
+
+class Ros2TopicGoalClient(object):
+    def __init__(self, node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth=100):
+        from rclpy.action import ActionClient
+        from tutorial_controller.ros2.params import declare
+        self.node, self._topic, self._msg_class, self._depth = node, topic, msg_class, depth
+        self._action_name = action_name
+        self._goal_from, self._feedback_text = goal_from, feedback_text
+        self._logger = node.get_logger()
+        settings = declare(node, CLIENT_PARAMS)
+        self.writer = LineWriter('%s log' % node.get_name())
+        self.writer.start()
+        clock = node.get_clock()
+        self._lines = ClientLines(self.writer, self._info, self._error, settings['feedback_log_period'],
+                                  clock=lambda: clock.now().nanoseconds / 1e9)
+        self._states = state_names()
+        self._client = ActionClient(node, action_type, action_name)
+        self._newest = None   # the send-goal future of the newest goal
+        self._subscription = None
+
+    # rclpy's logger takes one severity per call site
+    def _info(self, text):
+        self._logger.info(text)
+
+    def _error(self, text):
+        self._logger.error(text)
+
+    def connect(self, running):
+        """Waits for the server (saying so, as the chapter's client does), then takes the topic."""
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        self._logger.info('%s Waiting For Server...' % self.node.get_name())
+        while not self._client.wait_for_server(timeout_sec=SERVER_WAIT_S):
+            if not running():
+                return False
+            self._logger.info('%s still waiting for action server %s' % (self.node.get_name(), self._action_name))
+        self._logger.info('%s Got a Server...' % self.node.get_name())
+        self._subscription = self.node.create_subscription(
+            self._msg_class, self._topic, self._on_message, QoSProfile(depth=self._depth, reliability=ReliabilityPolicy.RELIABLE))
+        return True
+
+    # --- the executor's thread: send, and hand the lines over ----------------------------------------
+    def _on_message(self, msg):
+        goal, problem = self._goal_from(msg)
+        if problem:
+            self._lines.refused(self.node.get_name(), problem)
+            return
+        mine = []   # the goal's own send future, for its feedback callback
+        sent = self._client.send_goal_async(goal, feedback_callback=functools.partial(self._on_feedback, mine))
+        mine.append(sent)
+        self._newest = sent
+        sent.add_done_callback(functools.partial(self._on_response, sent))
+
+    def _on_response(self, sent, future):
+        handle = future.result()
+        if sent is not self._newest:
+            return
+        if not handle.accepted:
+            self._lines.done('REJECTED', "the server's log says why", 0)
+            return
+        self._lines.active()
+        handle.get_result_async().add_done_callback(functools.partial(self._on_result, sent))
+
+    def _on_feedback(self, mine, message):
+        if mine and mine[0] is self._newest:
+            self._lines.feedback(lambda: self._feedback_text(message.feedback))
+
+    def _on_result(self, sent, future):
+        if sent is not self._newest:
+            return
+        response = future.result()
+        self._lines.done(self._states.get(response.status, response.status), "the server's log says why",
+                         response.result.ok)
+
+
+def run_client(node_name, action_name, action_type, topic, msg_class, goal_from, feedback_text, argv=None, depth=100):
+    from tutorial_controller.params import ParamError
+    from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, running, spin_in_background, start,
+                                               wait_until_stopped)
+    node = start(node_name, argv)
+    try:
+        client = Ros2TopicGoalClient(node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth)
+    except ParamError as error:
+        bad_parameter(node, error)
+    spin_in_background(node)
+    try:
+        if client.connect(running(node)):
+            wait_until_stopped(node)
+    finally:
+        client.writer.flush(SHUTDOWN_LOG_S)
+        finish(node)
+    exit_now()

@@ -1,0 +1,24 @@
+"""The control thread's alarm clock on rclpy: ``control.step_alarm.StepAlarm`` on the node's own /clock
+subscription (sim time) or the node's clock (wall time).
+
+The server node's rclpy clock stays on wall time (its ``use_sim_time`` is set back to false, as the
+simulators' is: ``ros2.simulator``): rclpy's time source would subscribe /clock a second time, on the same
+executor thread, 1000 messages a second and more. The control, the readings' stamps and the liveness run on
+this clock, which sees every /clock message once.
+"""
+from tutorial_controller.control.step_alarm import StepAlarm
+from tutorial_controller.ros2 import qos
+
+
+class Ros2StepClock(StepAlarm):
+    def __init__(self, node, period_ns, use_sim_time):
+        clock = node.get_clock()
+        StepAlarm.__init__(self, period_ns, use_sim_time, lambda: clock.now().nanoseconds)
+        self._subscription = None
+        if use_sim_time:
+            from rosgraph_msgs.msg import Clock
+            self._subscription = node.create_subscription(Clock, '/clock', self._on_clock, qos.readings())
+
+    def _on_clock(self, msg):
+        t = msg.clock
+        self.on_clock(t.sec * 1000000000 + t.nanosec)
