@@ -56,10 +56,10 @@ def logs(pytestconfig):
 class Node(object):
     """A node of the package as a process: ``python -m module --ros-args ...``, output to a file."""
 
-    def __init__(self, logs, module, params=(), namespace=None):
+    def __init__(self, logs, module, params=(), namespace=None, args=()):
         self.module = module
         self.log_path = os.path.join(logs, '%s-%d.log' % (module.rsplit('.', 1)[-1], time.monotonic_ns()))
-        args = [sys.executable, '-m', module, '--ros-args']
+        args = [sys.executable, '-m', module] + list(args) + ['--ros-args']
         if namespace:
             args += ['-r', '__ns:=' + namespace]
         for name, value in params:
@@ -76,6 +76,11 @@ class Node(object):
             return self.process.wait(timeout)
         except subprocess.TimeoutExpired:
             return None
+
+    def kill(self):
+        """SIGKILL: the node dies at once, as a crashed one does."""
+        self.process.kill()
+        self.process.wait()
 
     def stop(self, signum=signal.SIGINT):
         """Signals the node; returns (exit status, wall s it took), killing it past 10 s."""
@@ -97,8 +102,8 @@ def nodes(logs):
     """Starts nodes (``nodes(module, params, namespace)``); each must stop cleanly on SIGINT afterwards."""
     started = []
 
-    def start(module, params=(), namespace=None):
-        node = Node(logs, module, params, namespace)
+    def start(module, params=(), namespace=None, args=()):
+        node = Node(logs, module, params, namespace, args)
         started.append(node)
         return node
     yield start

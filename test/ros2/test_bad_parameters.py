@@ -15,12 +15,21 @@ CASES = [
     ('tutorial_controller.air2.ros2_sim', [('start_latitude', '100.0')],
      '~start_latitude = 100.0: must be within [-80, 80]'),
     ('tutorial_controller.air2.ros2_odometry', [('max_gap', '-1.0')], '~max_gap = -1.0: must be > 0'),
+    ('tutorial_controller.servo.ros2_server pid', [('kp', '-1.0')], '~kp = -1.0: must be within [0, 100]'),
+    ('tutorial_controller.servo.ros2_server pid', [('output_min', '1.0'), ('output_max', '-1.0')],
+     '~output_min (1.0) must be < ~output_max (-1.0)'),
+    ('tutorial_controller.servo.ros2_server fuzzy', [('out_of_range', 'wrap')],
+     "~out_of_range = 'wrap': must be one of zero, clamp"),
+    ('tutorial_controller.air2.ros2_server', [('max_linear_speed', '0.0')], '~max_linear_speed = 0.0: must be > 0'),
+    ('tutorial_controller.servo.ros2_client pid', [('feedback_log_period', '-1.0')],
+     '~feedback_log_period = -1.0: must be >= 0'),
 ]
 
 
-@pytest.mark.parametrize('module, params, message', CASES, ids=[c[2].split(':')[0] for c in CASES])
+@pytest.mark.parametrize('module, params, message', CASES, ids=[c[2].split(':')[0].split(' ')[0] for c in CASES])
 def test_one_fatal_line_and_exit_2(logs, module, params, message):
-    node = Node(logs, module, params)
+    module, *args = module.split()
+    node = Node(logs, module, params, args=args)
     status = node.wait(30.0)
     lines = [line for line in node.output().splitlines() if line.strip() and not line.startswith('pybullet build time')]
     node.stop()

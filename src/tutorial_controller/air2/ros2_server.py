@@ -86,8 +86,8 @@ class Ros2Air2Server(object):
         self._inputs = Air2Inputs(goal_control.readings, settings)
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
         self._Float64 = Float64
-        self._wheel_pubs = [node.create_publisher(Float64, WHEEL_COMMAND % w, qos.commands()) for w in WHEELS]
-        self._steer_pubs = [node.create_publisher(Float64, STEER_COMMAND % w, qos.commands()) for w in WHEELS]
+        self._wheel_pubs = [node.create_publisher(Float64, WHEEL_COMMAND % w, qos.sent_commands()) for w in WHEELS]
+        self._steer_pubs = [node.create_publisher(Float64, STEER_COMMAND % w, qos.sent_commands()) for w in WHEELS]
         imu_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)   # ROS 1's queue of 10: the filter
         self._subscriptions = [
             node.create_subscription(Odometry, 'odom', self._on_odometry, qos.commands()),

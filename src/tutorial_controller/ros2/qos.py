@@ -11,6 +11,14 @@ def commands():
     return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 
 
+def sent_commands():
+    """A controller's command writer: the actuator's reader keeps the latest (``commands``), and a recorder
+    that falls behind for a while still gets every one (a depth-1 writer replaces a sample not yet
+    acknowledged)."""
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    return QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+
+
 def readings():
     """Sensor readings and /clock: reliable, so that a listener that keeps up sees every one (rclpy's own
     /clock subscription is best effort, which a reliable writer also serves)."""

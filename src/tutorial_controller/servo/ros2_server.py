@@ -64,7 +64,7 @@ class Ros2ServoServer(object):
                                         use_sim_time, '%.0f Hz, %s commands' % (settings['rate'],
                                                                                 settings['command_mode']))
         self._Float64, self._Vector3 = Float64, Vector3
-        self._command_pub = node.create_publisher(Float64, COMMAND_TOPIC, qos.commands())
+        self._command_pub = node.create_publisher(Float64, COMMAND_TOPIC, qos.sent_commands())
         self._error_pub = node.create_publisher(Vector3, ERROR_TOPIC, qos.readings())
         self._encoder = node.create_subscription(JointState, ENCODER_TOPIC, self._on_joint_state, qos.commands())
 

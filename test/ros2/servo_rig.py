@@ -1,0 +1,84 @@
+"""A servo simulator and a servo server (``servo.ros2_server``) as processes, the probe listening to what they
+send (with DDS's send times) and a real rclpy action client driving the server."""
+import time
+
+from geometry_msgs.msg import Vector3
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+
+from conftest import ns
+
+SIM = 'tutorial_controller.servo.ros2_sim'
+SERVER = 'tutorial_controller.servo.ros2_server'
+ACTIONS = {'pid': 'pid_control', 'fuzzy': 'fuzzy_control'}
+STATUS = {4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
+
+
+class ServoRig(object):
+    def __init__(self, nodes, probe, kind='pid', rtf=1.0, sim=(), server=()):
+        from rclpy.action import ActionClient
+        from tutorial_controller_interfaces import action
+        self.probe = probe
+        self.action_type = action.Tutorial if kind == 'pid' else action.FuzzyControl
+        mode = 'velocity' if kind == 'pid' else 'position'
+        self.errors = probe.listen(Vector3, '/control/error')
+        self.commands = probe.listen(Float64, '/motor/servo')
+        self.encoder = probe.listen(JointState, '/sensor/encoder/servo')
+        self.clock = probe.listen(Clock, '/clock')
+        self.sim = nodes(SIM, [('use_sim_time', 'true'), ('real_time_factor', rtf), ('command_mode', mode)]
+                         + list(sim))
+        self.server = nodes(SERVER, [('use_sim_time', 'true'), ('command_mode', mode)] + list(server), args=[kind])
+        self.client = ActionClient(probe.node, self.action_type, ACTIONS[kind])
+        probe.wait_for(lambda: self.client.server_is_ready() and len(self.encoder) > 20
+                       and self.errors_heard_from_server(), 60, 'the server and the encoder')
+        start = self.sim_now()
+        probe.wait_for(lambda: self.sim_now() >= start + 0.5, 30, "the server's first readings")
+
+    def errors_heard_from_server(self):
+        from rclpy.node import Node   # noqa: F401 (the probe node's graph)
+        return self.probe.node.count_publishers('/control/error') > 0 and self.probe.node.count_publishers(
+            '/motor/servo') > 0
+
+    def sim_now(self):
+        """The latest encoder stamp heard, s."""
+        return ns(self.encoder[-1][2].header.stamp) * 1e-9
+
+    def send(self, position, timeout=10.0):
+        """The goal handle once the server answered (accepted or not)."""
+        future = self.client.send_goal_async(self.action_type.Goal(position=float(position)))
+        self.probe.wait_for(future.done, timeout, 'the answer to goal %r' % position)
+        return future.result()
+
+    def result(self, handle, timeout=10.0):
+        """(status name, ok) of a goal once it ended."""
+        future = handle.get_result_async()
+        self.probe.wait_for(future.done, timeout, 'the end of a goal')
+        response = future.result()
+        return STATUS.get(response.status, response.status), response.result.ok
+
+    def cancel(self, handle, timeout=10.0):
+        future = handle.cancel_goal_async()
+        self.probe.wait_for(future.done, timeout, 'the cancel response')
+        return future.result()
+
+    def heard(self, record):
+        with self.probe.lock:
+            return list(record)
+
+    def settled_near(self, setpoint, tolerance):
+        errors = self.heard(self.errors)
+        return bool(errors) and errors[-1][2].x == setpoint and abs(errors[-1][2].y - setpoint) <= tolerance
+
+    def wait_quiet(self, still=0.5, timeout=10.0):
+        """Until nothing more of the server's has come for ``still`` wall s."""
+        last, since = None, time.monotonic()
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            now = (len(self.commands), len(self.errors))
+            if now != last:
+                last, since = now, time.monotonic()
+            elif time.monotonic() - since >= still:
+                return True
+            time.sleep(0.02)
+        return False
