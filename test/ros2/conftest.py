@@ -170,3 +170,13 @@ def probe(rclpy_context):
 
 def ns(stamp):
     return stamp.sec * 1000000000 + stamp.nanosec
+
+
+def ros1_command(*command):
+    """A command in the ROS 1 environment (``tools/env.sh``), with the ROS 2 environment's variables taken
+    out: the two never share an interpreter."""
+    env = {k: v for k, v in os.environ.items()
+           if k not in ('PYTHONPATH', 'AMENT_PREFIX_PATH', 'LD_LIBRARY_PATH', 'VIRTUAL_ENV', 'ROS_DOMAIN_ID')}
+    venv2 = os.path.dirname(sys.executable)
+    env['PATH'] = os.pathsep.join(p for p in env.get('PATH', '').split(os.pathsep) if p != venv2)
+    return [os.path.join(ROOT, 'tools', 'env.sh')] + list(command), env
