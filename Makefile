@@ -1,5 +1,5 @@
 # Quick start (README): `make demo` and `make test`. Each installs what is missing, builds, then runs.
-.PHONY: setup viz-setup build demo test unit rostest ros2-test py38 bench fuzz mutants clean multimachine
+.PHONY: setup viz-setup build demo demo-ros2 test unit rostest ros2-test py38 bench fuzz mutants clean multimachine
 
 setup:
 	@bash tools/setup.sh
@@ -19,6 +19,11 @@ build: setup
 demo: build
 	@tools/env.sh rosrun tutorial_controller demo
 	@tools/env.sh rosrun tutorial_controller air2_experiment --standalone
+
+# The chapter's PID and fuzzy figures on ROS 2, each overlaid on the ROS 1 port's run of the same set-points
+# (output/demo_ros2/pid_ros1_ros2.png, fuzzy_ros1_ros2.png; docs/ros2.md).
+demo-ros2: build
+	@tools/env.sh python -m tutorial_controller.lab.demo_ros2
 
 test: build
 	@bash tools/run_tests.sh

@@ -17,8 +17,7 @@ import sys
 import threading
 import time
 
-from tutorial_controller.lab.servo_experiment import PID_SETPOINTS
-from tutorial_controller.lab.step_compare import READY_S, setpoint_times
+from tutorial_controller.lab.step_compare import PID_SETPOINTS, READY_S, setpoint_times
 
 SCENARIOS = {'tutorial': 'tutorial.launch', 'fuzzycontrol': 'fuzzycontrol.launch'}
 

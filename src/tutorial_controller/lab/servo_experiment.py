@@ -5,9 +5,8 @@ rostests import it from here.
 import threading
 
 from tutorial_controller.lab.processes import wait_until
+from tutorial_controller.lab.step_compare import PID_HOLD_S, PID_SETPOINTS   # the chapter's steps
 
-PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's Fig. 11
-PID_HOLD_S = 10.0                         # simulated s per setpoint
 EXPERIMENTS = [
     ('pid', 'tutorial.launch', PID_SETPOINTS, PID_HOLD_S),
     ('fuzzy', 'fuzzycontrol.launch', PID_SETPOINTS, PID_HOLD_S),   # the chapter's Fig. 20, same steps

@@ -11,6 +11,8 @@ the two steps less ``COMPARE_MARGIN_S``, the second run's start moved within ``A
 import json
 import math
 
+PID_SETPOINTS = (1.0, -1.0, 2.0, 0.5)   # rad: four steps, as in the chapter's Fig. 11
+PID_HOLD_S = 10.0                         # simulated s per setpoint
 READY_S = 1.0           # sim s both runs wait, once everyone is connected, before the first set-point
 COMPARE_DT_S = 0.01     # s between compared samples (the encoder's 100 Hz)
 COMPARE_MARGIN_S = 0.1  # s left out at the end of each hold
