@@ -23,16 +23,11 @@ import termios
 import threading
 import time
 
+from tutorial_controller.lab.step_compare import wait_until  # noqa: F401 (the drivers' patience)
+
 HEADLESS_SIM_TIME = {'use_sim_time': 'true', 'gui': 'false', 'output': 'log'}
 
 
-def wait_until(predicate, timeout, poll=0.01):
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(poll)
-    return True
 
 
 def free_port():

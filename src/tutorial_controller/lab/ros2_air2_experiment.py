@@ -14,20 +14,12 @@ import threading
 import time
 
 from tutorial_controller.lab.air2_evaluation import chapter_setpoints, evaluate, write_outputs
+from tutorial_controller.lab.step_compare import wait_until
 from tutorial_controller.resources import output_dir
 
 SPEED, TURN_RATE, SS_WINDOW = 0.05, 0.1, 5.0
 TANK_RADIUS, WHEEL_RADIUS, DETACH_GAP = 7.5, 0.05, 0.01     # config/air2.yaml's, the experiment's defaults
 STATUS = {2: 'EXECUTING', 4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
-
-
-def _wait(predicate, timeout):
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.01)
-    return True
 
 
 def run(rtf, hold, log_dir=None, stall_timeout=20.0):
@@ -67,10 +59,10 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     launch = ros2_launch.Launch(ros2_launch.SCENARIOS['air2'][2](values), 'log', log_dir)
     done = []
     try:
-        if not (client.wait_for_server(timeout_sec=60) and _wait(lambda: truth and odometry, 60)):
+        if not (client.wait_for_server(timeout_sec=60) and wait_until(lambda: truth and odometry, 60)):
             raise RuntimeError('no air2_control server, ground truth or odometry within 60 s')
         ready = now() + 0.5
-        if not _wait(lambda: now() >= ready, stall_timeout):
+        if not wait_until(lambda: now() >= ready, stall_timeout):
             raise RuntimeError('the simulator stopped')
         handle = None
         for index, (label, goal, mode) in enumerate(chapter_setpoints(SPEED, TURN_RATE)):
@@ -82,7 +74,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
                     feedback.append((at, index, message.feedback.mode, message.feedback.phase))
             sent = client.send_goal_async(MotionControl.Goal(x_dot=goal[0], y_dot=goal[1], theta_dot=goal[2]),
                                           feedback_callback=on_feedback)
-            if not _wait(sent.done, 10) or not sent.result().accepted:
+            if not wait_until(sent.done, 10) or not sent.result().accepted:
                 raise RuntimeError('set-point %s not accepted' % label)
             handle = sent.result()
             heard, heard_at = len(truth), time.monotonic()

@@ -15,20 +15,10 @@ import bisect
 import json
 import sys
 import threading
-import time
 
-from tutorial_controller.lab.step_compare import PID_SETPOINTS, READY_S, setpoint_times
+from tutorial_controller.lab.step_compare import PID_SETPOINTS, drive, wait_until
 
 SCENARIOS = {'tutorial': 'tutorial.launch', 'fuzzycontrol': 'fuzzycontrol.launch'}
-
-
-def _wait(predicate, timeout):
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.005)
-    return True
 
 
 def sim_time_at(sent, sent_ns):
@@ -77,17 +67,10 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None):
             return encoder[-1][0] if encoder else -1.0
 
     try:
-        if not _wait(lambda: cmd_pos.get_subscription_count() > 0 and node.count_publishers('/control/error'), 90):
+        if not wait_until(lambda: cmd_pos.get_subscription_count() > 0 and node.count_publishers('/control/error'), 90):
             raise RuntimeError('%s: no client on /cmd_pos' % scenario)
-        first_at = sim_now() + READY_S
-        times = setpoint_times(setpoints, hold_s, first_at)
-        for setpoint, at in zip(setpoints, times):
-            if not _wait(lambda: sim_now() >= at, patience):
-                raise RuntimeError('%s: sim time stalled at %.2f s' % (scenario, sim_now()))
-            cmd_pos.publish(Float64(data=float(setpoint)))
-        end = times[-1] + hold_s + 0.2
-        if not _wait(lambda: sim_now() >= end, patience):
-            raise RuntimeError('%s: sim time stalled at %.2f s' % (scenario, sim_now()))
+        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(data=float(value))), patience,
+              scenario)
     finally:
         launch.stop()
         spinner.stop(timeout=2.0)

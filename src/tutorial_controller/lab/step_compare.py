@@ -30,6 +30,28 @@ def setpoint_times(setpoints, hold_s, first_s):
     return [first_s + k * hold_s for k in range(len(setpoints))]
 
 
+def wait_until(predicate, timeout, poll=0.01):
+    """A driver's own patience, on the wall clock (what it records is sim time)."""
+    import time
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(poll)
+    return True
+
+
+def drive(setpoints, hold_s, sim_now, publish, patience, what):
+    """Sends the set-points (``publish(value)``) on the schedule, ``sim_now()`` being the simulator's time
+    as the driver hears it, then waits out the last hold; RuntimeError when sim time stalls."""
+    times = setpoint_times(setpoints, hold_s, sim_now() + READY_S)
+    for setpoint, at in zip(list(setpoints) + [None], times + [times[-1] + hold_s + 0.2]):
+        if not wait_until(lambda: sim_now() >= at, patience):
+            raise RuntimeError('%s: sim time stalled at %.2f s' % (what, sim_now()))
+        if setpoint is not None:
+            publish(setpoint)
+
+
 def _interp(times, values, t):
     """Linear interpolation in sorted ``times`` (no extrapolation: None outside)."""
     import bisect

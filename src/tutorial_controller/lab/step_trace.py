@@ -13,7 +13,7 @@ import threading
 
 from tutorial_controller.lab.processes import RosSession, start_launch, stop_process, wait_until
 from tutorial_controller.lab.servo_experiment import PID_SETPOINTS
-from tutorial_controller.lab.step_compare import READY_S, setpoint_times
+from tutorial_controller.lab.step_compare import drive
 
 ACTIONS = {'tutorial.launch': ('pid_control', 'TutorialActionFeedback'),
            'fuzzycontrol.launch': ('fuzzy_control', 'FuzzyControlActionFeedback')}
@@ -53,15 +53,7 @@ def record(launch_file, setpoints, hold_s, rtf):
     try:
         if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 90.0):
             raise RuntimeError('%s: no client on /cmd_pos' % launch_file)
-        first_at = sim_now() + READY_S
-        times = setpoint_times(setpoints, hold_s, first_at)
-        for setpoint, at in zip(setpoints, times):
-            if not wait_until(lambda: sim_now() >= at, patience):
-                raise RuntimeError('%s: sim time stalled at %.2f s' % (launch_file, sim_now()))
-            cmd_pos.publish(Float64(setpoint))
-        end = times[-1] + hold_s + 0.2
-        if not wait_until(lambda: sim_now() >= end, patience):
-            raise RuntimeError('%s: sim time stalled at %.2f s' % (launch_file, sim_now()))
+        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(value)), patience, launch_file)
     finally:
         for sub in subs:
             sub.unregister()
