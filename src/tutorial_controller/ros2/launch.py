@@ -137,6 +137,8 @@ def _value(value):
         return 'true' if value else 'false'
     if isinstance(value, (list, tuple)):
         return '[%s]' % ', '.join(_value(v) for v in value)
+    if value == '':
+        return "''"     # rcl refuses an empty override; YAML's empty string
     return str(value)
 
 
