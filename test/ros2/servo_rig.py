@@ -26,6 +26,8 @@ class ServoRig(object):
         self.commands = probe.listen(Float64, '/motor/servo')
         self.encoder = probe.listen(JointState, '/sensor/encoder/servo')
         self.clock = probe.listen(Clock, '/clock')
+        from action_msgs.msg import GoalStatusArray
+        self.statuses = probe.listen(GoalStatusArray, '/%s/_action/status' % ACTIONS[kind])
         self.sim = nodes(SIM, [('use_sim_time', 'true'), ('real_time_factor', rtf), ('command_mode', mode)]
                          + list(sim))
         self.server = nodes(SERVER, [('use_sim_time', 'true'), ('command_mode', mode)] + list(server), args=[kind])
@@ -61,6 +63,15 @@ class ServoRig(object):
         future = handle.cancel_goal_async()
         self.probe.wait_for(future.done, timeout, 'the cancel response')
         return future.result()
+
+    def ended_at(self, handle, status=6):
+        """The server's send time (wall ns) of the first status message showing the goal in ``status``
+        (ABORTED by default), or None."""
+        key = bytes(handle.goal_id.uuid)
+        for sent, _, message in self.heard(self.statuses):
+            if any(bytes(s.goal_info.goal_id.uuid) == key and s.status == status for s in message.status_list):
+                return sent
+        return None
 
     def heard(self, record):
         with self.probe.lock:

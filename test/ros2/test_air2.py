@@ -34,7 +34,7 @@ def test_sim_and_odometry(nodes, probe):
     steers = [probe.publisher(Float64, NS + '/' + STEER_COMMAND % w) for w in WHEELS]
     nodes('tutorial_controller.air2.ros2_sim', [('use_sim_time', 'true'), ('real_time_factor', 2.0)], NS)
     nodes('tutorial_controller.air2.ros2_odometry', [], NS)
-    probe.wait_for(lambda: len(odom) > 5 and all(p.get_subscription_count() for p in wheels + steers), 60,
+    probe.wait_for(lambda: len(odom) > 5 and joints and all(p.get_subscription_count() for p in wheels + steers), 60,
                    'odometry and the command subscriptions')
     # the tank marker is latched: a subscriber that comes later still gets it
     marker = probe.listen(Marker, NS + '/tank_marker', qos.latched())

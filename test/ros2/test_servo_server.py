@@ -18,35 +18,39 @@ from tutorial_controller.lab.stop_trace import stop_after_last_command
 PERIOD_NS = 10000000     # the server's 100 Hz
 
 
-def nanos(time_msg):
-    return ns(time_msg)
-
-
 def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
+    """Judged on the server's own send times (DDS's source timestamps, its wall clock): the status message
+    that ends the replaced goal and the new goal's first control step go out in the same wake-up of its
+    control thread, no step of the grid waited for (the flood rule aside: the switches are 0.1 s apart)."""
     rig = ServoRig(nodes, probe)
-    takeovers, handles = [], []
+    handles = []
     for n in range(16):
         setpoint = round((0.3 + 0.01 * n) * (1 if n % 2 else -1), 4)
         handle = rig.send(setpoint)
         assert handle.accepted
         handles.append((setpoint, handle))
         probe.wait_for(lambda: any(m.x == setpoint for _, _, m in rig.heard(rig.errors)), 10, 'the new setpoint')
-        first = next(sent for sent, _, m in rig.heard(rig.errors) if m.x == setpoint)
-        takeovers.append(first - nanos(handle.stamp))     # the first step's send after the server accepted it
         time.sleep(0.1 + 0.0013 * (n % 8))
     ends = [rig.result(handle) for _, handle in handles[:-1]]
     assert all(end == ('ABORTED', False) for end in ends), ends     # preempted by a new goal
     rig.cancel(handles[-1][1])
     assert rig.result(handles[-1][1]) == ('CANCELED', False)
+    assert rig.wait_quiet()
+    takeovers = []
+    errors = rig.heard(rig.errors)
+    for (_, replaced), (setpoint, _) in zip(handles, handles[1:]):
+        ended = rig.ended_at(replaced)
+        first = next(sent for sent, _, m in errors if m.x == setpoint)
+        assert ended is not None
+        takeovers.append(first - ended)
     ordered = sorted(takeovers)
-    print('accepted -> first step of the goal (wall ms): median %.3f, max %.3f' % (
-        ordered[len(ordered) // 2] / 1e6, ordered[-1] / 1e6))
+    print('replaced goal ended -> first step of the new one (wall ms): min %.3f, median %.3f, max %.3f' % (
+        ordered[0] / 1e6, ordered[len(ordered) // 2] / 1e6, ordered[-1] / 1e6))
     # the median: a loaded machine may hold the control thread for tens of ms once, which is the OS, not a
-    # later tick; waiting for the next step would put every switch's at ~5 ms on average, 10 ms at most
+    # later tick; the first command after the end, in the same wake-up
     assert ordered[0] >= 0 and ordered[len(ordered) // 2] <= PERIOD_NS
     # every switch hands over without a safe command in between: one command per step, and one more for
     # the final cancel only
-    assert rig.wait_quiet()
     assert len(rig.heard(rig.commands)) - len(rig.heard(rig.errors)) == 1
     assert 'preempted by a new goal' in rig.server.output()
 
@@ -71,7 +75,7 @@ def test_cancel_sends_the_safe_command_once(nodes, probe):
     (4.0, 'goal 4 rejected: goal position 4 rad is outside ~position_limits [-3.14159, 3.14159]')],
     ids=['nan', 'out_of_limits'])
 def test_a_bad_goal_is_rejected_with_its_reason(nodes, probe, position, reason):
-    rig = ServoRig(nodes, probe, rtf=2.0)
+    rig = ServoRig(nodes, probe)
     running = rig.send(0.5)
     probe.wait_for(lambda: rig.settled_near(0.5, 0.3), 30, 'the first goal running')
     bad = rig.send(position)

@@ -1,6 +1,12 @@
 """The control thread's alarm clock on rclpy: ``control.step_alarm.StepAlarm`` on the node's own /clock
 subscription (sim time) or the node's clock (wall time).
 
+/clock comes 1000 times a simulated second and more; rclpy's executor rebuilds its wait set from every
+entity of a node at each message it takes (a server node's action server, parameter services and
+subscriptions: a few hundred microseconds), so the node of the server fell behind /clock at twice real time
+and its steps came in bursts, some skipped. The subscription is on a node of its own (``<server>_clock``,
+no parameter services, no rosout), spun by a thread of its own.
+
 The server node's rclpy clock stays on wall time (its ``use_sim_time`` is set back to false, as the
 simulators' is: ``ros2.simulator``): rclpy's time source would subscribe /clock a second time, on the same
 executor thread, 1000 messages a second and more. The control, the readings' stamps and the liveness run on
@@ -16,8 +22,13 @@ class Ros2StepClock(StepAlarm):
         StepAlarm.__init__(self, period_ns, use_sim_time, lambda: clock.now().nanoseconds)
         self._subscription = None
         if use_sim_time:
+            from rclpy.node import Node
             from rosgraph_msgs.msg import Clock
-            self._subscription = node.create_subscription(Clock, '/clock', self._on_clock, qos.readings())
+            from tutorial_controller.ros2.node import spin_in_background
+            self.clock_node = Node(node.get_name() + '_clock', namespace=node.get_namespace(), context=node.context,
+                                   start_parameter_services=False, enable_rosout=False)
+            self._subscription = self.clock_node.create_subscription(Clock, '/clock', self._on_clock, qos.readings())
+            spin_in_background(self.clock_node)
 
     def _on_clock(self, msg):
         t = msg.clock
