@@ -51,12 +51,21 @@ def tuning_features():
     return cpu_bench.tuning_features()
 
 
+def ros2_against_ros1():
+    """The PID server on ROS 2 (rclpy, Fast DDS) against the ROS 1 port, both at once at real time on a
+    1 kHz /clock: goal-switch latency through the client, the server's step period with a goal held, its
+    CPU without and with a goal, its RSS over GOAL_S; ROS 2's figures as ratios to ROS 1's."""
+    from tutorial_controller.lab import ros1_ros2_bench
+    return ros1_ros2_bench.run()
+
+
 BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
     ('server_cpu_against_floor', server_cpu_against_floor),
     ('tuning_features', tuning_features),
     ('air2_sim_real_time_factor', air2_sim_real_time_factor),
     ('air2_control_tick', air2_control_tick),
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),
+    ('ros2_against_ros1', ros2_against_ros1),
 ] + dashboard_bench.BENCHES
 
 
