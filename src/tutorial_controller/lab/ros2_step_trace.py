@@ -69,8 +69,11 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None):
     try:
         if not wait_until(lambda: cmd_pos.get_subscription_count() > 0 and node.count_publishers('/control/error'), 90):
             raise RuntimeError('%s: no client on /cmd_pos' % scenario)
-        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(data=float(value))), patience,
-              scenario)
+        def running(setpoint):
+            with lock:
+                return any(x == setpoint for _, x, _, _ in errors)
+        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(data=float(value))), running,
+              patience, scenario)
     finally:
         launch.stop()
         spinner.stop(timeout=2.0)
@@ -79,8 +82,8 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None):
     sent.sort()
     timed = [(sim_time_at(sent, at), x, y, z) for at, x, y, z in sorted(errors)]
     starts, last = [], None
-    for t, x, _, _ in timed:
-        if x != last and t is not None:
+    for t, x, _, _ in timed:   # the steps' goals, the warm-up's left out
+        if x != last and t is not None and x in setpoints:
             starts.append(t)
             last = x
     return {'middleware': 'ROS 2', 'launch': SCENARIOS[scenario], 'setpoints': list(setpoints), 'hold_s': hold_s,

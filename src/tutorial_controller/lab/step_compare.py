@@ -41,9 +41,25 @@ def wait_until(predicate, timeout, poll=0.01):
     return True
 
 
-def drive(setpoints, hold_s, sim_now, publish, patience, what):
+WARM_UP = 0.0   # rad: the set-point sent until it runs, before the steps: the servo rests at 0 under it
+
+
+def drive(setpoints, hold_s, sim_now, publish, running, patience, what):
     """Sends the set-points (``publish(value)``) on the schedule, ``sim_now()`` being the simulator's time
-    as the driver hears it, then waits out the last hold; RuntimeError when sim time stalls."""
+    as the driver hears it (the latest encoder stamp; <= 0 before the first), then waits out the last hold; RuntimeError when sim time stalls. First
+    ``WARM_UP``, again every half wall second until ``running(WARM_UP)`` says its goal stepped: a message
+    sent as the client's subscription is being matched can be lost, and the first goal of a fresh client
+    and server may take a while; the servo at rest at 0 stays there under it, so both runs start their
+    steps from the same state."""
+    if not wait_until(lambda: sim_now() > 0, patience):
+        raise RuntimeError('%s: no encoder reading heard' % what)
+    deadline = patience
+    while not running(WARM_UP):
+        publish(WARM_UP)
+        wait_until(lambda: running(WARM_UP), 0.5)
+        deadline -= 0.5
+        if deadline < 0:
+            raise RuntimeError('%s: the warm-up goal never ran' % what)
     times = setpoint_times(setpoints, hold_s, sim_now() + READY_S)
     for setpoint, at in zip(list(setpoints) + [None], times + [times[-1] + hold_s + 0.2]):
         if not wait_until(lambda: sim_now() >= at, patience):

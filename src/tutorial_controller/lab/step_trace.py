@@ -27,7 +27,7 @@ def record(launch_file, setpoints, hold_s, rtf):
     from tutorial_controller import msg as action_msgs
     action, feedback_kind = ACTIONS[launch_file]
     lock = threading.Lock()
-    encoder, errors, firsts = [], [], {}
+    encoder, errors, firsts, goals = [], [], {}, {}
 
     def on_encoder(m):
         with lock:
@@ -40,9 +40,15 @@ def record(launch_file, setpoints, hold_s, rtf):
     def on_feedback(m):
         with lock:
             firsts.setdefault(m.status.goal_id.id, m.header.stamp.to_sec())
+
+    def on_goal(m):
+        with lock:
+            goals[m.goal_id.id] = m.goal.position
     subs = [rospy.Subscriber('/sensor/encoder/servo', JointState, on_encoder, queue_size=1000),
             rospy.Subscriber('/control/error', Vector3, on_error, queue_size=1000),
-            rospy.Subscriber('/%s/feedback' % action, getattr(action_msgs, feedback_kind), on_feedback, queue_size=1000)]
+            rospy.Subscriber('/%s/feedback' % action, getattr(action_msgs, feedback_kind), on_feedback, queue_size=1000),
+            rospy.Subscriber('/%s/goal' % action, getattr(action_msgs, feedback_kind.replace('Feedback', 'Goal')),
+                             on_goal, queue_size=1000)]
     launch = start_launch(launch_file, real_time_factor='%g' % rtf)
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     patience = hold_s / rtf * 5 + 60
@@ -53,14 +59,18 @@ def record(launch_file, setpoints, hold_s, rtf):
     try:
         if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 90.0):
             raise RuntimeError('%s: no client on /cmd_pos' % launch_file)
-        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(value)), patience, launch_file)
+        def running(setpoint):
+            with lock:
+                return any(x == setpoint for _, x, _, _ in errors)
+        drive(setpoints, hold_s, sim_now, lambda value: cmd_pos.publish(Float64(value)), running, patience,
+              launch_file)
     finally:
         for sub in subs:
             sub.unregister()
         cmd_pos.unregister()
         stop_process(launch)
-    with lock:
-        starts = sorted(firsts.values())
+    with lock:   # the steps' goals, the warm-up's left out
+        starts = sorted(stamp for goal, stamp in firsts.items() if goals.get(goal) in setpoints)
     return {'middleware': 'ROS 1', 'launch': launch_file, 'setpoints': list(setpoints), 'hold_s': hold_s,
             'real_time_factor': rtf, 'encoder': encoder, 'starts': starts, 'errors': errors}
 
