@@ -33,7 +33,10 @@ PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_contr
         'tutorial_controller.air2.switcher', 'tutorial_controller.air2.sequencer',
         'tutorial_controller.air2.motion_control', 'tutorial_controller.servo.simulation',
         'tutorial_controller.air2.simulation', 'tutorial_controller.air2.messages',
-        'tutorial_controller.air2.odometry', 'tutorial_controller.process']
+        'tutorial_controller.air2.odometry', 'tutorial_controller.process', 'tutorial_controller.servo.pid_params',
+        'tutorial_controller.servo.fuzzy_settings', 'tutorial_controller.air2.server_settings',
+        'tutorial_controller.air2.goal_control', 'tutorial_controller.lab.step_compare',
+        'tutorial_controller.lab.latency_figures', 'tutorial_controller.lab.air2_evaluation']
 ROS1 = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros')
 ROS2 = ('rclpy', 'rcl_interfaces', 'builtin_interfaces', 'ament_index_python', 'rosidl_runtime_py',
         'tutorial_controller_interfaces')

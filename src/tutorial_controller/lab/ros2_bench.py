@@ -13,6 +13,7 @@ import sys
 import threading
 import time
 
+from tutorial_controller.lab.latency_figures import summary_ms
 from tutorial_controller.lab.step_compare import wait_until
 
 
@@ -29,17 +30,6 @@ def proc_rss_mb(pid):
             if line.startswith('VmRSS:'):
                 return int(line.split()[1]) / 1024.0
     return None
-
-
-def percentile(values, q):
-    ordered = sorted(values)
-    rank = max(1, int(round(q / 100.0 * len(ordered) + 0.4999)))
-    return ordered[min(rank, len(ordered)) - 1]
-
-
-def summary_ms(seconds):
-    return {'n': len(seconds), 'median_ms': round(1000 * percentile(seconds, 50), 3),
-            'p99_ms': round(1000 * percentile(seconds, 99), 3), 'max_ms': round(1000 * max(seconds), 3)}
 
 
 def run(switches, idle_s, goal_s, log_dir=None):

@@ -9,6 +9,7 @@ import sys
 import threading
 import time
 
+from tutorial_controller.lab.latency_figures import percentile, summary_ms  # noqa: F401 (the benches' names)
 from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
 from tutorial_controller.ros.tuning import Tuning, readers
 from tutorial_controller.lab.processes import Running, Terminal, start_launch, start_process, wait_until
@@ -20,20 +21,6 @@ FAST_LOOP_SECONDS = 10.0  # 1 kHz loop run
 RTF_SECONDS = 10.0       # simulator real-time-factor window
 SOAK_SIM_SECONDS = 600.0  # memory soak: ten minutes of control, on sim time
 SOAK_RTF = 10.0           # ... at 10x real time (a minute of wall time)
-
-
-def percentile(values, q):
-    """Nearest-rank percentile of a non-empty list."""
-    ordered = sorted(values)
-    rank = max(1, int(round(q / 100.0 * len(ordered) + 0.4999)))
-    return ordered[min(rank, len(ordered)) - 1]
-
-
-def summary_ms(seconds):
-    return {'n': len(seconds), 'median_ms': round(1000 * percentile(seconds, 50), 3),
-            'p1_ms': round(1000 * percentile(seconds, 1), 3), 'p90_ms': round(1000 * percentile(seconds, 90), 3),
-            'p99_ms': round(1000 * percentile(seconds, 99), 3),
-            'max_ms': round(1000 * max(seconds), 3), 'mean_ms': round(1000 * sum(seconds) / len(seconds), 3)}
 
 
 class Arrivals(object):
