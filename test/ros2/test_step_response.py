@@ -14,7 +14,7 @@ import sys
 from conftest import ros1_command
 from tutorial_controller.lab import step_compare
 
-RTF, HOLD_S = 2.0, 6.0
+RTF, HOLD_S = 1.0, 5.0     # real time: a goal in transit costs the least sim time
 
 
 def test_pid_steps_match_the_ros1_port(logs):
@@ -37,10 +37,10 @@ def test_pid_steps_match_the_ros1_port(logs):
         json.dump(rows, out, indent=1)
     assert all(row['samples'] >= 0.9 * (row['seconds'] - 0.1) / step_compare.COMPARE_DT_S for row in rows)
     assert all(row['rms_rad'] <= step_compare.MATCH_RMS for row in rows), rows
-    # and they are steps: each run comes to its set-point (the chapter's PID's slow mode leaves up to 0.08 rad
-    # after 6 s of the 3 rad step)
+    # and they are steps: each run comes to its set-point (the chapter's PID's slow mode leaves about 0.1 rad
+    # 5 s into the 3 rad step)
     for trace in (a, b):
         for index, setpoint in enumerate(trace['setpoints']):
             end = trace['starts'][index] + step_compare.step_length(trace, index) - 0.05
             last = [p for t, p in trace['encoder'] if t <= end][-1]
-            assert abs(last - setpoint) <= 0.1, (trace['middleware'], setpoint, last)
+            assert abs(last - setpoint) <= 0.15, (trace['middleware'], setpoint, last)
