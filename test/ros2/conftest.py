@@ -56,10 +56,10 @@ def logs(pytestconfig):
 class Node(object):
     """A node of the package as a process: ``python -m module --ros-args ...``, output to a file."""
 
-    def __init__(self, logs, module, params=(), namespace=None):
+    def __init__(self, logs, module, params=(), namespace=None, args=()):
         self.module = module
         self.log_path = os.path.join(logs, '%s-%d.log' % (module.rsplit('.', 1)[-1], time.monotonic_ns()))
-        args = [sys.executable, '-m', module, '--ros-args']
+        args = [sys.executable, '-m', module] + list(args) + ['--ros-args']
         if namespace:
             args += ['-r', '__ns:=' + namespace]
         for name, value in params:
@@ -76,6 +76,11 @@ class Node(object):
             return self.process.wait(timeout)
         except subprocess.TimeoutExpired:
             return None
+
+    def kill(self):
+        """SIGKILL: the node dies at once, as a crashed one does."""
+        self.process.kill()
+        self.process.wait()
 
     def stop(self, signum=signal.SIGINT):
         """Signals the node; returns (exit status, wall s it took), killing it past 10 s."""
@@ -97,8 +102,8 @@ def nodes(logs):
     """Starts nodes (``nodes(module, params, namespace)``); each must stop cleanly on SIGINT afterwards."""
     started = []
 
-    def start(module, params=(), namespace=None):
-        node = Node(logs, module, params, namespace)
+    def start(module, params=(), namespace=None, args=()):
+        node = Node(logs, module, params, namespace, args)
         started.append(node)
         return node
     yield start
@@ -165,3 +170,13 @@ def probe(rclpy_context):
 
 def ns(stamp):
     return stamp.sec * 1000000000 + stamp.nanosec
+
+
+def ros1_command(*command):
+    """A command in the ROS 1 environment (``tools/env.sh``), with the ROS 2 environment's variables taken
+    out: the two never share an interpreter."""
+    env = {k: v for k, v in os.environ.items()
+           if k not in ('PYTHONPATH', 'AMENT_PREFIX_PATH', 'LD_LIBRARY_PATH', 'VIRTUAL_ENV', 'ROS_DOMAIN_ID')}
+    venv2 = os.path.dirname(sys.executable)
+    env['PATH'] = os.pathsep.join(p for p in env.get('PATH', '').split(os.pathsep) if p != venv2)
+    return [os.path.join(ROOT, 'tools', 'env.sh')] + list(command), env
