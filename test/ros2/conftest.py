@@ -48,7 +48,7 @@ def pytest_configure(config):
     print('ROS 2 tests on domain %d, logs in %s' % (domain, logs))
 
 
-@pytest.fixture(scope='session')
+@pytest.fixture(scope='package')
 def logs(pytestconfig):
     return pytestconfig._ros_logs
 
@@ -150,7 +150,7 @@ class Probe(object):
         return self.node.create_publisher(msg_class, topic, profiles.commands())
 
 
-@pytest.fixture(scope='session')
+@pytest.fixture(scope='package')
 def rclpy_context():
     import rclpy
     rclpy.init(args=[])

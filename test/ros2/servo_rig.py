@@ -47,10 +47,12 @@ class ServoRig(object):
         return ns(self.encoder[-1][2].header.stamp) * 1e-9
 
     def send(self, position, timeout=10.0):
-        """The goal handle once the server answered (accepted or not)."""
-        future = self.client.send_goal_async(self.action_type.Goal(position=float(position)))
-        self.probe.wait_for(future.done, timeout, 'the answer to goal %r' % position)
-        return future.result()
+        """The goal handle once the server answered (accepted or not); sent once more if unanswered for
+        ``timeout / 2`` wall s (a request DDS lost while the server matched the client)."""
+        from tutorial_controller.ros2.goal_client import send_goal
+        handle = send_goal(self.client, self.action_type.Goal(position=float(position)), answer_wait=timeout / 2)
+        assert handle is not None, 'no answer to goal %r in two tries of %g s' % (position, timeout / 2)
+        return handle
 
     def result(self, handle, timeout=10.0):
         """(status name, ok) of a goal once it ended."""

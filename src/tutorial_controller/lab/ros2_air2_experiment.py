@@ -28,6 +28,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     from rclpy.action import ActionClient
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from tutorial_controller.ros2 import launch as ros2_launch
+    from tutorial_controller.ros2.goal_client import send_goal
     from tutorial_controller.ros2.node import Spinner
     from tutorial_controller_interfaces.action import MotionControl
     rclpy.init(args=[])
@@ -72,11 +73,10 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
                 with lock:
                     at = truth[-1][0] if truth else 0.0
                     feedback.append((at, index, message.feedback.mode, message.feedback.phase))
-            sent = client.send_goal_async(MotionControl.Goal(x_dot=goal[0], y_dot=goal[1], theta_dot=goal[2]),
-                                          feedback_callback=on_feedback)
-            if not wait_until(sent.done, 10) or not sent.result().accepted:
+            handle = send_goal(client, MotionControl.Goal(x_dot=goal[0], y_dot=goal[1], theta_dot=goal[2]),
+                               feedback_callback=on_feedback)
+            if handle is None or not handle.accepted:
                 raise RuntimeError('set-point %s not accepted' % label)
-            handle = sent.result()
             heard, heard_at = len(truth), time.monotonic()
             while now() < start + hold:
                 time.sleep(0.01)

@@ -83,12 +83,12 @@ def main(argv=None):
     parser.add_argument('--hold', type=float, default=6.0)
     parser.add_argument('--out', required=True)
     args = parser.parse_args(argv if argv is not None else sys.argv[1:])
-    session = RosSession('step_trace')
+    ros = RosSession('step_trace')
     try:
         trace = record(args.launch_file, PID_SETPOINTS, args.hold, args.rtf)
     finally:
         rospy.signal_shutdown('step trace done')
-        session.stop()
+        ros.stop()
     with open(args.out, 'w') as out:
         json.dump(trace, out)
     print('step_trace: %d readings, %d goal starts -> %s' % (len(trace['encoder']), len(trace['starts']), args.out))

@@ -10,14 +10,34 @@ client follows its newest goal only: a goal replaced by a newer one says nothing
 What differs from ROS 1: a ROS 2 result carries no status text, so "Finished in state [...]" names the
 state only (the server's log line gives the reason); the active line comes when the server accepts the goal
 (it is taken within one control period); ``~feedback_log_period`` runs on the node's clock (wall time
-unless ``use_sim_time``).
+unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more.
+
+``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer.
 """
 import functools
+import threading
+import time
 
 from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
 from tutorial_controller.control.log_lines import LineWriter
 
 SERVER_WAIT_S = 5.0   # wall s between the "still waiting" lines
+# Wall s for a goal's answer before it is sent once more: a request written before the server's side of DDS
+# has matched the client's writer is lost (the client's server_is_ready sees its own side of the match only).
+# Sent again it is a new goal, which replaces the first at the server if that one comes after all.
+ANSWER_WAIT_S = 2.0
+
+
+def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, tries=2):
+    """The goal handle once the server answered (accepted or not), or None after ``tries`` sends unanswered
+    ``answer_wait`` wall s each. The node of ``client`` must be spinning on another thread."""
+    for _ in range(tries):
+        answered = threading.Event()
+        sent = client.send_goal_async(goal, feedback_callback=feedback_callback)
+        sent.add_done_callback(lambda _: answered.set())
+        if answered.wait(answer_wait):
+            return sent.result()
+    return None
 
 
 def state_names():
@@ -42,7 +62,11 @@ class Ros2TopicGoalClient(object):
         self._states = state_names()
         self._client = ActionClient(node, action_type, action_name)
         self._newest = None   # the send-goal future of the newest goal
+        self._unanswered = None   # (goal, wall ns sent) of the newest goal until its answer, if not yet resent
         self._subscription = None
+        from rclpy.clock import Clock, ClockType
+        self._answer_timer = node.create_timer(ANSWER_WAIT_S / 4, self._check_answer,
+                                               clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # rclpy's logger takes one severity per call site
     def _info(self, text):
@@ -70,16 +94,31 @@ class Ros2TopicGoalClient(object):
         if problem:
             self._lines.refused(self.node.get_name(), problem)
             return
+        self._send(goal)
+        self._unanswered = (goal, time.monotonic_ns())
+
+    def _send(self, goal):
         mine = []   # the goal's own send future, for its feedback callback
         sent = self._client.send_goal_async(goal, feedback_callback=functools.partial(self._on_feedback, mine))
         mine.append(sent)
         self._newest = sent
         sent.add_done_callback(functools.partial(self._on_response, sent))
 
+    def _check_answer(self):
+        if self._unanswered is None or self._newest.done():
+            return
+        goal, sent_ns = self._unanswered
+        if time.monotonic_ns() - sent_ns >= ANSWER_WAIT_S * 1e9:
+            self._unanswered = None
+            self._logger.warning('%s: no answer to the goal in %g s; sending it once more'
+                                 % (self.node.get_name(), ANSWER_WAIT_S))
+            self._send(goal)
+
     def _on_response(self, sent, future):
         handle = future.result()
         if sent is not self._newest:
             return
+        self._unanswered = None
         if not handle.accepted:
             self._lines.done('REJECTED', "the server's log says why", 0)
             return
