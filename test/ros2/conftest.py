@@ -119,6 +119,7 @@ class Probe(object):
         self.node = node
         self.lock = threading.Lock()
         self.heard = {}
+        self._written = {}   # topic -> the highest publication sequence number heard
 
     def listen(self, msg_class, topic, qos=None):
         """Records every message of ``topic``: reliable, and a history of 1000 (the probe's executor, a
@@ -129,9 +130,19 @@ class Probe(object):
         def callback(msg, info):
             with self.lock:
                 record.append((info['source_timestamp'], info['received_timestamp'], msg))
+                written = info.get('publication_sequence_number')
+                if written is not None:
+                    self._written[topic] = max(written, self._written.get(topic, 0))
         self.node.create_subscription(msg_class, topic, callback,
                                       qos or QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
         return record
+
+    def written(self, topic):
+        """How many messages the topic's one writer has sent, as the sequence number of the newest heard
+        says: a history-1 writer (the commands') replaces a sample not yet delivered, so the count heard
+        may be short of what was sent."""
+        with self.lock:
+            return self._written.get(topic, 0)
 
     def messages(self, topic):
         with self.lock:

@@ -51,7 +51,7 @@ def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
     assert ordered[0] >= 0 and ordered[len(ordered) // 2] <= PERIOD_NS
     # every switch hands over without a safe command in between: one command per step, and one more for
     # the final cancel only
-    assert len(rig.heard(rig.commands)) - len(rig.heard(rig.errors)) == 1
+    assert probe.written('/motor/servo') - probe.written('/control/error') == 1
     assert 'preempted by a new goal' in rig.server.output()
 
 
@@ -63,7 +63,8 @@ def test_cancel_sends_the_safe_command_once(nodes, probe):
     assert rig.result(handle) == ('CANCELED', False)
     assert rig.wait_quiet()
     commands, errors = rig.heard(rig.commands), rig.heard(rig.errors)
-    assert len(commands) - len(errors) == 1, (len(commands), len(errors))
+    sent = probe.written('/motor/servo'), probe.written('/control/error')
+    assert sent[0] - sent[1] == 1 and sent[1] > 100, sent
     # the safe command (velocity 0) is the last the server sent; no control step came after it
     assert commands[-1][2].data == 0.0
     assert errors[-1][0] < commands[-1][0]
