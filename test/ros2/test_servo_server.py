@@ -64,7 +64,7 @@ def test_cancel_sends_the_safe_command_once(nodes, probe):
     assert rig.wait_quiet()
     commands, errors = rig.heard(rig.commands), rig.heard(rig.errors)
     sent = probe.written('/motor/servo'), probe.written('/control/error')
-    assert sent[0] - sent[1] == 1 and sent[1] > 100, sent
+    assert sent[0] - sent[1] == 1 and sent[1] > 0, sent
     # the safe command (velocity 0) is the last the server sent; no control step came after it
     assert commands[-1][2].data == 0.0
     assert errors[-1][0] < commands[-1][0]

@@ -14,7 +14,10 @@ import sys
 from conftest import ros1_command
 from tutorial_controller.lab import step_compare
 
-RTF, HOLD_S = 1.0, 5.0     # real time: a goal in transit costs the least sim time
+# Half real time: every control step needs its server to keep up with /clock (a step skipped on a busy
+# machine bends that run's trajectory: at real time under a slow machine's suite one step's RMS reached
+# 0.023 rad), and a goal in transit costs the least sim time.
+RTF, HOLD_S = 0.5, 5.0
 
 
 def test_pid_steps_match_the_ros1_port(logs):
