@@ -34,8 +34,36 @@ class ServoRig(object):
         self.client = ActionClient(probe.node, self.action_type, ACTIONS[kind])
         probe.wait_for(lambda: self.client.server_is_ready() and len(self.encoder) > 20
                        and self.errors_heard_from_server(), 60, 'the server and the encoder')
-        start = self.sim_now()
-        probe.wait_for(lambda: self.sim_now() >= start + 0.5, 30, "the server's first readings")
+        self._warm_up()
+        self._baseline = (probe.written('/motor/servo'), probe.written('/control/error'))
+
+    def _warm_up(self, patience=60.0):
+        """A goal at the servo's present position until the server steps it, then canceled: the tests begin
+        with a server that has its readings (on a busy machine its encoder subscription may match the
+        simulator's writer seconds after the probe's did, and a goal before the first reading aborts)."""
+        deadline = time.monotonic() + patience
+        while True:
+            position = round(self.encoder[-1][2].position[0], 3)
+            handle = self.send(position)
+            assert handle.accepted, 'warm-up goal %r rejected' % position
+            ended = handle.get_result_async()
+            self.probe.wait_for(lambda: ended.done() or self._stepped(position), 30, "the warm-up goal's first step")
+            if not ended.done():
+                self.cancel(handle)
+                assert self.result(handle) == ('CANCELED', False)
+                assert self.wait_quiet()
+                return
+            assert time.monotonic() < deadline, 'the server had no reading for %g s' % patience
+            time.sleep(0.2)
+
+    def _stepped(self, setpoint):
+        errors = self.heard(self.errors)
+        return bool(errors) and errors[-1][2].x == setpoint
+
+    def written_since_ready(self):
+        """(commands, errors) the server has sent since the warm-up."""
+        return (self.probe.written('/motor/servo') - self._baseline[0],
+                self.probe.written('/control/error') - self._baseline[1])
 
     def errors_heard_from_server(self):
         from rclpy.node import Node   # noqa: F401 (the probe node's graph)

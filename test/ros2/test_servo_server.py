@@ -51,7 +51,8 @@ def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
     assert ordered[0] >= 0 and ordered[len(ordered) // 2] <= PERIOD_NS
     # every switch hands over without a safe command in between: one command per step, and one more for
     # the final cancel only
-    assert probe.written('/motor/servo') - probe.written('/control/error') == 1
+    commands, errors = rig.written_since_ready()
+    assert commands - errors == 1, (commands, errors)
     assert 'preempted by a new goal' in rig.server.output()
 
 
@@ -63,7 +64,7 @@ def test_cancel_sends_the_safe_command_once(nodes, probe):
     assert rig.result(handle) == ('CANCELED', False)
     assert rig.wait_quiet()
     commands, errors = rig.heard(rig.commands), rig.heard(rig.errors)
-    sent = probe.written('/motor/servo'), probe.written('/control/error')
+    sent = rig.written_since_ready()
     assert sent[0] - sent[1] == 1 and sent[1] > 0, sent
     # the safe command (velocity 0) is the last the server sent; no control step came after it
     assert commands[-1][2].data == 0.0
@@ -135,8 +136,9 @@ def _set(probe, node_name, name, value):
 
 def test_the_gains_change_live_without_a_bump(nodes, probe):
     rig = ServoRig(nodes, probe, rtf=2.0)
+    first = len(rig.heard(rig.commands))   # the goal's first command: the warm-up's are all in
     rig.send(1.0)
-    probe.wait_for(lambda: rig.heard(rig.errors) and abs(rig.heard(rig.errors)[-1][2].z) < 0.85, 30, 'mid-rise')
+    probe.wait_for(lambda: rig.settled_near(1.0, 0.85), 30, 'mid-rise')
     before = len(rig.heard(rig.commands))
     error = rig.heard(rig.errors)[-1][2].z
     accepted = _set(probe, 'TutorialServer', 'kp', 4.5)
@@ -145,7 +147,7 @@ def test_the_gains_change_live_without_a_bump(nodes, probe):
     refused = _set(probe, 'TutorialServer', 'kp', -1.0)     # the spec's range: refused, the gains stay
     assert not refused.successful and 'kp' in refused.reason, refused.reason
     probe.wait_for(lambda: len(rig.heard(rig.commands)) > before + 100, 30, '1 s of steps after the change')
-    commands = [m.data for _, _, m in rig.heard(rig.commands)[max(0, before - 20):before + 100]]
+    commands = [m.data for _, _, m in rig.heard(rig.commands)[max(first, before - 20):before + 100]]
     jumps = [abs(b - a) for a, b in zip(commands, commands[1:])]
     bump = 3.0 * abs(error)     # what kp 1.5 -> 4.5 at that error would add at once
     print('largest command change from one step to the next around the gain change: %.4f rad/s (a bump: %.3f)'
