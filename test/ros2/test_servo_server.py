@@ -97,6 +97,8 @@ def test_the_simulator_killed_mid_goal_ends_the_goal_within_the_liveness_timeout
     killed = time.monotonic()
     assert rig.result(handle, timeout=30) == ('ABORTED', False)
     ended = time.monotonic() - killed
+    # the server writes its line after the goal's end (off the control thread)
+    probe.wait_for(lambda: 'liveness_timeout' in rig.server.output(), 5, "the server's liveness line")
     line = next(line for line in rig.server.output().splitlines() if 'liveness_timeout' in line)
     print('simulator killed: goal ended after %.2f wall s at the test: %s' % (ended, line))
     measured = float(re.search(r'for ([\d.]+) wall s', line).group(1))

@@ -14,20 +14,22 @@ import sys
 from conftest import ros1_command
 from tutorial_controller.lab import step_compare
 
-# Half real time: every control step needs its server to keep up with /clock (a step skipped on a busy
-# machine bends that run's trajectory: at real time under a slow machine's suite one step's RMS reached
-# 0.023 rad), and a goal in transit costs the least sim time.
-RTF, HOLD_S = 0.5, 5.0
+# Every control step must come (a step skipped on a busy machine bends that run's trajectory: on a slow
+# machine under the suite one step's RMS reached 0.022 rad at 1 kHz). rclpy takes /clock one message at a
+# time (docs/benchmarks.md); 200 Hz keeps every 100 Hz step, on both sides. At half real time a goal in
+# transit costs the least sim time.
+RTF, HOLD_S, CLOCK_RATE = 0.5, 5.0, 200
 
 
 def test_pid_steps_match_the_ros1_port(logs):
     ros2_trace, ros1_trace = os.path.join(logs, 'pid_ros2.json'), os.path.join(logs, 'pid_ros1.json')
     ros2 = subprocess.run([sys.executable, '-m', 'tutorial_controller.lab.ros2_step_trace', 'tutorial', '--rtf',
-                           str(RTF), '--hold', str(HOLD_S), '--out', ros2_trace, '--log-dir', logs],
+                           str(RTF), '--hold', str(HOLD_S), '--clock-rate', str(CLOCK_RATE), '--out', ros2_trace,
+                           '--log-dir', logs],
                           capture_output=True, text=True, timeout=180)
     assert ros2.returncode == 0, ros2.stderr[-3000:]
     command, env = ros1_command('python', '-m', 'tutorial_controller.lab.step_trace', 'tutorial.launch', '--rtf',
-                                str(RTF), '--hold', str(HOLD_S), '--out', ros1_trace)
+                                str(RTF), '--hold', str(HOLD_S), '--clock-rate', str(CLOCK_RATE), '--out', ros1_trace)
     ros1 = subprocess.run(command, env=env, capture_output=True, text=True, timeout=180)
     assert ros1.returncode == 0, ros1.stderr[-3000:]
     a, b = step_compare.load(ros1_trace), step_compare.load(ros2_trace)

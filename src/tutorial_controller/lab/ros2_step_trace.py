@@ -31,7 +31,7 @@ def sim_time_at(sent, sent_ns):
     return t0 + (t1 - t0) * (sent_ns - w0) / (w1 - w0) if w1 > w0 else t1
 
 
-def record(scenario, setpoints, hold_s, rtf, log_dir=None):
+def record(scenario, setpoints, hold_s, rtf, log_dir=None, clock_rate=None):
     import rclpy
     from geometry_msgs.msg import Vector3
     from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -58,7 +58,8 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None):
     node.create_subscription(Vector3, '/control/error', on_error, deep)
     cmd_pos = node.create_publisher(Float64, '/cmd_pos', qos.commands())
     spinner = Spinner(node)
-    values = ros2_launch.arguments(scenario, ['real_time_factor:=%g' % rtf, 'output:=log'])
+    values = ros2_launch.arguments(scenario, ['real_time_factor:=%g' % rtf, 'output:=log']
+                                   + (['clock_rate:=%g' % clock_rate] if clock_rate else []))
     launch = ros2_launch.Launch(ros2_launch.SCENARIOS[scenario][2](values), 'log', log_dir)
     patience = hold_s / rtf * 5 + 60
 
@@ -98,8 +99,9 @@ def main(argv=None):
     parser.add_argument('--hold', type=float, default=6.0)
     parser.add_argument('--out', required=True)
     parser.add_argument('--log-dir', default=None, help="where the nodes' logs go")
+    parser.add_argument('--clock-rate', type=float, default=None, help='/clock messages per simulated s')
     args = parser.parse_args(argv if argv is not None else sys.argv[1:])
-    trace = record(args.scenario, PID_SETPOINTS, args.hold, args.rtf, args.log_dir)
+    trace = record(args.scenario, PID_SETPOINTS, args.hold, args.rtf, args.log_dir, args.clock_rate)
     with open(args.out, 'w') as out:
         json.dump(trace, out)
     print('ros2_step_trace: %d readings, %d goal starts -> %s' % (len(trace['encoder']), len(trace['starts']),

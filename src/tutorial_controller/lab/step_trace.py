@@ -19,7 +19,7 @@ ACTIONS = {'tutorial.launch': ('pid_control', 'TutorialActionFeedback'),
            'fuzzycontrol.launch': ('fuzzy_control', 'FuzzyControlActionFeedback')}
 
 
-def record(launch_file, setpoints, hold_s, rtf):
+def record(launch_file, setpoints, hold_s, rtf, clock_rate=None):
     import rospy
     from geometry_msgs.msg import Vector3
     from sensor_msgs.msg import JointState
@@ -49,7 +49,8 @@ def record(launch_file, setpoints, hold_s, rtf):
             rospy.Subscriber('/%s/feedback' % action, getattr(action_msgs, feedback_kind), on_feedback, queue_size=1000),
             rospy.Subscriber('/%s/goal' % action, getattr(action_msgs, feedback_kind.replace('Feedback', 'Goal')),
                              on_goal, queue_size=1000)]
-    launch = start_launch(launch_file, real_time_factor='%g' % rtf)
+    launch = start_launch(launch_file, real_time_factor='%g' % rtf,
+                          **({'clock_rate': '%g' % clock_rate} if clock_rate else {}))
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     patience = hold_s / rtf * 5 + 60
 
@@ -82,10 +83,11 @@ def main(argv=None):
     parser.add_argument('--rtf', type=float, default=4.0)
     parser.add_argument('--hold', type=float, default=6.0)
     parser.add_argument('--out', required=True)
+    parser.add_argument('--clock-rate', type=float, default=None, help='/clock messages per simulated s')
     args = parser.parse_args(argv if argv is not None else sys.argv[1:])
     ros = RosSession('step_trace')
     try:
-        trace = record(args.launch_file, PID_SETPOINTS, args.hold, args.rtf)
+        trace = record(args.launch_file, PID_SETPOINTS, args.hold, args.rtf, args.clock_rate)
     finally:
         rospy.signal_shutdown('step trace done')
         ros.stop()
