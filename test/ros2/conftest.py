@@ -120,17 +120,20 @@ class Probe(object):
         self.lock = threading.Lock()
         self.heard = {}
         self._written = {}   # topic -> the highest publication sequence number heard
+        self._numbers = {}   # topic -> the publication sequence number of each message heard, in order
 
     def listen(self, msg_class, topic, qos=None):
         """Records every message of ``topic``: reliable, and a history of 1000 (the probe's executor, a
         Python thread on a busy machine, may fall behind a 1 kHz topic for a while)."""
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         record = self.heard.setdefault(topic, [])
+        numbers = self._numbers.setdefault(topic, [])
 
         def callback(msg, info):
             with self.lock:
                 record.append((info['source_timestamp'], info['received_timestamp'], msg))
                 written = info.get('publication_sequence_number')
+                numbers.append(written)
                 if written is not None:
                     self._written[topic] = max(written, self._written.get(topic, 0))
         self.node.create_subscription(msg_class, topic, callback,
@@ -143,6 +146,13 @@ class Probe(object):
         may be short of what was sent."""
         with self.lock:
             return self._written.get(topic, 0)
+
+    def numbered(self, topic):
+        """(publication sequence number, sent ns, message) of every message heard: what the writer sent
+        between two heard ones, even where the probe's executor fell behind and the writer's history
+        replaced samples."""
+        with self.lock:
+            return [(n, sent, m) for n, (sent, _, m) in zip(self._numbers.get(topic, ()), self.heard.get(topic, ()))]
 
     def messages(self, topic):
         with self.lock:

@@ -45,15 +45,18 @@ def test_clock_and_encoder_on_their_grids_paced_and_delayed(nodes, probe):
     # both topics heard up to 3 s on (the probe's executor may be behind on one of them)
     probe.wait_for(lambda: sim_now(encoder) >= start + 3.0 and clock and ns(clock[-1][2].clock) * 1e-9 >= start + 3.0,
                    60, '3 s of sim time')
-    ticks = [(sent, ns(m.clock)) for sent, _, m in probe.messages('/clock')]
+    numbered = probe.numbered('/clock')
+    ticks = [(sent, ns(m.clock)) for _, sent, m in numbered]
     heard = probe.messages(ENCODER)[5:]     # the first repeat the first sample until ``delay`` has passed
     assert node.stop()[0] == 0
     overruns = int(re.search(r'(\d+) pacing overruns', node.output()).group(1))
 
-    # /clock: every tick on its 4 ms grid, in order, none left out
+    # /clock: every tick on its 4 ms grid, in order, none left out: between two ticks heard, as many ticks
+    # of time as the writer sent messages (the probe may miss some when its executor falls behind)
     tick = int(1e9 / clock_rate)
-    steps = [b - a for (_, a), (_, b) in zip(ticks, ticks[1:])]
-    assert steps.count(tick) == len(steps), sorted(set(steps))[:10]
+    steps = [(b - a) - tick * (nb - na) for (na, _, ma), (nb, _, mb) in zip(numbered, numbered[1:])
+             for a, b in [(ns(ma.clock), ns(mb.clock))]]
+    assert steps.count(0) == len(steps) and len(steps) > 0.5 * 3.0 * clock_rate, sorted(set(steps))[:10]
     # paced: never ahead of the schedule ``real_time_factor`` sets (a tick sent late, by a busy machine,
     # only puts it behind); and on it, unless the simulator itself says it fell behind by more than its
     # 0.1 s of slack (its "pacing overruns": a machine too busy to keep the pace, at any factor)
