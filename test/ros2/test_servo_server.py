@@ -137,7 +137,10 @@ def _set(probe, node_name, name, value):
 
 
 def test_the_gains_change_live_without_a_bump(nodes, probe):
-    rig = ServoRig(nodes, probe, rtf=2.0)
+    # Half real time on a 200 Hz /clock (every 100 Hz step kept): rclpy takes /clock and the encoder one
+    # message at a time, and on a slow machine at twice real time the server's readings came in bursts, a
+    # jump of up to 0.59 rad/s between two steps that was no gain change's.
+    rig = ServoRig(nodes, probe, rtf=0.5, sim=[('clock_rate', 200.0)])
     first = len(rig.heard(rig.commands))   # the goal's first command: the warm-up's are all in
     rig.send(1.0)
     probe.wait_for(lambda: rig.settled_near(1.0, 0.85), 30, 'mid-rise')
@@ -149,8 +152,11 @@ def test_the_gains_change_live_without_a_bump(nodes, probe):
     refused = _set(probe, 'TutorialServer', 'kp', -1.0)     # the spec's range: refused, the gains stay
     assert not refused.successful and 'kp' in refused.reason, refused.reason
     probe.wait_for(lambda: len(rig.heard(rig.commands)) > before + 100, 30, '1 s of steps after the change')
-    commands = [m.data for _, _, m in rig.heard(rig.commands)[max(first, before - 20):before + 100]]
-    jumps = [abs(b - a) for a, b in zip(commands, commands[1:])]
+    # from one step to the next: pairs of consecutive writes only (a history-1 writer replaces a command the
+    # probe has not taken yet, and two commands heard around a lost one differ by two steps' change)
+    commands = probe.numbered('/motor/servo')[max(first, before - 20):before + 100]
+    jumps = [abs(b.data - a.data) for (n, _, a), (m, _, b) in zip(commands, commands[1:]) if m == n + 1]
+    assert len(jumps) >= 0.8 * (len(commands) - 1), (len(jumps), len(commands))
     bump = 3.0 * abs(error)     # what kp 1.5 -> 4.5 at that error would add at once
     print('largest command change from one step to the next around the gain change: %.4f rad/s (a bump: %.3f)'
           % (max(jumps), bump))
