@@ -29,6 +29,26 @@ def server_subscribes(node, topic):
     return any(info.node_name == 'air2_server' for info in node.get_subscriptions_info_by_topic(topic))
 
 
+def warm_up(client, send_goal, patience=60.0):
+    """A goal of zero velocity until the server steps it (its first feedback), for the first set-point to
+    preempt: a goal before the server's first readings aborts, and on a busy machine its subscriptions may
+    match the simulator's writers seconds after this node's did."""
+    from tutorial_controller_interfaces.action import MotionControl
+    deadline = time.monotonic() + patience
+    while True:
+        stepping = threading.Event()
+        handle = send_goal(client, MotionControl.Goal(), feedback_callback=lambda _: stepping.set())
+        if handle is None or not handle.accepted:
+            raise RuntimeError('the warm-up goal was not accepted')
+        ended = handle.get_result_async()
+        wait_until(lambda: stepping.is_set() or ended.done(), 30)
+        if stepping.is_set():
+            return
+        if time.monotonic() > deadline:
+            raise RuntimeError('the air2_control server had no readings for %.0f s' % patience)
+        time.sleep(0.5)
+
+
 def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     import rclpy
     from nav_msgs.msg import Odometry
@@ -73,6 +93,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
         ready = now() + 1.0   # the server's subscriptions matched: its first readings (a goal before them aborts)
         if not wait_until(lambda: now() >= ready, stall_timeout):
             raise RuntimeError('the simulator stopped')
+        warm_up(client, send_goal)
         handle = None
         for index, (label, goal, mode) in enumerate(chapter_setpoints(SPEED, TURN_RATE)):
             start = now()
