@@ -119,7 +119,6 @@ class Probe(object):
         self.node = node
         self.lock = threading.Lock()
         self.heard = {}
-        self._written = {}   # topic -> the highest publication sequence number heard
         self._numbers = {}   # topic -> the publication sequence number of each message heard, in order
 
     def listen(self, msg_class, topic, qos=None):
@@ -132,10 +131,7 @@ class Probe(object):
         def callback(msg, info):
             with self.lock:
                 record.append((info['source_timestamp'], info['received_timestamp'], msg))
-                written = info.get('publication_sequence_number')
-                numbers.append(written)
-                if written is not None:
-                    self._written[topic] = max(written, self._written.get(topic, 0))
+                numbers.append(info.get('publication_sequence_number'))
         self.node.create_subscription(msg_class, topic, callback,
                                       qos or QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
         return record
@@ -145,7 +141,7 @@ class Probe(object):
         says: a history-1 writer (the commands') replaces a sample not yet delivered, so the count heard
         may be short of what was sent."""
         with self.lock:
-            return self._written.get(topic, 0)
+            return max((n for n in self._numbers.get(topic, ()) if n is not None), default=0)
 
     def numbered(self, topic):
         """(publication sequence number, sent ns, message) of every message heard: what the writer sent

@@ -22,13 +22,6 @@ TANK_RADIUS, WHEEL_RADIUS, DETACH_GAP = 7.5, 0.05, 0.01     # config/air2.yaml's
 STATUS = {2: 'EXECUTING', 4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
 
 
-SERVER_SENSORS = ('/air2/odom', '/air2/imu', '/air2/joint_states')
-
-
-def server_subscribes(node, topic):
-    return any(info.node_name == 'air2_server' for info in node.get_subscriptions_info_by_topic(topic))
-
-
 def warm_up(client, send_goal, patience=60.0):
     """A goal of zero velocity until the server steps it (its first feedback), for the first set-point to
     preempt: a goal before the server's first readings aborts, and on a busy machine its subscriptions may
@@ -87,10 +80,9 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     launch = ros2_launch.Launch(ros2_launch.SCENARIOS['air2'][2](values), 'log', log_dir)
     done = []
     try:
-        if not (client.wait_for_server(timeout_sec=60) and wait_until(lambda: truth and odometry, 60)
-                and wait_until(lambda: all(server_subscribes(node, topic) for topic in SERVER_SENSORS), 60)):
-            raise RuntimeError('no air2_control server, ground truth, odometry or server sensors within 60 s')
-        ready = now() + 1.0   # the server's subscriptions matched: its first readings (a goal before them aborts)
+        if not (client.wait_for_server(timeout_sec=60) and wait_until(lambda: truth and odometry, 60)):
+            raise RuntimeError('no air2_control server, ground truth or odometry within 60 s')
+        ready = now() + 0.5
         if not wait_until(lambda: now() >= ready, stall_timeout):
             raise RuntimeError('the simulator stopped')
         warm_up(client, send_goal)
