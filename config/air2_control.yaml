@@ -1,6 +1,6 @@
 # AIR-2's scheduled fuzzy controllers (air2_server's private params; launch/air2.launch loads this after
 # config/air2.yaml, whose wheel_radius and half_span the kinematics share with the simulator).
-# Each value's meaning: the :ROS Parameters: block of src/tutorial_controller/air2/server.py.
+# Each value's meaning: the :ROS Parameters: block of src/tutorial_controller/ros1/air2/server.py.
 rate: 100.0                 # Hz: the chapter's servers run at 100 Hz
 feedback_rate: 20.0         # Hz of action feedback (a change of mode or phase goes out at once)
 sensor_timeout: 0.5         # s: odom and joint_states come at 50 Hz, the IMU at 100 Hz

@@ -14,7 +14,7 @@
   <arg name="goal_tolerance" default="0.0" doc="fraction of the set-point; > 0: goals succeed once settled"/>
   <arg name="sensor_timeout" default="0.5" doc="s of sensor silence that aborts a goal (sim time)"/>
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
-  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros1/tuning/); false: public API only"/>
   <arg name="imu_topic" default="imu" doc="the IMU topic the server listens to (tests put a relay between)"/>
   <arg name="output" default="screen" doc="roslaunch output of the nodes: screen or log"/>
   <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>

@@ -24,7 +24,7 @@
   <arg name="rviz" default="false" doc="show the robot on the tank in RViz (Debian package rviz: make viz-setup)"/>
   <arg name="respawn" default="false" doc="respawn the simulator when it dies (its /clock starts again from 0)"/>
   <arg name="realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
-  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros1/tuning/); false: public API only"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 

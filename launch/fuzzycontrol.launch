@@ -16,7 +16,7 @@
   <arg name="goal_tolerance" default="0.0" doc="rad; > 0: goals succeed once settled (0: run until preempted)"/>
   <arg name="sensor_timeout" default="0.5" doc="s of encoder silence (sim time) that aborts a goal"/>
   <arg name="realtime_priority" default="0" doc="1-99: the server's threads on SCHED_RR at that priority (needs CAP_SYS_NICE or an rtprio limit); 0: normal scheduling"/>
-  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros/tuning/); false: public API only"/>
+  <arg name="transport_tuning" default="true" doc="rospy/actionlib transport tuning of the nodes (private internals, ros1/tuning/); false: public API only"/>
   <arg name="command_timeout" default="0.2" doc="s of sim time: the simulator replaces an older command by the safe one; 0: never"/>
   <arg name="server_respawn" default="false" doc="respawn FuzzyServer when it dies"/>
   <arg name="sim_realtime_priority" default="0" doc="1-99: the simulator's threads on SCHED_RR at that priority; 0: normal scheduling"/>

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# Builds the ROS 2 interface package (ros2/tutorial_controller_interfaces: the repository's own action/*.action
+# Builds the ROS 2 interface package (interfaces/tutorial_controller_interfaces: the repository's own action/*.action
 # generated for ROS 2) with colcon from the ROS 2 venv, as a ROS 2 user builds a package, into .ws-ros2
 # (ROS2_WS): build/, install/ (one merged prefix), log/. Skipped when nothing it is made from has changed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 venv2=${ROS2_VENV:-$root/.venv-ros2}
 ws2=${ROS2_WS:-$root/.ws-ros2}
-pkg="$root/ros2/tutorial_controller_interfaces"
+pkg="$root/interfaces/tutorial_controller_interfaces"
 [ -x "$venv2/bin/colcon" ] || { echo "build: no colcon in $venv2: run 'make setup' first" >&2; exit 1; }
-inputs=$( (cd "$root" && sha256sum action/*.action ros2/tutorial_controller_interfaces/*; \
+inputs=$( (cd "$root" && sha256sum action/*.action interfaces/tutorial_controller_interfaces/*; \
   cat "$venv2/.requirements.sha256"; echo "$venv2") | sha256sum | cut -d' ' -f1)
 stamp="$ws2/install/.inputs.sha256"
 if [ "$(cat "$stamp" 2>/dev/null)" = "$inputs" ]; then

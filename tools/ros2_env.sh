@@ -2,7 +2,7 @@
 # Runs a command in the ROS 2 flavour's environment: the ROS 2 venv first on PATH (its python sets up the
 # wheels' library path as it starts), the interfaces built by tools/build_ros2.sh, this checkout's sources,
 # discovery on this machine only unless ROS_AUTOMATIC_DISCOVERY_RANGE says otherwise.
-#   tools/ros2_env.sh python -m tutorial_controller.servo.ros2_sim --ros-args -p use_sim_time:=true
+#   tools/ros2_env.sh python -m tutorial_controller.ros2.servo.sim_node --ros-args -p use_sim_time:=true
 root=$(cd "$(dirname "$0")/.." && pwd)
 venv2=${ROS2_VENV:-$root/.venv-ros2}
 prefix=${ROS2_WS:-$root/.ws-ros2}/install

@@ -1,9 +1,11 @@
 """Private-parameter specs: read once at start, validated, with a clear error for nonsense.
 
-The validation is pure (no rospy) so it is unit-tested without a master; ``ros.node.read_private`` is
+The validation is pure (no rospy) so it is unit-tested without a master; ``ros1.node.read_private`` is
 the one place that touches the parameter server.
 """
 import math
+
+from tutorial_controller.control.realtime import PRIORITY_MAX
 
 
 BAD_PARAMETER_EXIT = 2   # every node's exit status for a parameter it cannot run with (as for a usage error)
@@ -113,3 +115,10 @@ def ordered_pair(value):
     if not (math.isfinite(low) and math.isfinite(high)) or low >= high:
         return 'must be [low, high] with finite low < high'
     return None
+
+
+def priority_param(whose):
+    """The ``~realtime_priority`` spec of a node (servers and simulators): ``whose`` threads, for its doc."""
+    return Param('realtime_priority', 0, int, within(0, PRIORITY_MAX),
+                 "SCHED_RR priority of %s threads (1-99; needs CAP_SYS_NICE or an rtprio limit); "
+                 '0: normal scheduling' % whose)

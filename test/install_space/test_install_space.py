@@ -15,7 +15,7 @@ NODE_PYTHON = os.path.join(os.environ.get('VENV') or os.path.join(ROOT, '.venv')
 PROBE = r'''
 import os
 from tutorial_controller import resources
-from tutorial_controller.air2 import server, sim_node
+from tutorial_controller.ros1.air2 import server, sim_node
 from tutorial_controller.fuzzy import package_definition_path
 from tutorial_controller.servo.plant import default_urdf_path
 from tutorial_controller.air2.plant import default_urdf_path as air2_urdf

@@ -1,4 +1,4 @@
-"""A servo simulator and a servo server (``servo.ros2_server``) as processes, the probe listening to what they
+"""A servo simulator and a servo server (``ros2.servo.server``) as processes, the probe listening to what they
 send (with DDS's send times) and a real rclpy action client driving the server."""
 import time
 
@@ -9,8 +9,8 @@ from std_msgs.msg import Float64
 
 from conftest import ns
 
-SIM = 'tutorial_controller.servo.ros2_sim'
-SERVER = 'tutorial_controller.servo.ros2_server'
+SIM = 'tutorial_controller.ros2.servo.sim_node'
+SERVER = 'tutorial_controller.ros2.servo.server'
 ACTIONS = {'pid': 'pid_control', 'fuzzy': 'fuzzy_control'}
 STATUS = {4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
 

@@ -1,4 +1,4 @@
-"""AIR-2's simulator and odometry on rclpy (``air2.ros2_sim``, ``air2.ros2_odometry``) on real Fast DDS,
+"""AIR-2's simulator and odometry on rclpy (``ros2.air2.sim_node``, ``ros2.air2.odometry_node``) on real Fast DDS,
 judged on their own stamps: the readings on their grids, the latched tank marker, open-loop driving that
 the odometry sees as the ground truth does, and the wheel command timeout stopping the robot."""
 import time
@@ -32,8 +32,8 @@ def test_sim_and_odometry(nodes, probe):
     truth = probe.listen(Odometry, NS + '/ground_truth/odom')
     wheels = [probe.publisher(Float64, NS + '/' + WHEEL_COMMAND % w) for w in WHEELS]
     steers = [probe.publisher(Float64, NS + '/' + STEER_COMMAND % w) for w in WHEELS]
-    nodes('tutorial_controller.air2.ros2_sim', [('use_sim_time', 'true'), ('real_time_factor', 2.0)], NS)
-    nodes('tutorial_controller.air2.ros2_odometry', [], NS)
+    nodes('tutorial_controller.ros2.air2.sim_node', [('use_sim_time', 'true'), ('real_time_factor', 2.0)], NS)
+    nodes('tutorial_controller.ros2.air2.odometry_node', [], NS)
     probe.wait_for(lambda: len(odom) > 5 and joints and all(p.get_subscription_count() for p in wheels + steers), 60,
                    'odometry and the command subscriptions')
     # the tank marker is latched: a subscriber that comes later still gets it

@@ -6,22 +6,22 @@ from conftest import Node
 from tutorial_controller.params import BAD_PARAMETER_EXIT
 
 CASES = [
-    ('tutorial_controller.servo.ros2_sim', [('command_mode', 'sideways')],
+    ('tutorial_controller.ros2.servo.sim_node', [('command_mode', 'sideways')],
      "~command_mode = 'sideways': must be one of position, velocity"),
-    ('tutorial_controller.servo.ros2_sim', [('encoder_rate', '0.0')], '~encoder_rate = 0.0: must be > 0'),
-    ('tutorial_controller.servo.ros2_sim', [('physics_rate', 'fast')], "~physics_rate: expected float, got 'fast'"),
-    ('tutorial_controller.servo.ros2_sim', [('realtime_priority', '100')],
+    ('tutorial_controller.ros2.servo.sim_node', [('encoder_rate', '0.0')], '~encoder_rate = 0.0: must be > 0'),
+    ('tutorial_controller.ros2.servo.sim_node', [('physics_rate', 'fast')], "~physics_rate: expected float, got 'fast'"),
+    ('tutorial_controller.ros2.servo.sim_node', [('realtime_priority', '100')],
      '~realtime_priority = 100: must be within [0, 99]'),
-    ('tutorial_controller.air2.ros2_sim', [('start_latitude', '100.0')],
+    ('tutorial_controller.ros2.air2.sim_node', [('start_latitude', '100.0')],
      '~start_latitude = 100.0: must be within [-80, 80]'),
-    ('tutorial_controller.air2.ros2_odometry', [('max_gap', '-1.0')], '~max_gap = -1.0: must be > 0'),
-    ('tutorial_controller.servo.ros2_server pid', [('kp', '-1.0')], '~kp = -1.0: must be within [0, 100]'),
-    ('tutorial_controller.servo.ros2_server pid', [('output_min', '1.0'), ('output_max', '-1.0')],
+    ('tutorial_controller.ros2.air2.odometry_node', [('max_gap', '-1.0')], '~max_gap = -1.0: must be > 0'),
+    ('tutorial_controller.ros2.servo.server pid', [('kp', '-1.0')], '~kp = -1.0: must be within [0, 100]'),
+    ('tutorial_controller.ros2.servo.server pid', [('output_min', '1.0'), ('output_max', '-1.0')],
      '~output_min (1.0) must be < ~output_max (-1.0)'),
-    ('tutorial_controller.servo.ros2_server fuzzy', [('out_of_range', 'wrap')],
+    ('tutorial_controller.ros2.servo.server fuzzy', [('out_of_range', 'wrap')],
      "~out_of_range = 'wrap': must be one of zero, clamp"),
-    ('tutorial_controller.air2.ros2_server', [('max_linear_speed', '0.0')], '~max_linear_speed = 0.0: must be > 0'),
-    ('tutorial_controller.servo.ros2_client pid', [('feedback_log_period', '-1.0')],
+    ('tutorial_controller.ros2.air2.server', [('max_linear_speed', '0.0')], '~max_linear_speed = 0.0: must be > 0'),
+    ('tutorial_controller.ros2.servo.client pid', [('feedback_log_period', '-1.0')],
      '~feedback_log_period = -1.0: must be >= 0'),
 ]
 

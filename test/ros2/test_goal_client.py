@@ -1,4 +1,4 @@
-"""The chapter's client on rclpy (``servo.ros2_client``) sends a goal once more when the server has not
+"""The chapter's client on rclpy (``ros2.servo.client``) sends a goal once more when the server has not
 answered it within ``ANSWER_WAIT_S``, and only then. The server here is the test's own, whose first goal
 answer comes late on purpose (a lost request looks the same from the client)."""
 import time
@@ -27,7 +27,7 @@ def test_an_unanswered_goal_is_sent_once_more(nodes, probe):
 
     server = ActionServer(probe.node, Tutorial, 'pid_control', execute, goal_callback=on_goal)
     try:
-        client = nodes('tutorial_controller.servo.ros2_client', args=['pid'])
+        client = nodes('tutorial_controller.ros2.servo.client', args=['pid'])
         cmd_pos = probe.publisher(Float64, '/cmd_pos')
         probe.wait_for(lambda: cmd_pos.get_subscription_count() > 0, 60, "the client's /cmd_pos subscription")
         cmd_pos.publish(Float64(data=0.7))

@@ -1,4 +1,4 @@
-"""The PID server on rclpy (``servo.ros2_server``) against the servo simulator on real Fast DDS, driven by a
+"""The PID server on rclpy (``ros2.servo.server``) against the servo simulator on real Fast DDS, driven by a
 real action client, judged on the server's own stamps (its goal acceptance stamp and the DDS send times of
 its messages, both its wall clock) and on the simulator's: a new goal takes over within one control period,
 cancel sends the safe command once, NaN and out-of-limits goals are REJECTED with their reason, a killed

@@ -1,4 +1,4 @@
-"""The servo simulator on rclpy (``servo.ros2_sim``) on real Fast DDS, judged on its own stamps (the sim
+"""The servo simulator on rclpy (``ros2.servo.sim_node``) on real Fast DDS, judged on its own stamps (the sim
 time in its messages, and when it sent each, from DDS): /clock on its grid and paced, the encoder's rate,
 stamps and delay, both command modes, the command watchdog, the bounded stop."""
 import re
@@ -13,7 +13,7 @@ from std_msgs.msg import Float64
 from conftest import STOP_BOUND, ns
 from tutorial_controller.lab.stop_trace import stop_after_last_command
 
-SIM = 'tutorial_controller.servo.ros2_sim'
+SIM = 'tutorial_controller.ros2.servo.sim_node'
 ENCODER = '/sensor/encoder/servo'
 RTF = 2.0
 

@@ -4,7 +4,7 @@
 actionlib's StatusTracker and its HandleTrackerDeleter refer to each other, so each finished goal is a
 cycle of about a dozen objects that only a full collection of the cyclic GC frees, and CPython runs those
 rarely. Here the cyclic GC is off, 300 goals run through an ``actionlib.ActionServer`` whose status the
-tuning bounds (``ros.action_status.ActionStatus``, as every control server's) in this process, and the
+tuning bounds (``ros1.action_status.ActionStatus``, as every control server's) in this process, and the
 trackers still alive are counted: those in the status list, no more."""
 import gc
 import time
@@ -18,8 +18,8 @@ from actionlib_msgs.msg import GoalID
 
 from rostest_support import wait_until
 from tutorial_controller.msg import TutorialAction, TutorialActionGoal, TutorialResult
-from tutorial_controller.ros.action_status import STATUS_LIST_TIMEOUT, ActionStatus
-from tutorial_controller.ros.tuning import Tuning
+from tutorial_controller.ros1.action_status import STATUS_LIST_TIMEOUT, ActionStatus
+from tutorial_controller.ros1.tuning import Tuning
 
 GOALS = 300
 

@@ -8,7 +8,7 @@ import rospy
 import rostest
 
 from tutorial_controller.lab import air2_experiment as experiment
-from tutorial_controller.ros.node import read_private
+from tutorial_controller.ros1.node import read_private
 
 
 class Modes(unittest.TestCase):

@@ -25,7 +25,7 @@ class FloodRecorder(object):
         self.feedback = []   # (server stamp s, goal id, wall arrival s: time.monotonic)
         # synchronous: a goal has left this node when send returns (a queued publisher's writer thread, run
         # late by a starved test, can send it many periods after its stamp)
-        from tutorial_controller.ros.tuning import Tuning, publisher
+        from tutorial_controller.ros1.tuning import Tuning, publisher
         self.goal_pub = publisher(Tuning(True), action + '/goal', TutorialActionGoal)
         self.last_send_s = 0.0   # wall s the last send took, from reading the stamp to the goal's leaving
         rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)

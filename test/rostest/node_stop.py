@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """SIGTERM or SIGINT (``~signal``) stops every node of tutorial.launch within 2 s of wall time, mid-goal,
 with the master frozen (SIGSTOP): rospy's shutdown then hangs unregistering from it, as it does from a
-master across a cut link, and each node must still exit (ros.node.bound_shutdown).
+master across a cut link, and each node must still exit (ros1.node.bound_shutdown).
 
 The stop is judged on the node processes themselves: each one is gone (or a zombie awaiting roslaunch)
 within the bound of the signal sent to it."""

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Does a rospy (1.15.15) subscriber reconnect when its publisher drops the connection? No: it waits for
 the master's next publisherUpdate, which comes only when the topic's publishers change. The stall guard's
-Reconnector (ros/tuning/publishers.py) sends that update itself, so a dropped subscriber comes back.
+Reconnector (ros1/tuning/publishers.py) sends that update itself, so a dropped subscriber comes back.
 
 A real rospy subscriber is made to stall: its callback blocks (rospy runs callbacks in the connection's
 receive thread, so nothing reads the socket), the guarded publisher's socket fills and the guard drops the
@@ -16,7 +16,7 @@ import rostest
 from std_msgs.msg import String
 
 from rostest_support import wait_until
-from tutorial_controller.ros.tuning import StallGuard, Tuning, publisher
+from tutorial_controller.ros1.tuning import StallGuard, Tuning, publisher
 
 PAYLOAD = 'x' * 1000        # 1 kB at 1 kHz: the sockets fill in a second or two
 SMALL_GUARD = StallGuard(send_timeout=0.0, send_buffer=4096)

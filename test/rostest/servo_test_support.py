@@ -183,7 +183,7 @@ class EncoderRelay(object):
         self.sent = []          # (ROS s, wall s) of every valid reading passed on: the relay's own silences
         self._bad = 0           # which malformed kind 'mixed' sends next
         # synchronous: a reading is out when its time is recorded (no writer thread to fall behind unseen)
-        from tutorial_controller.ros.tuning import Tuning, publisher
+        from tutorial_controller.ros1.tuning import Tuning, publisher
         self._pub = publisher(Tuning(True), '/sensor/encoder/servo', JointState)
         rospy.Subscriber('/sim/encoder', JointState, self._on_reading, queue_size=10, tcp_nodelay=True)
 

@@ -3,7 +3,7 @@
 thread already waits for comes no later than that one.
 
 Tuned, the server batches /clock with the socket's low-water mark: the receive thread wakes once per
-control step, not once per message (``ros.step_clock``). Linux fixes a waiting read's target when the read
+control step, not once per message (``ros1.step_clock``). Linux fixes a waiting read's target when the read
 begins, and a mark lowered under it wakes the read only at the first multiple of the new mark past the
 old one. So if the control thread set the mark for an earlier due time (a goal taken off the step grid
 in a flood), a 9-message mark under a 10-message read would return after 18 messages: a step 8 ms late.
@@ -19,9 +19,9 @@ import rospy
 import rostest
 
 from rostest_support import wait_until
-from tutorial_controller.ros.step_clock import StepClock
-from tutorial_controller.ros.tuning import Tuning
-from tutorial_controller.ros.node import use_realtime
+from tutorial_controller.ros1.step_clock import StepClock
+from tutorial_controller.ros1.tuning import Tuning
+from tutorial_controller.ros1.node import use_realtime
 
 PERIOD_NS = 10 * 1000 * 1000
 TICK_NS = 1000 * 1000        # servo_sim's /clock period (clock_rate 1000)

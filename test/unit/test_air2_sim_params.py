@@ -5,7 +5,7 @@ import os
 import pytest
 
 from tutorial_controller import params as P
-from tutorial_controller.air2 import odometry_node, sim_node
+from tutorial_controller.ros1.air2 import odometry_node, sim_node
 from tutorial_controller.sim.clock import Schedule
 
 

@@ -1,13 +1,14 @@
 """The package's layering, read from its imports (no master, nothing imported: the sources are parsed).
 
-Rules:
-- a pure module (``PURE``: the laws, the plants, the fuzzy engine, AIR-2's maths, the simulations) imports
-  neither ROS 1's client libraries (rospy, actionlib ...) nor ROS 2's (rclpy ...), nor anything that does
-  (checked on the closure of its package imports);
-- ROS 2 code (``ros2/`` and the robots' ``ros2_*`` modules) reaches no ROS 1 library, and no other code
-  reaches a ROS 2 one;
-- ``ros/`` and ``ros2/`` import no robot (``servo/``, ``air2/``) and no ``lab/``;
+The folder tells the layer:
+- ``ros1/`` is everything on rospy, ``ros2/`` everything on rclpy (``MIDDLEWARE``); ``lab/`` holds the demos,
+  benches and experiments; every other module of the package is pure;
+- a pure module imports neither ROS 1's client libraries (rospy, actionlib ...) nor ROS 2's (rclpy ...), nor
+  anything of the package that does (checked on the closure of its package imports), nor a middleware
+  folder or ``lab/``;
+- ``ros2/`` reaches no ROS 1 library and ``ros1/`` no ROS 2 one; neither imports the other, nor ``lab/``;
 - nothing outside ``lab/`` imports ``lab/``;
+- outside ``lab/``, a middleware library is imported at the top of a module, never inside a function;
 - there is no import cycle among the package's modules;
 - at most ``FLAT_MOST`` modules sit flat at the top of the package (every other one in the folder of its layer).
 Each rule is also shown to fire on a deliberately bad import graph (the ``*_fires`` tests).
@@ -20,23 +21,9 @@ import pytest
 ROOT = os.path.join(os.path.dirname(__file__), '..', '..', 'src')
 PACKAGE = 'tutorial_controller'
 
-# pure: no rospy, directly or through the package's own modules
-PURE = ['tutorial_controller.pid', 'tutorial_controller.params', 'tutorial_controller.joint_state',
-        'tutorial_controller.control', 'tutorial_controller.sim', 'tutorial_controller.dashboard.step_metrics',
-        'tutorial_controller.dashboard.frames', 'tutorial_controller.dashboard.model',
-        'tutorial_controller.dashboard.validation', 'tutorial_controller.dashboard.panels',
-        'tutorial_controller.dashboard.side', 'tutorial_controller.dashboard.access',
-        'tutorial_controller.fuzzy', 'tutorial_controller.servo.plant',
-        'tutorial_controller.servo.control', 'tutorial_controller.air2.kinematics',
-        'tutorial_controller.air2.adhesion', 'tutorial_controller.air2.plant',
-        'tutorial_controller.air2.dead_reckoning', 'tutorial_controller.air2.filters',
-        'tutorial_controller.air2.switcher', 'tutorial_controller.air2.sequencer',
-        'tutorial_controller.air2.motion_control', 'tutorial_controller.servo.simulation',
-        'tutorial_controller.air2.simulation', 'tutorial_controller.air2.messages',
-        'tutorial_controller.air2.odometry', 'tutorial_controller.process', 'tutorial_controller.servo.pid_params',
-        'tutorial_controller.servo.fuzzy_settings', 'tutorial_controller.air2.server_settings',
-        'tutorial_controller.air2.goal_control', 'tutorial_controller.lab.step_compare',
-        'tutorial_controller.lab.latency_figures', 'tutorial_controller.lab.air2_evaluation']
+# the folders of the middleware adapters: which libraries each may use, and which it may not
+MIDDLEWARE = {'ros1': 'ROS 1', 'ros2': 'ROS 2'}
+LAB = 'lab'
 ROS1 = ('rospy', 'actionlib', 'dynamic_reconfigure', 'rosgraph', 'rosnode', 'roslaunch', 'rospkg_ros')
 ROS2 = ('rclpy', 'rcl_interfaces', 'builtin_interfaces', 'ament_index_python', 'rosidl_runtime_py',
         'tutorial_controller_interfaces')
@@ -121,40 +108,72 @@ def reaches(internal, external, module, libraries):
             for hit in sorted(set(external[reached]) & set(libraries))]
 
 
+def layer_of(module):
+    """'ros1', 'ros2', 'lab' or 'pure': the folder a module sits in."""
+    for layer in list(MIDDLEWARE) + [LAB]:
+        if in_layer(module, layer):
+            return layer
+    return 'pure'
+
+
 def pure_violations(internal, external):
     bad = []
     for module in internal:
-        if not any(module == p or module.startswith(p + '.') for p in PURE):
+        if layer_of(module) != 'pure':
             continue
         for hit, reached in reaches(internal, external, module, ROS1 + ROS2):
             bad.append('%s reaches %s through %s' % (module, hit, reached))
     return bad
 
 
-def is_ros2_code(module):
-    return in_layer(module, 'ros2') or module.rsplit('.', 1)[-1].startswith('ros2_')
-
-
 def middleware_violations(internal, external):
-    """ROS 2 code reaching a ROS 1 library, other code reaching a ROS 2 one."""
+    """ROS 2 code reaching a ROS 1 library, ROS 1 code reaching a ROS 2 one."""
     bad = []
     for module in internal:
-        ros2 = is_ros2_code(module)
-        for hit, reached in reaches(internal, external, module, ROS1 if ros2 else ROS2):
-            bad.append('%s (%s) reaches %s through %s' % (module, 'ROS 2' if ros2 else 'not ROS 2', hit, reached))
+        layer = layer_of(module)
+        if layer not in MIDDLEWARE:
+            continue
+        forbidden = ROS1 if layer == 'ros2' else ROS2
+        for hit, reached in reaches(internal, external, module, forbidden):
+            bad.append('%s (%s) reaches %s through %s' % (module, MIDDLEWARE[layer], hit, reached))
     return bad
 
 
 def layer_violations(internal):
+    """A pure module importing a middleware folder or lab/, a middleware folder importing the other one or
+    lab/, anything outside lab/ importing lab/."""
     bad = []
     for module, deps in internal.items():
+        layer = layer_of(module)
         for dep in deps:
-            for adapter in ('ros', 'ros2'):
-                if in_layer(module, adapter) and any(in_layer(dep, layer) for layer in ('servo', 'air2', 'lab')):
-                    bad.append('%s (%s/) imports %s' % (module, adapter, dep))
-            if in_layer(dep, 'lab') and not in_layer(module, 'lab'):
-                bad.append('%s imports %s (lab/ is not the runtime)' % (module, dep))
+            dep_layer = layer_of(dep)
+            if dep_layer == layer or layer == LAB or dep_layer == 'pure':
+                continue
+            bad.append('%s (%s) imports %s (%s)' % (module, layer, dep, dep_layer))
     return bad
+
+
+def deferred_imports(path):
+    """(line, library) of every middleware library imported inside a function or class of a source file."""
+    tree = ast.parse(open(path).read(), path)
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            for inner in ast.walk(node):
+                names = []
+                if isinstance(inner, ast.Import):
+                    names = [alias.name for alias in inner.names]
+                elif isinstance(inner, ast.ImportFrom) and not inner.level:
+                    names = [inner.module]
+                found += [(inner.lineno, name.split('.')[0]) for name in names
+                          if name.split('.')[0] in ROS1 + ROS2]
+    return sorted(set(found))
+
+
+def deferred_violations(files):
+    return ['%s:%d imports %s inside a function' % (module, line, library)
+            for module, path in sorted(files.items()) if layer_of(module) != LAB
+            for line, library in deferred_imports(path)]
 
 
 def cycles(internal):
@@ -188,24 +207,31 @@ def graph():
 
 def test_the_graph_is_read(graph):
     internal, external = graph
-    assert 'tutorial_controller.servo.server' in internal
-    assert 'tutorial_controller.ros.control_server' in internal['tutorial_controller.servo.server']
-    assert 'rospy' in external['tutorial_controller.ros.control_server']
+    assert 'tutorial_controller.ros1.servo.server' in internal
+    assert 'tutorial_controller.ros1.control_server' in internal['tutorial_controller.ros1.servo.server']
+    assert 'rospy' in external['tutorial_controller.ros1.control_server']
 
 
-def test_pure_modules_import_no_rospy(graph):
+def test_pure_folders_reach_no_middleware(graph):
+    internal, _ = graph
+    assert layer_of('tutorial_controller.servo.control') == 'pure'
+    assert layer_of('tutorial_controller.ros1.servo.server') == 'ros1'
     assert pure_violations(*graph) == []
 
 
-def test_ros2_code_reaches_no_rospy_and_other_code_no_rclpy(graph):
+def test_each_middleware_reaches_only_its_own_libraries(graph):
     internal, external = graph
     assert 'rclpy' in external['tutorial_controller.ros2.node']
-    assert 'tutorial_controller.ros2.simulator' in internal['tutorial_controller.servo.ros2_sim']
+    assert 'tutorial_controller.ros2.simulator' in internal['tutorial_controller.ros2.servo.sim_node']
     assert middleware_violations(*graph) == []
 
 
-def test_ros_imports_no_robot_and_nothing_imports_lab(graph):
+def test_layers_import_downwards_only(graph):
     assert layer_violations(graph[0]) == []
+
+
+def test_middleware_libraries_are_imported_at_the_top():
+    assert deferred_violations(module_files()) == []
 
 
 def test_no_import_cycles(graph):
@@ -221,40 +247,56 @@ def test_few_modules_are_flat(graph):
 def test_pure_rule_fires():
     internal = {'tutorial_controller.pid': {'tutorial_controller.helper'}, 'tutorial_controller.helper': set()}
     external = {'tutorial_controller.pid': set(), 'tutorial_controller.helper': {'rospy'}}
-    assert pure_violations(internal, external) == [
+    assert sorted(pure_violations(internal, external)) == [
+        'tutorial_controller.helper reaches rospy through tutorial_controller.helper',
         'tutorial_controller.pid reaches rospy through tutorial_controller.helper']
 
 
 def test_pure_rule_fires_on_rclpy_too():
-    internal = {'tutorial_controller.sim.clock': {'tutorial_controller.ros2.node'}, 'tutorial_controller.ros2.node': set()}
-    external = {'tutorial_controller.sim.clock': set(), 'tutorial_controller.ros2.node': {'rclpy'}}
-    assert pure_violations(internal, external) == [
-        'tutorial_controller.sim.clock reaches rclpy through tutorial_controller.ros2.node']
+    internal = {'tutorial_controller.sim.clock': {'tutorial_controller.servo.new'},
+                'tutorial_controller.servo.new': set()}
+    external = {'tutorial_controller.sim.clock': set(), 'tutorial_controller.servo.new': {'rclpy'}}
+    assert sorted(pure_violations(internal, external)) == [
+        'tutorial_controller.servo.new reaches rclpy through tutorial_controller.servo.new',
+        'tutorial_controller.sim.clock reaches rclpy through tutorial_controller.servo.new']
 
 
 def test_middleware_rules_fire():
-    internal = {'tutorial_controller.servo.ros2_sim': {'tutorial_controller.ros.simulator'},
-                'tutorial_controller.ros.simulator': set(),
-                'tutorial_controller.servo.sim_node': {'tutorial_controller.ros2.qos'},
+    internal = {'tutorial_controller.ros2.servo.sim_node': {'tutorial_controller.ros1.simulator'},
+                'tutorial_controller.ros1.simulator': set(),
+                'tutorial_controller.ros1.servo.sim_node': {'tutorial_controller.ros2.qos'},
                 'tutorial_controller.ros2.qos': set(),
                 'tutorial_controller.ros2.node': set()}
-    external = {'tutorial_controller.servo.ros2_sim': set(), 'tutorial_controller.ros.simulator': {'rospy'},
-                'tutorial_controller.servo.sim_node': {'rospy'}, 'tutorial_controller.ros2.qos': {'rclpy'},
+    external = {'tutorial_controller.ros2.servo.sim_node': set(), 'tutorial_controller.ros1.simulator': {'rospy'},
+                'tutorial_controller.ros1.servo.sim_node': {'rospy'}, 'tutorial_controller.ros2.qos': {'rclpy'},
                 'tutorial_controller.ros2.node': {'actionlib'}}
     assert sorted(middleware_violations(internal, external)) == [
+        'tutorial_controller.ros1.servo.sim_node (ROS 1) reaches rclpy through tutorial_controller.ros2.qos',
         'tutorial_controller.ros2.node (ROS 2) reaches actionlib through tutorial_controller.ros2.node',
-        'tutorial_controller.servo.ros2_sim (ROS 2) reaches rospy through tutorial_controller.ros.simulator',
-        'tutorial_controller.servo.sim_node (not ROS 2) reaches rclpy through tutorial_controller.ros2.qos']
+        'tutorial_controller.ros2.servo.sim_node (ROS 2) reaches rospy through tutorial_controller.ros1.simulator']
 
 
 def test_layer_rules_fire():
-    internal = {'tutorial_controller.ros.node': {'tutorial_controller.servo.server'},
-                'tutorial_controller.ros2.node': {'tutorial_controller.air2.plant'},
-                'tutorial_controller.air2.server': {'tutorial_controller.lab.demo'}}
+    internal = {'tutorial_controller.servo.control': {'tutorial_controller.ros1.servo.server'},
+                'tutorial_controller.ros2.node': {'tutorial_controller.ros1.node', 'tutorial_controller.air2.plant'},
+                'tutorial_controller.ros1.air2.server': {'tutorial_controller.lab.demo'},
+                'tutorial_controller.lab.demo': {'tutorial_controller.ros1.node'}}
     assert sorted(layer_violations(internal)) == [
-        'tutorial_controller.air2.server imports tutorial_controller.lab.demo (lab/ is not the runtime)',
-        'tutorial_controller.ros.node (ros/) imports tutorial_controller.servo.server',
-        'tutorial_controller.ros2.node (ros2/) imports tutorial_controller.air2.plant']
+        'tutorial_controller.ros1.air2.server (ros1) imports tutorial_controller.lab.demo (lab)',
+        'tutorial_controller.ros2.node (ros2) imports tutorial_controller.ros1.node (ros1)',
+        'tutorial_controller.servo.control (pure) imports tutorial_controller.ros1.servo.server (ros1)']
+
+
+def test_deferred_import_rule_fires(tmp_path):
+    pure, ros2, lab = tmp_path / 'pure.py', tmp_path / 'node.py', tmp_path / 'bench.py'
+    pure.write_text('import math\n\ndef f():\n    import rospy\n')
+    ros2.write_text('import rclpy\n\nclass C:\n    def f(self):\n        from rclpy.action import ActionServer\n')
+    lab.write_text('def f():\n    import rclpy\n')
+    files = {'tutorial_controller.servo.pure': str(pure), 'tutorial_controller.ros2.node': str(ros2),
+             'tutorial_controller.lab.bench': str(lab)}
+    assert deferred_violations(files) == [
+        'tutorial_controller.ros2.node:5 imports rclpy inside a function',
+        'tutorial_controller.servo.pure:4 imports rospy inside a function']
 
 
 def test_cycle_rule_fires():

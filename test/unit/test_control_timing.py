@@ -251,7 +251,7 @@ def test_log_lines_are_written_in_order_by_their_own_thread():
 
 
 def test_coalesced_status_holds_back_and_flushes():
-    from tutorial_controller.ros.action_status import CoalescedStatus
+    from tutorial_controller.ros1.action_status import CoalescedStatus
     sent, wall = [], FakeWall(0.0)
     status = CoalescedStatus(lambda: sent.append(wall.now), interval=0.01, wall=wall)
     status()

@@ -12,7 +12,7 @@ import pytest
 import tornado.httpclient
 import tornado.websocket
 
-from tutorial_controller.dashboard import node
+from tutorial_controller.ros1.dashboard import node
 from tutorial_controller.dashboard.access import Access
 from tutorial_controller.dashboard.frames import FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog

@@ -6,7 +6,7 @@ import pytest
 
 from tutorial_controller.air2.motion_control import load_compiled
 from tutorial_controller.fuzzy import load_definition, to_fll
-from tutorial_controller.servo.fuzzy_node import load_settings, make_law
+from tutorial_controller.ros1.servo.fuzzy_node import load_settings, make_law
 from tutorial_controller.params import ParamError, validate
 
 CONFIG = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy')

@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from tutorial_controller.servo.fuzzy_node import load_settings, make_law
+from tutorial_controller.ros1.servo.fuzzy_node import load_settings, make_law
 from tutorial_controller.params import ParamError, validate
 
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')

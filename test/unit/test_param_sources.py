@@ -23,18 +23,18 @@ def fuzzy_node_specs(module):
 
 
 NODES = {   # module -> its specs
-    'tutorial_controller.servo.server': lambda m: m.SERVO_PARAMS,
-    'tutorial_controller.servo.pid_node': lambda m: m.NODE_PARAMS,
-    'tutorial_controller.servo.fuzzy_node': fuzzy_node_specs,
-    'tutorial_controller.servo.client': lambda m: importlib.import_module(
-        'tutorial_controller.ros.goal_client').CLIENT_PARAMS,
-    'tutorial_controller.ros.goal_client': lambda m: m.CLIENT_PARAMS,
-    'tutorial_controller.air2.server': lambda m: m.SERVER_PARAMS,
-    'tutorial_controller.air2.odometry_node': lambda m: m.PARAMS,
-    'tutorial_controller.air2.sim_node': lambda m: m.PARAMS,
-    'tutorial_controller.servo.sim_node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.servo.server': lambda m: m.SERVO_PARAMS,
+    'tutorial_controller.ros1.servo.pid_node': lambda m: m.NODE_PARAMS,
+    'tutorial_controller.ros1.servo.fuzzy_node': fuzzy_node_specs,
+    'tutorial_controller.ros1.servo.client': lambda m: importlib.import_module(
+        'tutorial_controller.ros1.goal_client').CLIENT_PARAMS,
+    'tutorial_controller.ros1.goal_client': lambda m: m.CLIENT_PARAMS,
+    'tutorial_controller.ros1.air2.server': lambda m: m.SERVER_PARAMS,
+    'tutorial_controller.ros1.air2.odometry_node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.air2.sim_node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
-    'tutorial_controller.dashboard.node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.dashboard.node': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
 MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
@@ -112,17 +112,17 @@ def docs_table(page):
 
 
 def test_servo_sim_docs_table_matches_the_specs():
-    from tutorial_controller.servo.sim_node import PARAMS
+    from tutorial_controller.ros1.servo.sim_node import PARAMS
     assert check_mentions(docs_table('servo_sim.md'), PARAMS, 'docs/servo_sim.md') == []
 
 
 def test_pid_docs_table_matches_the_specs():
-    from tutorial_controller.servo.pid_node import NODE_PARAMS
+    from tutorial_controller.ros1.servo.pid_node import NODE_PARAMS
     assert check_mentions(docs_table('pid.md'), NODE_PARAMS, 'docs/pid.md') == []
 
 
 def test_dashboard_docs_table_matches_the_specs():
-    from tutorial_controller.dashboard.node import PARAMS
+    from tutorial_controller.ros1.dashboard.node import PARAMS
     text = open(os.path.join(ROOT, 'docs', 'dashboard.md')).read()
     rows = re.findall(r'^\| `~(\w+)` \| ([^|]*) \|', text, re.M)
     table = '\n'.join('``~%s`` (%s)' % (name, value.strip()) for name, value in rows)
@@ -130,7 +130,7 @@ def test_dashboard_docs_table_matches_the_specs():
 
 
 def test_pid_cfg_defaults_and_bounds_are_the_specs():
-    from tutorial_controller.servo.pid_node import NODE_PARAMS
+    from tutorial_controller.ros1.servo.pid_node import NODE_PARAMS
     from tutorial_controller.servo.pid_params import GAIN_MAX
     specs = {spec.name: spec for spec in NODE_PARAMS}
     text = open(os.path.join(ROOT, 'cfg', 'Pid.cfg')).read()
@@ -145,7 +145,7 @@ def test_pid_cfg_defaults_and_bounds_are_the_specs():
 
 def test_air2_server_runs_the_tuned_gains_by_default():
     import yaml
-    from tutorial_controller.air2.server import SERVER_PARAMS
+    from tutorial_controller.ros1.air2.server import SERVER_PARAMS
     from tutorial_controller.resources import package_file
     with open(package_file('config', 'air2_control.yaml')) as config:
         tuned = yaml.safe_load(config)['gains']

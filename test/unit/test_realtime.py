@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from tutorial_controller.ros import realtime
-from tutorial_controller.ros.realtime import use_round_robin
+from tutorial_controller.control import realtime
+from tutorial_controller.control.realtime import use_round_robin
 
 # The child carries the module's own source: run as nobody (below) it may not read the checkout or the venv.
 REALTIME_SOURCE = open(realtime.__file__).read()
@@ -132,7 +132,7 @@ def test_refused_without_the_right_and_nothing_left_switched():
 
 def test_freeze_set_up_takes_the_imports_out_of_the_collectors_view():
     child = ('import gc, rospy, actionlib, numpy\n'
-             'from tutorial_controller.ros.node import freeze_set_up\n'
+             'from tutorial_controller.ros1.node import freeze_set_up\n'
              'assert gc.get_freeze_count() == 0\n'
              'freeze_set_up()\n'
              'print(gc.get_freeze_count(), sum(gc.get_count()))\n')

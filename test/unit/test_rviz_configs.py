@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import yaml
 
-from tutorial_controller.air2 import sim_node
+from tutorial_controller.ros1.air2 import sim_node
 
 ROOT = os.path.join(os.path.dirname(__file__), '..', '..')
 

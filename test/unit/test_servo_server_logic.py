@@ -4,7 +4,7 @@ import math
 import pytest
 
 from tutorial_controller.params import ParamError, validate
-from tutorial_controller.servo.pid_node import NODE_PARAMS
+from tutorial_controller.ros1.servo.pid_node import NODE_PARAMS
 from tutorial_controller.servo.pid_params import check_output_limits, make_law
 from tutorial_controller.joint_state import read_joint
 from tutorial_controller.servo.control import goal_problem, safe_command

@@ -1,12 +1,12 @@
-"""The transport tuning's door (``ros.tuning``): every private rospy/actionlib attribute it relies on exists in
+"""The transport tuning's door (``ros1.tuning``): every private rospy/actionlib attribute it relies on exists in
 the installed versions (``internals.REQUIRED``), a missing one is found, and a feature meeting one falls back
 to its plain path with one error line naming it, as it does with the tuning switched off."""
 import io
 import socket
 import struct
 
-from tutorial_controller.ros.tuning import Tuning, feature
-from tutorial_controller.ros.tuning import internals
+from tutorial_controller.ros1.tuning import Tuning, feature
+from tutorial_controller.ros1.tuning import internals
 
 
 def test_every_relied_on_internal_exists():
@@ -48,14 +48,14 @@ def test_switched_off_it_takes_the_plain_path_and_says_nothing():
 
 
 def test_nothing_outside_the_door_reaches_a_private_attribute():
-    """The names of ``REQUIRED`` that are private (a leading underscore) appear only under ros/tuning."""
+    """The names of ``REQUIRED`` that are private (a leading underscore) appear only under ros1/tuning."""
     import os
     import re
     root = os.path.join(os.path.dirname(__file__), '..', '..', 'src', 'tutorial_controller')
     private = sorted({entry.attribute for entry in internals.REQUIRED if entry.attribute.startswith('_')})
     offenders = []
     for folder, _, names in os.walk(root):
-        if os.path.join('ros', 'tuning') in folder:
+        if os.path.join('ros1', 'tuning') in folder:
             continue
         for name in names:
             if name.endswith('.py'):
@@ -94,11 +94,11 @@ def test_every_feature_is_named_in_one_table():
     describes (the names ``TUTORIAL_CONTROLLER_TUNING_OFF`` takes)."""
     import importlib
     import inspect
-    from tutorial_controller.ros.tuning.door import FEATURES
+    from tutorial_controller.ros1.tuning.door import FEATURES
     declared = set()
     for module in ('publishers', 'clock', 'readers', 'actions'):
-        source = inspect.getsource(importlib.import_module('tutorial_controller.ros.tuning.' + module))
-        module_globals = vars(importlib.import_module('tutorial_controller.ros.tuning.' + module))
+        source = inspect.getsource(importlib.import_module('tutorial_controller.ros1.tuning.' + module))
+        module_globals = vars(importlib.import_module('tutorial_controller.ros1.tuning.' + module))
         import re
         for constant in re.findall(r'@feature\((\w+)', source):
             declared.add(module_globals[constant])
@@ -107,7 +107,7 @@ def test_every_feature_is_named_in_one_table():
 
 
 def test_the_environment_switches_features_off_one_by_one(monkeypatch):
-    from tutorial_controller.ros.tuning.door import FEATURES_OFF_ENV
+    from tutorial_controller.ros1.tuning.door import FEATURES_OFF_ENV
     monkeypatch.setenv(FEATURES_OFF_ENV, 'clock-batching, raw-reads')
     tuning = Tuning(True)
     assert not tuning.is_on('clock-batching') and not tuning.is_on('raw-reads') and tuning.is_on('sync-publishers')

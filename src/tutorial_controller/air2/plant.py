@@ -23,6 +23,8 @@ import numpy as np
 import pybullet
 
 from tutorial_controller import params as P
+from tutorial_controller.resources import package_file
+
 from .adhesion import MagneticAdhesion
 from .kinematics import GEOMETRY_PARAMS, JOINT_NAMES, STEER_JOINTS, WHEEL_JOINTS
 
@@ -55,7 +57,6 @@ GEOMETRY_TOLERANCE = 1e-6
 
 def default_urdf_path():
     """The package's urdf/air2.urdf."""
-    from tutorial_controller.resources import package_file
     return package_file('urdf', 'air2.urdf')
 
 

@@ -1,14 +1,17 @@
 """AIR-2's control server without its middleware (no rospy, no rclpy): its params, the controller built
-from them, and what its sensor callbacks do with a message. Both servers (``air2.server`` on rospy,
-``air2.ros2_server`` on rclpy) are built on these.
+from them, and what its sensor callbacks do with a message. Both servers (``ros1.air2.server`` on rospy,
+``ros2.air2.server`` on rclpy) are built on these.
 
-``AIR2_SETTINGS``: the params beside the middleware's server params (documented in ``air2.server``);
+``AIR2_SETTINGS``: the params beside the middleware's server params (documented in ``ros1.air2.server``);
 ``build_control(settings)``: the pure ``motion_control.ScheduledFuzzyControl``; ``Air2Inputs(readings,
 settings)``: the sensor messages' values into the readings (``odometry``, ``imu``, ``joint_states``: each
 returns None, or the warning to log for a message it ignored).
 """
 import math
+import os
 import threading
+
+import yaml
 
 from tutorial_controller import params as P
 from tutorial_controller.air2 import motion_control as mc
@@ -19,19 +22,18 @@ from tutorial_controller.air2.switcher import Switcher
 from tutorial_controller.joint_state import JointStateError, JointStateReader
 from tutorial_controller.resources import package_file
 
+
 ACTION_NAME = 'air2_control'
 CONTROL_CONFIG = package_file('config', 'air2_control.yaml')
 
 
 def tuned_gains(path=CONTROL_CONFIG):
     """The per-mode law gains tuned for the shipped definitions (config/air2_control.yaml's ``gains``)."""
-    import yaml
     with open(path) as config:
         return yaml.safe_load(config)['gains']
 
 
 def _is_file(value):
-    import os
     return None if os.path.isfile(value) else 'no such file'
 
 

@@ -20,7 +20,7 @@ import numpy as np
 from tutorial_controller import params as P
 from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.plant import PHYSICAL_PARAMS, Air2Plant, body_twist, default_urdf_path, imu_reading
-from tutorial_controller.ros.realtime import priority_param
+from tutorial_controller.params import priority_param
 from tutorial_controller.sim.clock import Schedule, SimClock, run_summary, to_ns
 from tutorial_controller.sim.throttle import WallThrottle
 

@@ -1,5 +1,5 @@
 """The chapter's client lines (its doneCb / activeCb / feedbackCb), pure: what a topic-to-goal client says,
-whatever its middleware (``ros.goal_client`` on rospy, ``ros2.goal_client`` on rclpy).
+whatever its middleware (``ros1.goal_client`` on rospy, ``ros2.goal_client`` on rclpy).
 
 ``ClientLines(writer, info, error, feedback_period, clock)`` hands each line to ``writer``
 (``log_lines.LineWriter``: a thread of its own writes them, so that a terminal that stops reading holds no

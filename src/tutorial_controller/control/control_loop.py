@@ -1,6 +1,6 @@
 """The control thread of a server, pure: the middleware's callbacks hand events over, one thread runs them
 through the goal lifecycle (``control.lifecycle``) and carries out its actions. Both adapters' servers
-(``ros.control_server`` on rospy's actionlib, ``ros2.control_server`` on rclpy's actions) are this loop
+(``ros1.control_server`` on rospy's actionlib, ``ros2.control_server`` on rclpy's actions) are this loop
 with their transport.
 
 ``ControlLoop(lifecycle, clock, liveness_timeout)``: ``clock`` is a ``control.step_alarm.StepAlarm``. The

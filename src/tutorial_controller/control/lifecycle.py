@@ -1,6 +1,6 @@
 """The goal lifecycle of a preemptible control server, pure: events in, actions out.
 
-One state machine for every controller and every middleware. A middleware adapter (``ros.control_server`` for
+One state machine for every controller and every middleware. A middleware adapter (``ros1.control_server`` for
 rospy's actionlib) turns its callbacks into the events below and carries out the actions it gets back, in
 order. Every event is handled in one context, the adapter's control thread; nothing here blocks, reads a
 clock or knows a message type. Times are integer nanoseconds of ROS time and float seconds of wall time.

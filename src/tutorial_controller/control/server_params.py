@@ -1,7 +1,7 @@
 """The params every control server reads, whatever its middleware (the rospy adapter adds its transport
 tuning's): the control rate, the wall-clock liveness timeout, real-time scheduling."""
 from tutorial_controller.params import Param, positive, within
-from tutorial_controller.ros.realtime import priority_param
+from tutorial_controller.params import priority_param
 
 RATE_MIN, RATE_MAX = 1.0, 1000.0   # Hz: below, one step a second is no control; above, the loop cannot keep up
 

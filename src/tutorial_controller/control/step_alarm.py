@@ -11,7 +11,7 @@ On simulated time the middleware's /clock callback hands every message to ``on_c
 notifies the control thread only when a message reaches the step; ``_after_clock(now_ns)`` (with the
 condition held) is a middleware's hook there (rospy's clock batching). On wall time ``ros_now_ns()`` is the
 middleware's clock, and the wait takes the time left to the step as its timeout. Both adapters'
-step clocks (``ros.step_clock``, ``ros2.step_clock``) are this one with their /clock subscription.
+step clocks (``ros1.step_clock``, ``ros2.step_clock``) are this one with their /clock subscription.
 """
 import threading
 import time

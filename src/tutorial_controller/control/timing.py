@@ -51,7 +51,7 @@ class StepSchedule(object):
     def wake_up_ns(self, status_due_ns):
         """When the control thread wakes next: at the next step while steps run, even when the status
         heartbeat (``status_due_ns``) is due first; else at the status's. The /clock receive thread
-        expects the next wake-up a period after the last (``ros.step_clock``), so one off the step grid
+        expects the next wake-up a period after the last (``ros1.step_clock``), so one off the step grid
         would have it wake a period late for the next step; the status goes out at the first step after it
         is due instead."""
         return self.due_ns if self.due_ns is not None else status_due_ns

@@ -70,7 +70,7 @@ class BatchTimes(object):
     """Times for the samples of a topic read in batches, one sample per publisher step, none stamped.
 
     The node has the kernel wake its reader only once several messages wait (``SO_RCVLOWAT``; see
-    ``ros.tuning.readers.receive_batch``), and rospy then hands them over one after the other within
+    ``ros1.tuning.readers.receive_batch``), and rospy then hands them over one after the other within
     microseconds. Their arrival time is that of the batch, so the batch's samples are labelled back from
     it at the publisher's ``period``: the last at the arrival, each earlier one a period before the next
     (exact while the publisher keeps its rate; a sample that waited for the read timeout is labelled up to

@@ -4,7 +4,7 @@ Each control step: ``e = setpoint - measurement``, ``ce = e - e_prev`` (change o
 second, as the original), ``out = fuzzy(e, ce)``, ``u += out * gain`` (gain 1/90), ``u`` clamped to the
 limits ([-pi, pi]); ``u`` is the servo's target angle. It implements the control-law interface of
 ``tutorial_controller.pid`` (``reset(measurement)``, ``update(setpoint, measurement, dt) -> command``) so
-``servo.server.ServoActionServer`` runs it unchanged.
+``ros1.servo.server.ServoActionServer`` runs it unchanged.
 
 ``reset`` starts ``u`` at the measured angle (the servo holds where it is: no bump when a goal starts or
 the server takes over again) and forgets ``e_prev``, so the first step of a goal has ``ce = 0`` rather than

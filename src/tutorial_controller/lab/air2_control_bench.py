@@ -32,7 +32,7 @@ BENCH_GOALS = {LINEAR: (0.035, 0.035, 0.0), FREE: (0.05, 0.0, 0.1), ORIENTATION:
 
 def _control():
     import yaml
-    from tutorial_controller.air2.server import SERVER_PARAMS, build_control
+    from tutorial_controller.ros1.air2.server import SERVER_PARAMS, build_control
     with open(package_file('config', 'air2_control.yaml')) as stream:
         raw = yaml.safe_load(stream)
     return build_control(P.validate(SERVER_PARAMS, raw))

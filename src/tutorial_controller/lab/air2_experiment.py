@@ -43,11 +43,11 @@ from actionlib_msgs.msg import GoalStatus
 from nav_msgs.msg import Odometry
 
 from tutorial_controller import params as P
-from tutorial_controller.air2.server import ACTION_NAME
+from tutorial_controller.ros1.air2.server import ACTION_NAME
 from tutorial_controller.lab.air2_evaluation import (AXES, DRIFT_LIMIT, SPIN_LIMIT, TARGET_SS_ERROR,  # noqa: F401
                                                      chapter_setpoints, evaluate, format_rows, plot, write_outputs)
-from tutorial_controller.ros.goal_client import STATE_NAMES
-from tutorial_controller.ros.node import init_node, read_private
+from tutorial_controller.ros1.goal_client import STATE_NAMES
+from tutorial_controller.ros1.node import init_node, read_private
 from tutorial_controller.resources import output_dir, package_file
 
 PARAMS = [

@@ -208,7 +208,7 @@ def fuzzy_goal_switch_latency():
     from tutorial_controller.msg import FuzzyControlActionResult
     with processes.Running(processes.start_launch('fuzzycontrol.launch', real_time_factor='1')):
         return dict(servo_bench.measure_goal_switches(action='fuzzy_control', result_class=FuzzyControlActionResult),
-                    server='FuzzyServer (servo.server goal callback)')
+                    server='FuzzyServer (ros1.servo.server goal callback)')
 
 
 def fuzzy_server_loop_100hz():

@@ -11,7 +11,7 @@ import time
 
 from tutorial_controller.lab.latency_figures import percentile, summary_ms  # noqa: F401 (the benches' names)
 from tutorial_controller.lab.servo_experiment import READY_S, EncoderWatch
-from tutorial_controller.ros.tuning import Tuning, readers
+from tutorial_controller.ros1.tuning import Tuning, readers
 from tutorial_controller.lab.processes import Running, Terminal, start_launch, start_process, wait_until
 
 SWITCHES = 60            # goal switches per latency bench

@@ -1,6 +1,6 @@
 """Benchmark baseline only: a straight rospy port of the chapter's ControllerServer, the stock
 SimpleActionServer execute-callback pattern, so that ``bench`` measures its goal-switch latency side
-by side with ``servo.server``'s. Not part of the package's launch files.
+by side with ``ros1.servo.server``'s. Not part of the package's launch files.
 
 ``python -m tutorial_controller.lab.stock_pid_server`` (node TutorialServer, action pid_control, the
 chapter's topics, the PID law of ``pid.py`` with the chapter's gains, 100 Hz).

@@ -1,3 +1,3 @@
-"""The rclpy adapter (ROS 2): node start-up, parameters from the ``Param`` specs, stamps, the simulators'
-transport. Imports no rospy and no robot package; the robots' rclpy nodes (``servo.ros2_sim``,
-``air2.ros2_sim``, ``air2.ros2_odometry``) build on it."""
+"""Everything on rclpy (ROS 2): node start-up, parameters from the ``Param`` specs, the control server on the
+goal lifecycle, its step clock, the simulators' transport, the launcher, and the robots' nodes by robot
+(``servo``, ``air2``). Nothing outside this folder and ``lab`` imports rclpy."""

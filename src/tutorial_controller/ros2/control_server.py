@@ -1,5 +1,5 @@
 """The rclpy adapter of the goal lifecycle: one preemptible ROS 2 action server for every controller of the
-package, as ``ros.control_server`` is on rospy's actionlib.
+package, as ``ros1.control_server`` is on rospy's actionlib.
 
 ``Ros2ControlServer(node, action_name, action_type, controller, send, settings, use_sim_time)`` serves
 ``controller`` (a ``control.controller.Controller``) on an ``rclpy.action.ActionServer``; ``send(command)``
@@ -31,10 +31,18 @@ ABORTED, the safe command goes out, and the clients get their results before the
 import threading
 import time
 
+from action_msgs.msg import GoalStatus
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.parameter import Parameter
+from rclpy.task import Future
+
 from tutorial_controller.control.control_loop import ControlLoop
 from tutorial_controller.control.lifecycle import GoalLifecycle, Outcome, describe
 from tutorial_controller.control.log_lines import LogLines
+from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, spin_in_background, start, use_realtime,
+                                           use_sim_time, wait_until_stopped)
 from tutorial_controller.ros2.step_clock import Ros2StepClock
+
 
 SHUTDOWN_RESULTS_S = 0.5   # wall s the stop waits for the clients' results and the goal-end lines
 
@@ -57,7 +65,6 @@ class Ros2ControlServer(ControlLoop):
     """See the module docstring. ``ready_text``: what the ready line says of the server."""
 
     def __init__(self, node, action_name, action_type, controller, send, settings, use_sim_time, ready_text=''):
-        from rclpy.action import ActionServer
         self.node, self.action_name, self.controller = node, action_name, controller
         self._logger = node.get_logger()
         self._send = send
@@ -89,7 +96,6 @@ class Ros2ControlServer(ControlLoop):
 
     def start(self):
         """Once the node spins (its executor runs the action server)."""
-        from tutorial_controller.ros2.node import use_realtime
         self._lines.start()
         if self._realtime_priority:   # every thread so far; the control thread, started next, inherits it
             use_realtime(self.node, self._realtime_priority)
@@ -110,7 +116,6 @@ class Ros2ControlServer(ControlLoop):
 
     # --- the executor's thread: accept or reject, hand over, wake --------------------------------------
     def _on_goal_request(self, goal):
-        from rclpy.action import GoalResponse
         if self._lifecycle.shutting_down:
             problem = 'server shutting down'
         else:
@@ -124,7 +129,6 @@ class Ros2ControlServer(ControlLoop):
         return GoalResponse.ACCEPT
 
     def _on_accepted(self, handle):
-        from rclpy.task import Future
         result = Future(executor=self.node.executor)
         result.add_done_callback(lambda _: None)   # so that setting it wakes the executor for the coroutine
         goal = _Goal(handle, result)
@@ -133,7 +137,6 @@ class Ros2ControlServer(ControlLoop):
         self.goal(key, goal, handle.request, time.monotonic_ns())
 
     def _on_cancel(self, handle):
-        from rclpy.action import CancelResponse
         goal = self._goals.get(bytes(handle.goal_id.uuid))
         if goal is None:
             return CancelResponse.REJECT
@@ -154,7 +157,6 @@ class Ros2ControlServer(ControlLoop):
         """A cancel waits until rclpy has moved its goal to CANCELING (or the goal has ended)."""
         if event[0] != 'cancel':
             return True
-        from action_msgs.msg import GoalStatus
         return event[2].handle.status not in (GoalStatus.STATUS_ACCEPTED, GoalStatus.STATUS_EXECUTING)
 
     def _time_jumped(self, now_ns):
@@ -202,9 +204,6 @@ def run_server(node_name, build, argv=None):
     false on the node: ``ros2.step_clock``), ``build(node, use_sim_time)`` the server (a ValueError,
     ParamError included, is a parameter it cannot run with: one FATAL line, exit 2), spin, start it, and
     on SIGINT/SIGTERM stop it (the goals end, the safe command goes out) and end the node."""
-    from rclpy.parameter import Parameter
-    from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, spin_in_background, start,
-                                               use_sim_time, wait_until_stopped)
     node = start(node_name, argv)
     sim_time = use_sim_time(node)
     if sim_time:

@@ -1,4 +1,4 @@
-"""The chapter's ControllerClient on rclpy, generalised as ``ros.goal_client`` is on rospy: each message on a
+"""The chapter's ControllerClient on rclpy, generalised as ``ros1.goal_client`` is on rospy: each message on a
 topic becomes a goal of an action, which preempts the one before; the chapter's lines
 (``control.client_lines``) are written by a thread of their own, not in the executor's.
 
@@ -18,8 +18,18 @@ import functools
 import threading
 import time
 
+from action_msgs.msg import GoalStatus
+from rclpy.action import ActionClient
+from rclpy.clock import Clock, ClockType
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+
 from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
 from tutorial_controller.control.log_lines import LineWriter
+from tutorial_controller.params import ParamError
+from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, running, spin_in_background, start,
+                                           wait_until_stopped)
+from tutorial_controller.ros2.params import declare
+
 
 SERVER_WAIT_S = 5.0   # wall s between the "still waiting" lines
 # Wall s for a goal's answer before it is sent once more: a request written before the server's side of DDS
@@ -41,14 +51,11 @@ def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, t
 
 
 def state_names():
-    from action_msgs.msg import GoalStatus
     return {value: name[len('STATUS_'):] for name, value in vars(GoalStatus).items() if name.startswith('STATUS_')}
 
 
 class Ros2TopicGoalClient(object):
     def __init__(self, node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth=100):
-        from rclpy.action import ActionClient
-        from tutorial_controller.ros2.params import declare
         self.node, self._topic, self._msg_class, self._depth = node, topic, msg_class, depth
         self._action_name = action_name
         self._goal_from, self._feedback_text = goal_from, feedback_text
@@ -64,7 +71,6 @@ class Ros2TopicGoalClient(object):
         self._newest = None   # the send-goal future of the newest goal
         self._unanswered = None   # (goal, wall ns sent) of the newest goal until its answer, if not yet resent
         self._subscription = None
-        from rclpy.clock import Clock, ClockType
         self._answer_timer = node.create_timer(ANSWER_WAIT_S / 4, self._check_answer,
                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
 
@@ -77,7 +83,6 @@ class Ros2TopicGoalClient(object):
 
     def connect(self, running):
         """Waits for the server (saying so, as the chapter's client does), then takes the topic."""
-        from rclpy.qos import QoSProfile, ReliabilityPolicy
         self._logger.info('%s Waiting For Server...' % self.node.get_name())
         while not self._client.wait_for_server(timeout_sec=SERVER_WAIT_S):
             if not running():
@@ -138,9 +143,6 @@ class Ros2TopicGoalClient(object):
 
 
 def run_client(node_name, action_name, action_type, topic, msg_class, goal_from, feedback_text, argv=None, depth=100):
-    from tutorial_controller.params import ParamError
-    from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, running, spin_in_background, start,
-                                               wait_until_stopped)
     node = start(node_name, argv)
     try:
         client = Ros2TopicGoalClient(node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth)

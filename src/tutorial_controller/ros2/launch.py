@@ -24,6 +24,11 @@ import sys
 import threading
 import time
 
+import yaml
+
+from tutorial_controller.resources import package_file
+
+
 STOP_S = 5.0   # wall s a node has to end after SIGINT
 Node = collections.namedtuple('Node', 'name module args params namespace remaps')
 Node.__new__.__defaults__ = ({},)
@@ -81,18 +86,17 @@ def _servo(kind, command_mode, a):
         server.update(definition=os.path.abspath(a['definition']) if a['definition'] else '',
                       out_of_range=a['out_of_range'])
     name = {'pid': 'Tutorial', 'fuzzy': 'Fuzzy'}[kind]
-    nodes = [Node('servo_sim', 'tutorial_controller.servo.ros2_sim', [], sim, None),
-             Node(name + 'Server', 'tutorial_controller.servo.ros2_server', [kind], server, None)]
+    nodes = [Node('servo_sim', 'tutorial_controller.ros2.servo.sim_node', [], sim, None),
+             Node(name + 'Server', 'tutorial_controller.ros2.servo.server', [kind], server, None)]
     if a['client'] == 'true':
-        nodes.append(Node(name + 'Client', 'tutorial_controller.servo.ros2_client', [kind], {}, None))
+        nodes.append(Node(name + 'Client', 'tutorial_controller.ros2.servo.client', [kind], {}, None))
     return nodes
 
 
 def _flat_yaml(*names):
     """The scalar and list entries of config files (a mapping, such as the AIR-2 gains, stays the node's
     default, which is the same file's)."""
-    import yaml
-    from tutorial_controller.resources import package_file
+
     values = {}
     for name in names:
         with open(package_file('config', name)) as stream:
@@ -109,11 +113,11 @@ def _air2(a):
     server = dict(_flat_yaml('air2.yaml', 'air2_control.yaml'), use_sim_time=a['use_sim_time'],
                   goal_tolerance=a['goal_tolerance'], sensor_timeout=a['sensor_timeout'],
                   realtime_priority=a['realtime_priority'])
-    nodes = [Node('air2_sim', 'tutorial_controller.air2.ros2_sim', [], sim, ns),
-             Node('air2_odometry', 'tutorial_controller.air2.ros2_odometry', [], physical, ns),
-             Node('air2_server', 'tutorial_controller.air2.ros2_server', [], server, ns, {'imu': a['imu_topic']})]
+    nodes = [Node('air2_sim', 'tutorial_controller.ros2.air2.sim_node', [], sim, ns),
+             Node('air2_odometry', 'tutorial_controller.ros2.air2.odometry_node', [], physical, ns),
+             Node('air2_server', 'tutorial_controller.ros2.air2.server', [], server, ns, {'imu': a['imu_topic']})]
     if a['client'] == 'true':
-        nodes.append(Node('air2_client', 'tutorial_controller.air2.ros2_client', [], {}, ns))
+        nodes.append(Node('air2_client', 'tutorial_controller.ros2.air2.client', [], {}, ns))
     return nodes
 
 

@@ -1,4 +1,4 @@
-"""Node start-up on rclpy, the same for every rclpy node of the package, as ``ros.node`` is on rospy:
+"""Node start-up on rclpy, the same for every rclpy node of the package, as ``ros1.node`` is on rospy:
 parameters declared from the specs and validated once (``ros2.params``); one answer to nonsense
 (``bad_parameter``: one FATAL line naming the parameter, then exit status ``params.BAD_PARAMETER_EXIT``);
 a bounded stop (``Stop``: SIGINT/SIGTERM end the node's loop, which says its last lines and shuts rclpy
@@ -9,12 +9,21 @@ own (the main thread keeps the simulators' loop, or waits for the stop: ``spin_u
 ``finish(node)`` tears down, ``exit_now`` ends the process. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
 and builtin_interfaces/Time.
 """
+import os
 import signal
 import sys
 import threading
 
+import rclpy
+from builtin_interfaces.msg import Time
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+from tutorial_controller.control.realtime import policy_of, use_round_robin
 from tutorial_controller.params import BAD_PARAMETER_EXIT
 from tutorial_controller.process import exit_watchdog
+
 
 SHUTDOWN_DEADLINE = 1.0   # wall s from SIGINT/SIGTERM to the exit, at the latest
 
@@ -46,9 +55,6 @@ STOP = Stop()
 def start(name, argv=None, namespace=None):
     """rclpy initialised on ``argv`` (``--ros-args`` included), without its signal handlers (``Stop``),
     and the node."""
-    import rclpy
-    from rclpy.node import Node
-    from rclpy.signals import SignalHandlerOptions
     STOP.install()
     rclpy.init(args=argv if argv is not None else sys.argv, signal_handler_options=SignalHandlerOptions.NO)
     return Node(name, namespace=namespace, automatically_declare_parameters_from_overrides=False)
@@ -83,7 +89,6 @@ def exit_now(status=0):
     """Ends the process once the node has stopped cleanly (``finish``): the interpreter's own teardown
     after that (its modules, the middleware's static objects) took 0.18 s on an idle machine and seconds
     on a busy one, out of the exit watchdog's reach (its thread is gone by then)."""
-    import os
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(status)
@@ -95,7 +100,6 @@ class Spinner(object):
     is joined (one still in rclpy's wait as the interpreter exits aborts the process)."""
 
     def __init__(self, node):
-        from rclpy.executors import SingleThreadedExecutor
         self.executor = SingleThreadedExecutor(context=node.context)
         self.executor.add_node(node)
         self._stop = threading.Event()
@@ -103,7 +107,6 @@ class Spinner(object):
         self.thread.start()
 
     def _spin(self):
-        from rclpy.executors import ExternalShutdownException
         try:
             while not self._stop.is_set():
                 self.executor.spin_once(timeout_sec=0.1)
@@ -128,7 +131,6 @@ def spin_in_background(node):
 
 def finish(node):
     """Ends the executor threads, the node and rclpy."""
-    import rclpy
     while _spinners:
         _spinners.pop().stop()
     try:
@@ -142,7 +144,6 @@ def use_sim_time(node):
 
 
 def stamp(ns):
-    from builtin_interfaces.msg import Time
     sec, nanosec = divmod(int(ns), 1000000000)
     return Time(sec=sec, nanosec=nanosec)
 
@@ -153,8 +154,7 @@ def nanoseconds(time_msg):
 
 def use_realtime(node, priority):
     """Every thread of this node so far on SCHED_RR at ``priority``, said in one line; without the right to
-    it one warning, and the node runs normally scheduled (as ``ros.node.use_realtime``)."""
-    from tutorial_controller.ros.realtime import policy_of, use_round_robin
+    it one warning, and the node runs normally scheduled (as ``ros1.node.use_realtime``)."""
     try:
         count = use_round_robin(priority)
     except OSError as error:

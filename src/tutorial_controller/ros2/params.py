@@ -10,13 +10,16 @@ them once.
 """
 import math
 
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.exceptions import ParameterException
+
 from tutorial_controller.params import ParamError
+
 
 INT64_MAX = 2 ** 63 - 1
 
 
 def descriptor(spec, read_only=True):
-    from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
     types = {float: ParameterType.PARAMETER_DOUBLE, int: ParameterType.PARAMETER_INTEGER,
              bool: ParameterType.PARAMETER_BOOL, str: ParameterType.PARAMETER_STRING,
              list: ParameterType.PARAMETER_DOUBLE_ARRAY}
@@ -36,8 +39,6 @@ def descriptor(spec, read_only=True):
 
 
 def declare(node, specs, dynamic=()):
-    from rclpy.exceptions import ParameterException
-    from rcl_interfaces.msg import ParameterDescriptor
     values = {}
     for spec in specs:
         typed = descriptor(spec, read_only=spec.name not in dynamic)
@@ -60,7 +61,6 @@ def _plain(value):
 
 
 def _check_change(by_name, parameters):
-    from rcl_interfaces.msg import SetParametersResult
     for parameter in parameters:
         spec = by_name.get(parameter.name)
         if spec is None:

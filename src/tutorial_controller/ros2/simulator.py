@@ -1,4 +1,4 @@
-"""What the simulator nodes share on rclpy (as ``ros.simulator`` on rospy): their ``main()``
+"""What the simulator nodes share on rclpy (as ``ros1.simulator`` on rospy): their ``main()``
 (``run_simulator``) and the /clock publisher (``ClockPublisher``).
 
 The simulator's own ``use_sim_time``, read at start, switches the simulation to sim time (pace by
@@ -7,6 +7,9 @@ It is then set back to false on the node itself: the node that makes /clock need
 time source would subscribe it, at 1 kHz and more, on the node's executor thread); the node's messages
 carry the simulated time all the same.
 """
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+
 from tutorial_controller import params
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.node import (RclpyLog, bad_parameter, exit_now, finish, running, spin_in_background,
@@ -18,7 +21,6 @@ class ClockPublisher(object):
     """/clock (rosgraph_msgs/Clock) from integer nanoseconds, one message updated in place."""
 
     def __init__(self, node):
-        from rosgraph_msgs.msg import Clock
         self._msg = Clock()
         self._publisher = node.create_publisher(Clock, '/clock', qos.readings())
 
@@ -33,13 +35,12 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
     one FATAL line and exit ``params.BAD_PARAMETER_EXIT``), build ``sim_class(node, cfg, use_sim_time)``,
     SCHED_RR if ``realtime_priority`` says so, its callbacks on a thread of their own, run it in the main
     thread until a stop signal (``sim.run(running)``), close it."""
-    from rclpy.parameter import Parameter
     node = start(node_name, argv)
     try:
         cfg = declare(node, param_specs)
     except params.ParamError as e:
         bad_parameter(node, e)
-    import pybullet     # after the parameters: it prints a line as it loads, and a bad parameter says one
+    import pybullet  # after the parameters: it prints a line as it loads, and a bad parameter says one
     sim_time = use_sim_time(node)
     if sim_time:
         node.set_parameters([Parameter('use_sim_time', value=False)])

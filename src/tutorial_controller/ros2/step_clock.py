@@ -12,8 +12,12 @@ simulators' is: ``ros2.simulator``): rclpy's time source would subscribe /clock 
 executor thread, 1000 messages a second and more. The control, the readings' stamps and the liveness run on
 this clock, which sees every /clock message once.
 """
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
 from tutorial_controller.control.step_alarm import StepAlarm
 from tutorial_controller.ros2 import qos
+from tutorial_controller.ros2.node import spin_in_background
 
 
 class Ros2StepClock(StepAlarm):
@@ -22,9 +26,6 @@ class Ros2StepClock(StepAlarm):
         StepAlarm.__init__(self, period_ns, use_sim_time, lambda: clock.now().nanoseconds)
         self._subscription = None
         if use_sim_time:
-            from rclpy.node import Node
-            from rosgraph_msgs.msg import Clock
-            from tutorial_controller.ros2.node import spin_in_background
             self.clock_node = Node(node.get_name() + '_clock', namespace=node.get_namespace(), context=node.context,
                                    start_parameter_services=False, enable_rosout=False)
             self._subscription = self.clock_node.create_subscription(Clock, '/clock', self._on_clock, qos.readings())

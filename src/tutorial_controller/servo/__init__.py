@@ -1,2 +1,2 @@
-"""The servo: its PyBullet plant and simulator node, the generic servo action server, the PID and fuzzy
-nodes on it, and their clients."""
+"""The servo, pure: its PyBullet plant and simulation, the goal control every servo server runs, the PID's
+and the fuzzy law's params. Its nodes are in ``ros1.servo`` (rospy) and ``ros2.servo`` (rclpy)."""

@@ -1,7 +1,7 @@
 """The servo's goal control, pure (no middleware): whether a goal can be run, one control step of a law,
 the settle check, the command that leaves the actuator safe, and the servo's params (``SERVO_SETTINGS``,
-which every servo server reads beside its middleware's server params). ``servo.server`` wires it to rospy,
-``servo.ros2_server`` to rclpy.
+which every servo server reads beside its middleware's server params). ``ros1.servo.server`` wires it to rospy,
+``ros2.servo.server`` to rclpy.
 """
 import collections
 import math

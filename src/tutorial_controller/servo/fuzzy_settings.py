@@ -1,6 +1,6 @@
 """The fuzzy servo server's params, pure (no middleware): the definition, the law's gain and limits (their
 defaults from the definition's law section) and the servo's params, position commands by default. Both
-fuzzy nodes (``servo.fuzzy_node`` on rospy, ``servo.ros2_server`` on rclpy) read them through
+fuzzy nodes (``ros1.servo.fuzzy_node`` on rospy, ``ros2.servo.server`` on rclpy) read them through
 ``load_settings(read, servo_params)``, ``read(specs)`` being the middleware's reader.
 """
 import math

@@ -1,5 +1,5 @@
-"""The PID server's params and its live gain changes, pure (no middleware): both PID nodes (``servo.pid_node``
-on rospy with dynamic_reconfigure, ``servo.ros2_server`` on rclpy with a parameter callback) read and change
+"""The PID server's params and its live gain changes, pure (no middleware): both PID nodes (``ros1.servo.pid_node``
+on rospy with dynamic_reconfigure, ``ros2.servo.server`` on rclpy with a parameter callback) read and change
 the law through these.
 
 ``PID_PARAMS``: the law's specs (gains within [0, ``GAIN_MAX``], cfg/Pid.cfg's range); ``make_law(settings)``;

@@ -35,13 +35,15 @@ several can run side by side, in tests or in one process.
 import math
 import os
 
+from tutorial_controller.resources import package_file
+
+
 COMMAND_MODES = ('position', 'velocity')
 DEFAULT_JOINT = 'servo_joint'
 
 
 def default_urdf_path():
     """The package's urdf/servo.urdf."""
-    from tutorial_controller.resources import package_file
     return package_file('urdf', 'servo.urdf')
 
 

@@ -18,7 +18,7 @@ import random
 import time
 
 from tutorial_controller import params as P
-from tutorial_controller.ros.realtime import priority_param
+from tutorial_controller.params import priority_param
 from tutorial_controller.servo.plant import COMMAND_MODES, DEFAULT_JOINT, ServoPlant, default_urdf_path
 from tutorial_controller.sim.clock import Schedule, SimClock, run_summary, to_ns
 from tutorial_controller.sim.throttle import WallThrottle
