@@ -176,7 +176,7 @@ MUTANTS = [
            "a jump back keeps the old world's readings: a goal sent before the new simulator's first reading "
            "starts from the old world's position"),
     Mutant('new-world-not-started-afresh', SRC + 'control/lifecycle.py',
-           "self.controller.starting(new.goal, measurement, self._new_world)",
+           "self.controller.starting(new.goal, measurement, self._restarted)",
            "self.controller.starting(new.goal, measurement, False)",
            ['test/unit/test_lifecycle.py'], "the first goal after a restart keeps the old world's integral"),
     Mutant('flood-takes-every-goal-at-once', SRC + 'control/lifecycle.py',
@@ -196,11 +196,11 @@ MUTANTS = [
            "        self.controller.readings.put('position', position, rospy.get_rostime().to_sec())",
            "        self.controller.readings.put('position', position, rospy.rostime._set_rostime and rospy.get_rostime().to_sec())",
            ['test/unit/test_tuning_internals.py'], 'a private rospy attribute used outside ros1/tuning/'),
-    Mutant('tuning-ignores-the-switch', SRC + 'ros1/tuning/door.py',
+    Mutant('tuning-ignores-the-switch', SRC + 'ros1/tuning/switch.py',
            "        return self.enabled and name not in self._off",
            "        return name not in self._off",
            ['test/unit/test_tuning_internals.py'], '~transport_tuning false still reaches into rospy'),
-    Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'control/step_alarm.py',
+    Mutant('clock-mark-lowered-under-a-waiting-read', SRC + 'control/step_waiter.py',
            "            self._due = due_ns\n",
            "            self._due = due_ns\n"
            "            if getattr(self, '_batching', None) is not None and self._batching.on \\\n"

@@ -63,7 +63,7 @@ class GainTransfer(unittest.TestCase):
     def error_at(run, t):
         return GOAL - min(run, key=lambda s: abs(s[0] - t))[1]
 
-    def new_world(self, probe):
+    def restarted(self, probe):
         """Kills the simulator; roslaunch respawns it: its clock from 0, the servo at 0, and the server
         starts its integral from zero."""
         before = rospy.get_rostime().to_sec()
@@ -84,7 +84,7 @@ class GainTransfer(unittest.TestCase):
             self.assertTrue(wait_until(lambda: rospy.get_rostime().to_sec() >= start + CHANGE_AFTER, 10))
             self.assertEqual(reconfigure.update_configuration({'kp': NEW_KP})['kp'], NEW_KP)
         for attempt in range(1, ATTEMPTS + 1):
-            self.new_world(probe)
+            self.restarted(probe)
             said = len(log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP))
             changed, start = self.run_goal(probe, RUN_FOR, change)
             self.assertTrue(wait_until(lambda: len(log.said('/TutorialServer', 'gains kp %.4g' % NEW_KP)) > said, 10),

@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
-"""StepClock's wake-ups on a real 1 kHz /clock: a wake-up asked for just before the one the /clock receive
+"""The rospy step waiter's wake-ups on a real 1 kHz /clock: a wake-up asked for just before the one the /clock receive
 thread already waits for comes no later than that one.
 
 Tuned, the server batches /clock with the socket's low-water mark: the receive thread wakes once per
-control step, not once per message (``ros1.step_clock``). Linux fixes a waiting read's target when the read
+control step, not once per message (``ros1.clock_feed``). Linux fixes a waiting read's target when the read
 begins, and a mark lowered under it wakes the read only at the first multiple of the new mark past the
 old one. So if the control thread set the mark for an earlier due time (a goal taken off the step grid
 in a flood), a 9-message mark under a 10-message read would return after 18 messages: a step 8 ms late.
 Only the receive thread sets the mark, after each batch.
 
-Here this node is the control thread of an in-process StepClock on servo_sim's /clock: it keeps a
+Here this node is the control thread of an in-process step waiter (``clock_feed.step_waiter``) on servo_sim's /clock: it keeps a
 10 ms step grid, and every few steps asks for a wake-up one /clock tick before the next grid step, the
 moment the receive thread's read already waits for. Judged on ROS time (the clock message that woke
 it), in the median of TRIALS, so a loaded machine that delays a wake-up now and then does not decide it."""
@@ -19,7 +19,7 @@ import rospy
 import rostest
 
 from rostest_support import wait_until
-from tutorial_controller.ros1.step_clock import StepClock
+from tutorial_controller.ros1.clock_feed import step_waiter
 from tutorial_controller.ros1.tuning import Tuning
 from tutorial_controller.ros1.node import use_realtime
 
@@ -35,7 +35,7 @@ def now_ns():
 
 class StepClockWake(unittest.TestCase):
     def test_an_earlier_wake_up_is_not_delayed(self):
-        clock = StepClock(PERIOD_NS, Tuning(True), use_sim_time=True)
+        clock = step_waiter(PERIOD_NS, Tuning(True), use_sim_time=True)
         self.assertTrue(wait_until(lambda: now_ns() > 0, 20), 'no /clock')
         use_realtime(10)     # as the servers run in the suite; without the right, normally scheduled
         due = now_ns() + PERIOD_NS

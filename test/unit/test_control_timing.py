@@ -4,7 +4,7 @@ coalesced status."""
 import pytest
 
 from tutorial_controller.control.liveness import Liveness
-from tutorial_controller.control.timing import ClockPace, ClockPeriod, StepSchedule, messages_until
+from tutorial_controller.control.timing import TimeFactorMeter, ClockMessagePeriod, StepGrid, messages_until
 from tutorial_controller.control.readings import Readings, Sensor
 
 MS = 1000000
@@ -18,9 +18,9 @@ class FakeWall(object):
         return self.now
 
 
-# --- StepSchedule ------------------------------------------------------------------------------------
+# --- StepGrid ------------------------------------------------------------------------------------
 def test_steps_on_a_grid_from_the_goals_first_step():
-    schedule = StepSchedule(10 * MS)
+    schedule = StepGrid(10 * MS)
     assert schedule.due_ns is None and not schedule.is_due(0)
     schedule.start(1003 * MS)
     assert schedule.due_ns == 1013 * MS
@@ -32,7 +32,7 @@ def test_steps_on_a_grid_from_the_goals_first_step():
 
 
 def test_steps_missed_while_behind_are_skipped_not_run_back_to_back():
-    schedule = StepSchedule(10 * MS)
+    schedule = StepGrid(10 * MS)
     schedule.start(0)
     schedule.advance(57 * MS)             # woke 4.7 periods late
     assert schedule.due_ns == 60 * MS
@@ -43,7 +43,7 @@ def test_steps_missed_while_behind_are_skipped_not_run_back_to_back():
 def test_while_steps_run_the_wake_ups_are_the_steps():
     # the status heartbeat due first does not wake the control thread off the step grid (the /clock
     # receive thread would then wake a period late for the next step: a lost step in goal floods)
-    schedule = StepSchedule(10 * MS)
+    schedule = StepGrid(10 * MS)
     assert schedule.wake_up_ns(1005 * MS) == 1005 * MS        # no steps: the status's
     assert schedule.wake_up_ns(None) is None
     schedule.start(1003 * MS)
@@ -56,7 +56,7 @@ def test_while_steps_run_the_wake_ups_are_the_steps():
 
 def test_a_schedule_needs_a_period():
     with pytest.raises(ValueError):
-        StepSchedule(0)
+        StepGrid(0)
 
 
 # --- messages_until -----------------------------------------------------------------------------------
@@ -70,9 +70,9 @@ def test_messages_until_the_next_step():
     assert messages_until(1010 * MS, 1000 * MS, None, 10) == 1             # period unknown: every message
 
 
-# --- ClockPeriod ----------------------------------------------------------------------------------------
+# --- ClockMessagePeriod ----------------------------------------------------------------------------------------
 def test_clock_period_from_times_and_bytes():
-    period = ClockPeriod(message_bytes=12)
+    period = ClockMessagePeriod(message_bytes=12)
     assert period.observe(1000 * MS, 100) is None
     assert period.observe(1010 * MS, 100 + 10 * 12) == 1 * MS     # ten messages in 10 ms
     assert period.observe(1030 * MS, 100 + 20 * 12) == 2 * MS     # a late batch: still per message
@@ -89,9 +89,9 @@ def test_liveness_ros_time_standing_still():
     assert problem.startswith('ROS time stood still at 5.000 s for 2.10 wall s') and '2 s' in problem
 
 
-# --- ClockPace -----------------------------------------------------------------------------------------
+# --- TimeFactorMeter -----------------------------------------------------------------------------------------
 def test_clock_pace_needs_history_and_forward_time():
-    pace = ClockPace(window_s=2.0, min_s=0.25)
+    pace = TimeFactorMeter(window_s=2.0, min_s=0.25)
     assert pace.pace() is None
     for k in range(6):                       # 5x: a message every 0.02 wall s, 0.1 ROS s apart
         pace.observe(0.02 * k, 100000000 * k)
@@ -106,7 +106,7 @@ def test_clock_pace_needs_history_and_forward_time():
 
 
 def test_clock_pace_forgets_beyond_its_window():
-    pace = ClockPace(window_s=2.0, min_s=0.25)
+    pace = TimeFactorMeter(window_s=2.0, min_s=0.25)
     pace.observe(0.0, 0)
     pace.observe(1.0, 0)                     # paused for a wall second
     pace.observe(3.0, 10 * 1000000000)       # then 10 ROS s in 2 wall s: the pause is out of the window

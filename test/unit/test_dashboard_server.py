@@ -1,7 +1,7 @@
 """The dashboard's web server (tornado on 127.0.0.1, no master): the token refuses the page, its files and
 its WebSocket, and admits them with it (as argument, or as the cookie the admitted page sets); a page gets
 its side's opening messages and frames; requests are the side's table, rate-limited where it says so, a
-blocking one off the loop. The side is a real ``side.Side`` on the pure models, its handlers recording."""
+blocking one off the loop. The side is a real ``side.RobotPage`` on the pure models, its handlers recording."""
 import ast
 import asyncio
 import json
@@ -17,7 +17,7 @@ from tutorial_controller.dashboard.access import Access
 from tutorial_controller.dashboard.frames import FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog
 from tutorial_controller.dashboard.panels import Goals
-from tutorial_controller.dashboard.side import Request, Side
+from tutorial_controller.dashboard.robot_page import Request, RobotPage
 from tutorial_controller.dashboard.validation import RateLimit, number
 
 TOKEN = 'the-right-token'
@@ -34,7 +34,7 @@ class Held(object):
         self.calls.append('stop')
 
 
-class RecordingSide(Side):
+class RecordingSide(RobotPage):
     """A servo-like page whose requests are recorded instead of reaching a robot."""
     page = 'servo.html'
 
@@ -223,7 +223,7 @@ def test_bound_wider_the_token_admits_the_page_whose_cookie_admits_its_files():
 
 
 def test_the_web_server_knows_sides_only_through_their_interface():
-    """No isinstance and no controller names in the web server: what differs is behind ``side.Side``."""
+    """No isinstance and no controller names in the web server: what differs is behind ``side.RobotPage``."""
     tree = ast.parse(open(os.path.splitext(node.__file__)[0] + '.py').read())
     server = [n for n in tree.body if getattr(n, 'name', None) in ('Dashboard', '_handlers')]
     assert len(server) == 2

@@ -41,8 +41,8 @@ class Recorder(Controller):
     def validate(self, goal):
         return 'goal %s is bad' % goal.name if goal.name == 'bad' else None
 
-    def starting(self, goal, measurement, new_world):
-        self.calls.append(('starting', goal.name, measurement[0], new_world))
+    def starting(self, goal, measurement, restarted):
+        self.calls.append(('starting', goal.name, measurement[0], restarted))
         if goal.x == 'raise-start':
             raise RuntimeError('no start')
 
@@ -78,7 +78,8 @@ class Harness(object):
     def __init__(self):
         self.wall = Wall()
         self.controller = Recorder(self.wall)
-        self.lifecycle = GoalLifecycle(self.controller, PERIOD_MS * MS, LIVENESS_S, describe=lambda g: g.name)
+        self.lifecycle = GoalLifecycle(self.controller, self.controller.readings, PERIOD_MS * MS, LIVENESS_S,
+                                       describe=lambda g: g.name)
         self.stamps = {}
 
     def reading(self, t_ms, value=0.0):
@@ -135,11 +136,11 @@ SCENARIOS = {
         ('tick', 54, []),
         ('tick', 55, ['cmd g1', 'fb g1']),
     ],
-    'a new goal preempts: the old one CANCELED without a safe command, the new first command at once': [
+    'a new goal preempts: the old one PREEMPTED without a safe command, the new first command at once': [
         ('reading', 0),
         ('goal', 'g1', 5, ['accept g1', 'cmd g1', 'fb g1']),
         ('reading', 20),
-        ('goal', 'g2', 21, ['end g1 CANCELED: preempted by a new goal', 'accept g2', 'cmd g2', 'fb g2',
+        ('goal', 'g2', 21, ['end g1 PREEMPTED: preempted by a new goal', 'accept g2', 'cmd g2', 'fb g2',
                             'log: goal g1 preempted by a new goal g2']),
         ('tick', 30, []),
         ('tick', 31, ['cmd g2', 'fb g2']),
@@ -156,11 +157,11 @@ SCENARIOS = {
         ('reading', 0),
         ('goal', 'g1', 5, ['accept g1', 'cmd g1', 'fb g1']),
         ('goal', 'g2', 8, []),
-        ('goal', 'g3', 9, ['end g2 CANCELED: canceled because another goal was received']),
+        ('goal', 'g3', 9, ['end g2 PREEMPTED: canceled because another goal was received']),
         ('tick', 12, []),
-        ('tick', 15, ['end g1 CANCELED: preempted by a new goal', 'accept g3', 'cmd g3', 'fb g3',
+        ('tick', 15, ['end g1 PREEMPTED: preempted by a new goal', 'accept g3', 'cmd g3', 'fb g3',
                       'log: goal g1 preempted by a new goal g3']),
-        ('goal', 'g4', 26, ['end g3 CANCELED: preempted by a new goal', 'accept g4', 'cmd g4', 'fb g4',
+        ('goal', 'g4', 26, ['end g3 PREEMPTED: preempted by a new goal', 'accept g4', 'cmd g4', 'fb g4',
                             'log: goal g3 preempted by a new goal g4']),
     ],
     'a waiting goal canceled before it started: it ends, the running goal runs on': [
@@ -180,8 +181,8 @@ SCENARIOS = {
     'stamp order: a goal stamped before the one held is canceled on arrival, an equal stamp is taken': [
         ('reading', 0),
         ('goal', 'g1', 50, 40, ['accept g1', 'cmd g1', 'fb g1']),
-        ('goal', 'g2', 70, 39, ['end g2 CANCELED: canceled because another goal was received']),
-        ('goal', 'g3', 71, 40, ['end g1 CANCELED: preempted by a new goal', 'accept g3', 'cmd g3', 'fb g3',
+        ('goal', 'g2', 70, 39, ['end g2 PREEMPTED: canceled because another goal was received']),
+        ('goal', 'g3', 71, 40, ['end g1 PREEMPTED: preempted by a new goal', 'accept g3', 'cmd g3', 'fb g3',
                                 'log: goal g1 preempted by a new goal g3']),
     ],
     'a bad goal: ABORTED with its reason and the actuator safe; the server takes the next one': [

@@ -94,7 +94,7 @@ def test_every_feature_is_named_in_one_table():
     describes (the names ``TUTORIAL_CONTROLLER_TUNING_OFF`` takes)."""
     import importlib
     import inspect
-    from tutorial_controller.ros1.tuning.door import FEATURES
+    from tutorial_controller.ros1.tuning.switch import FEATURES
     declared = set()
     for module in ('publishers', 'clock', 'readers', 'actions'):
         source = inspect.getsource(importlib.import_module('tutorial_controller.ros1.tuning.' + module))
@@ -107,7 +107,7 @@ def test_every_feature_is_named_in_one_table():
 
 
 def test_the_environment_switches_features_off_one_by_one(monkeypatch):
-    from tutorial_controller.ros1.tuning.door import FEATURES_OFF_ENV
+    from tutorial_controller.ros1.tuning.switch import FEATURES_OFF_ENV
     monkeypatch.setenv(FEATURES_OFF_ENV, 'clock-batching, raw-reads')
     tuning = Tuning(True)
     assert not tuning.is_on('clock-batching') and not tuning.is_on('raw-reads') and tuning.is_on('sync-publishers')

@@ -55,13 +55,13 @@ class Air2Control(Controller):
 
     def validate(self, goal):
         try:
-            self.control.switcher.select(goal.x_dot, goal.y_dot, goal.theta_dot)
+            self.control.switcher.check(goal.x_dot, goal.y_dot, goal.theta_dot)
         except GoalError as error:
             return str(error)
         return None
 
-    def starting(self, goal, measurement, new_world):
-        if new_world:   # wheels driving while the new world's servos re-steer would slip
+    def starting(self, goal, measurement, restarted):
+        if restarted:   # wheels driving while the new world's servos re-steer would slip
             self.control.reset()
         self.control.set_goal(goal.x_dot, goal.y_dot, goal.theta_dot)
         self._settle.reset()

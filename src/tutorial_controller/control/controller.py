@@ -1,14 +1,16 @@
 """What a robot's controller supplies to the goal lifecycle (``control.lifecycle``), pure: no middleware.
 
 A controller holds its sensors' latest ``readings`` (``control.readings.Readings``; the middleware's
-subscribers ``put`` into them) and four hooks, the three of ros_control's ``ControllerBase`` plus the goal
-check. The lifecycle calls them, always from one thread:
+subscribers ``put`` into them, and the server hands them to the lifecycle) and four hooks, the three of
+ros_control's ``ControllerBase`` plus the goal check. The lifecycle calls them, always from one thread:
 
 ``validate(goal)``
-    Why the goal cannot be run (a sentence), or None. It may keep what it needs of the goal.
-``starting(goal, measurement, new_world)``
-    The goal starts from ``measurement``; ``new_world``: the first goal since ROS time jumped back (a
-    simulator restart), whose state (an integral) must not carry over.
+    Why the goal cannot be run (a sentence), or None. Pure: it reads the goal and the node's settings only
+    and changes nothing, so a middleware may also call it on another thread (rclpy's goal callback, to
+    REJECT a bad goal before it is accepted).
+``starting(goal, measurement, restarted)``
+    The goal starts from ``measurement``; ``restarted``: the first goal since ROS time jumped back (a
+    simulator restart): the old world's state (an integral) must not carry over.
 ``update(goal, now, measurement, dt)``
     One control step at ``now`` (ROS s), ``dt`` s after the last one (0.0 at the goal's first step):
     returns a ``lifecycle.Step`` (the command to send, the feedback, and an outcome to end the goal).
@@ -36,7 +38,7 @@ class Controller(object):
     def validate(self, goal):
         raise NotImplementedError
 
-    def starting(self, goal, measurement, new_world):
+    def starting(self, goal, measurement, restarted):
         raise NotImplementedError
 
     def update(self, goal, now, measurement, dt):

@@ -24,24 +24,24 @@ reason)`` the goal's terminal state; ``Log(kind, error, text)`` a log line (``ki
 
 The rules:
 
-- One goal is active. A newer goal takes over: the active one ends CANCELED "preempted by a new goal" and
+- One goal is active. A newer goal takes over: the active one ends PREEMPTED "preempted by a new goal" and
   the new goal's first command goes out in the same control period, with no safe command in between.
 - Goals are ordered by their stamps, as actionlib's SimpleActionServer orders them: a goal stamped before
-  the goal held (active or waiting) is CANCELED on arrival, and a waiting goal that a newer one replaces is
-  CANCELED too ("canceled because another goal was received").
+  the goal held (active or waiting) is PREEMPTED on arrival, and a waiting goal that a newer one replaces is
+  PREEMPTED too ("canceled because another goal was received").
 - A goal canceled while it waits ends CANCELED "canceled before it started"; the active goal runs on.
 - Every other end leaves the actuator safe: the safe command first, then the terminal state, then the log
   line (a log line takes milliseconds).
 - Goal floods: a goal within one control period of the last one taken waits for the next step of the grid
   (within one period), and the newest waiting goal is the one taken.
-- Steps run on a fixed grid of ROS time (``timing.StepSchedule``); a step the thread was too late for is
+- Steps run on a fixed grid of ROS time (``timing.StepGrid``); a step the thread was too late for is
   skipped, not run back to back.
 - Liveness on the wall clock: while a goal runs, ROS time and every sensor must make progress at least once
   every ``liveness_timeout`` wall seconds, else the goal ends ABORTED with what stood still. A killed
   simulator stops /clock, so no ROS-time timeout could fire.
 - A jump back of ROS time ends the active (and a waiting) goal ABORTED, drops the readings from after the
   jump's target (they are the old world's), forgets the old goals' stamps, and the next goal starts a new
-  world (``Controller.starting(..., new_world=True)``: the PID's integral starts from zero).
+  world (``Controller.starting(..., restarted=True)``: the PID's integral starts from zero).
 - A controller hook that raises ends the goal ABORTED "<failure_text>: <error>"; the server goes on.
 - At shutdown the active goal and every later one end ABORTED "server shutting down".
 """
@@ -49,13 +49,14 @@ import collections
 import enum
 
 from tutorial_controller.control.liveness import Liveness
-from tutorial_controller.control.timing import StepSchedule
+from tutorial_controller.control.timing import StepGrid
 
 
 class Outcome(enum.Enum):
     SUCCEEDED = 'succeeded'
     ABORTED = 'aborted'
-    CANCELED = 'canceled'   # preempted by a new goal or canceled by a client (or before it started)
+    PREEMPTED = 'preempted'   # a newer goal took over (or replaced it before it started)
+    CANCELED = 'canceled'     # a client canceled it (running, or before it started)
 
 
 Command = collections.namedtuple('Command', 'payload')
@@ -94,14 +95,16 @@ class _Goal(object):
 
 
 class GoalLifecycle(object):
-    """See the module docstring. ``controller``: a ``control.controller.Controller``; ``describe(goal)``: the
-    goal as log lines show it."""
+    """See the module docstring. ``controller``: a ``control.controller.Controller``; ``readings``: the
+    ``control.readings.Readings`` its sensors fill (the lifecycle times their steps, drops them at a jump and
+    judges their liveness); ``describe(goal)``: the goal as log lines show it."""
 
-    def __init__(self, controller, period_ns, liveness_timeout, describe=describe):
+    def __init__(self, controller, readings, period_ns, liveness_timeout, describe=describe):
         self.controller = controller
+        self._readings = readings
         self._describe = describe
         self.period_ns = int(period_ns)
-        self._schedule = StepSchedule(self.period_ns)
+        self._schedule = StepGrid(self.period_ns)
         self._liveness_timeout = liveness_timeout
         self._liveness = Liveness(liveness_timeout)
         self.active = None        # the _Goal running
@@ -109,7 +112,7 @@ class GoalLifecycle(object):
         self._held_stamp_ns = None   # stamp of the newest goal held (stamp order)
         self._taken_ns = None     # ROS time the last goal was taken (flood rule)
         self._last_step_ns = None
-        self._new_world = False   # a jump back since the last goal started
+        self._restarted = False   # a jump back since the last goal started
         self.shutting_down = False
 
     # --- events --------------------------------------------------------------------------------------
@@ -118,10 +121,10 @@ class GoalLifecycle(object):
         if self.shutting_down:
             return self._abort_unstarted(new, 'server shutting down')
         if self._held_stamp_ns is not None and stamp_ns < self._held_stamp_ns:
-            return [End(handle, Outcome.CANCELED, 'canceled because another goal was received')]
+            return [End(handle, Outcome.PREEMPTED, 'canceled because another goal was received')]
         actions = []
         if self._waiting is not None:
-            actions.append(End(self._waiting.handle, Outcome.CANCELED, 'canceled because another goal was received'))
+            actions.append(End(self._waiting.handle, Outcome.PREEMPTED, 'canceled because another goal was received'))
         self._waiting, self._held_stamp_ns = new, stamp_ns
         if self._may_take(now_ns):
             actions += self._take(now_ns)
@@ -143,7 +146,7 @@ class GoalLifecycle(object):
         if self.active is None:
             return []
         self._liveness.observe(wall, now_ns)
-        problem = self._liveness.problem(wall, self.controller.readings.arrivals())
+        problem = self._liveness.problem(wall, self._readings.arrivals())
         if problem:
             return self._end(Outcome.ABORTED, problem)
         if not self._schedule.is_due(now_ns):
@@ -154,7 +157,7 @@ class GoalLifecycle(object):
         return actions
 
     def clock_jumped(self, now_ns):
-        self.controller.readings.drop_after(now_ns / 1e9)
+        self._readings.drop_after(now_ns / 1e9)
         reason = time_jump_reason(now_ns)
         if self.active is not None:
             actions = self._end(Outcome.ABORTED, reason)
@@ -165,7 +168,7 @@ class GoalLifecycle(object):
             actions += self._abort_unstarted(waiting, reason)
         self._held_stamp_ns = self._taken_ns = self._last_step_ns = None
         self._schedule.stop()
-        self._new_world = True
+        self._restarted = True
         return actions
 
     def shutdown(self):
@@ -179,7 +182,7 @@ class GoalLifecycle(object):
     # --- when to wake ----------------------------------------------------------------------------------
     def wake_up_ns(self, status_due_ns=None):
         """When the control thread is to wake next (ROS ns, or None): at the next step of the active goal (a
-        waiting goal is taken there), else at ``status_due_ns`` (``timing.StepSchedule.wake_up_ns``)."""
+        waiting goal is taken there), else at ``status_due_ns`` (``timing.StepGrid.wake_up_ns``)."""
         return self._schedule.wake_up_ns(status_due_ns)
 
     def waiting_for_step(self):
@@ -195,14 +198,14 @@ class GoalLifecycle(object):
         new, self._waiting = self._waiting, None
         replaced, actions = self.active, []
         if replaced is not None:
-            actions.append(End(replaced.handle, Outcome.CANCELED, 'preempted by a new goal'))
+            actions.append(End(replaced.handle, Outcome.PREEMPTED, 'preempted by a new goal'))
             self.active = None
         actions.append(Accept(new.handle))
         self.active = new
         problem = self._call(self.controller.validate, new.goal)
         if problem:
             return actions + self._end(Outcome.ABORTED, problem)
-        readings = self.controller.readings
+        readings = self._readings
         if replaced is None:   # from idle: plain sensor ages, liveness from now
             readings.stop_stepping()
             self._liveness = Liveness(self._liveness_timeout)
@@ -212,10 +215,10 @@ class GoalLifecycle(object):
         if problem:
             return actions + self._end(Outcome.ABORTED, problem)
         try:
-            self.controller.starting(new.goal, measurement, self._new_world)
+            self.controller.starting(new.goal, measurement, self._restarted)
         except Exception as error:   # a broken controller ends the goal, not the server
             return actions + self._end(Outcome.ABORTED, '%s: %s' % (self.controller.failure_text, error))
-        self._new_world = False
+        self._restarted = False
         self._last_step_ns = now_ns
         actions += self._update(now_ns, measurement, 0.0)
         if self.active is not None:
@@ -226,7 +229,7 @@ class GoalLifecycle(object):
         return actions
 
     def _step(self, now_ns):
-        self.controller.readings.stepping(now_ns / 1e9, 2e-9 * self.period_ns)
+        self._readings.stepping(now_ns / 1e9, 2e-9 * self.period_ns)
         measurement, problem = self.controller.measure(now_ns / 1e9)
         if problem:
             return self._end(Outcome.ABORTED, problem)

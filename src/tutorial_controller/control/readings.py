@@ -15,7 +15,7 @@ A reading's age in ROS time is also no more than its age on the wall clock times
 times ``PACE_MARGIN``: a process whose ROS time lagged when the reading came in (its clock thread behind
 the reader, then catching up) would otherwise take a reading a few wall ms old for one half a second
 old, even at a goal's first step. The pace (ROS s per wall s, or None when unknown) comes from
-``pace_from(pace)``: the control server gives its clock's (``control.timing.ClockPace``), which sees
+``pace_from(pace)``: the control server gives its clock's (``control.timing.TimeFactorMeter``), which sees
 every /clock batch whether a sensor speaks or not, so the bound holds from a goal's first step.
 """
 import threading

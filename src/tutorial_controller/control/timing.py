@@ -1,19 +1,19 @@
 """When a controller steps. Pure (no rospy): times are integer nanoseconds
 of ROS time and float seconds of wall time, so the rules are tested without a master.
 
-``StepSchedule(period_ns)``
+``StepGrid(period_ns)``
     The control steps of one goal on a fixed grid of ROS time: ``start(now)`` after a goal's first step,
     ``due_ns`` the next step, ``is_due(now)``, ``advance(now)`` after a step (the next grid point after
     ``now``: a step missed because the controller fell behind is skipped, not run back to back),
     ``wake_up_ns(status_due_ns)`` the control thread's next wake-up (the step's while steps run).
 ``messages_until(due_ns, now_ns, clock_period_ns, most)``
     How many more /clock messages until ROS time reaches ``due_ns`` (at least 1, at most ``most``).
-``ClockPeriod``
+``ClockMessagePeriod``
     The /clock message period, estimated from the times seen and the bytes received between them.
 ``JumpDetector``
     The one test of a restart: a clock that goes back by more than ``JUMP_TOLERANCE_NS`` (one publisher's
     /clock never goes back; a restarted simulator's starts again near 0).
-``ClockPace``
+``TimeFactorMeter``
     How fast this process's ROS time runs: ROS s per wall s over the last ``PACE_WINDOW_S`` of /clock
     messages as they were handled (``observe(wall, ros_ns)``), once ``PACE_MIN_S`` of them were seen
     and while ROS time went forward over them; else None.
@@ -26,7 +26,7 @@ PACE_WINDOW_S = 2.0     # wall s of /clock messages the pace of ROS time is meas
 PACE_MIN_S = 0.25       # wall s of them needed before the pace is trusted
 
 
-class StepSchedule(object):
+class StepGrid(object):
     def __init__(self, period_ns):
         if not period_ns > 0:
             raise ValueError('period must be > 0 ns, got %r' % (period_ns,))
@@ -51,7 +51,7 @@ class StepSchedule(object):
     def wake_up_ns(self, status_due_ns):
         """When the control thread wakes next: at the next step while steps run, even when the status
         heartbeat (``status_due_ns``) is due first; else at the status's. The /clock receive thread
-        expects the next wake-up a period after the last (``ros1.step_clock``), so one off the step grid
+        expects the next wake-up a period after the last (``ros1.clock_feed``), so one off the step grid
         would have it wake a period late for the next step; the status goes out at the first step after it
         is due instead."""
         return self.due_ns if self.due_ns is not None else status_due_ns
@@ -69,7 +69,7 @@ def messages_until(due_ns, now_ns, clock_period_ns, most):
     return int(max(1, min(most, -(-remaining // clock_period_ns))))
 
 
-class ClockPeriod(object):
+class ClockMessagePeriod(object):
     """The period of /clock messages: the ROS time between two observations over the messages received
     in between (counted from bytes: a serialized rosgraph_msgs/Clock is ``message_bytes`` on the wire)."""
 
@@ -103,7 +103,7 @@ class JumpDetector(object):
         return jumped
 
 
-class ClockPace(object):
+class TimeFactorMeter(object):
     """See the module docstring. Not thread-safe: its owner serializes ``observe`` and ``pace``."""
 
     def __init__(self, window_s=PACE_WINDOW_S, min_s=PACE_MIN_S):

@@ -5,7 +5,7 @@ Pure modules (no rospy): ``frames`` (decimation of fast topics to what a browser
 log, step record, AIR-2 path), ``panels`` (what a page draws of each model), ``side`` (a page's side: what
 it shows and may send), ``validation`` (what a page may send, checked against the server's own limits),
 ``access`` (the token). Their rospy side is ``ros1.dashboard``: ``links``
-(subscriptions, action client, gains), the two sides ``servo_side`` and ``air2_side``, and ``node`` (the web
+(subscriptions, action client, gains), the two sides ``servo_page`` and ``air2_page``, and ``node`` (the web
 server and the node). The page itself is in
 the package's web/.
 """

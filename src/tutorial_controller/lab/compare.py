@@ -9,7 +9,7 @@ with its nodes' output to log files, ``servo_bench.measure_goal_switches``).
 
 A CHECKOUT (default: this one) must be built (another commit is one worktree away: ``git worktree add
 --detach /tmp/old COMMIT``, then ``VENV=... bash /tmp/old/tools/build.sh``). ``:plain`` runs its nodes with
-every feature of the transport tuning off (``ros1.tuning.door.FEATURES_OFF_ENV``: the public rospy API only, as
+every feature of the transport tuning off (``ros1.tuning.switch.FEATURES_OFF_ENV``: the public rospy API only, as
 ``~transport_tuning`` false). Running them at once puts every variant under the same load, so the ratios hold
 on a busy machine where the absolute figures do not. JSON on stdout: each variant's figures, and for every
 number the first variant has, the others' as a ratio to it.
@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 
-from tutorial_controller.ros1.tuning.door import FEATURES, FEATURES_OFF_ENV
+from tutorial_controller.ros1.tuning.switch import FEATURES, FEATURES_OFF_ENV
 
 
 def parse(spec):

@@ -10,7 +10,7 @@ One servo simulator at real time (1 kHz /clock, 100 Hz encoder) and, at the same
 - ``pid_plain``, ``fuzzy_plain``: the same two with ``~transport_tuning`` false (public rospy API only).
 
 ``tuning_features()`` runs ``pid``, ``pid_plain`` and one TutorialServer per feature of the tuning with only
-that feature off (``ros1.tuning.door.FEATURES_OFF_ENV``): what each feature buys.
+that feature off (``ros1.tuning.switch.FEATURES_OFF_ENV``): what each feature buys.
 
 Two windows of ``CPU_SECONDS``: no goal, then one goal held by each server. The figures are each process's
 CPU (user + system) over the window as a percentage of a core, the control steps each server published
@@ -29,7 +29,7 @@ from tutorial_controller.lab.processes import Running, start_launch, start_proce
 CPU_SECONDS = 30.0
 WARM_UP_SECONDS = 5.0
 TARGETS = {'pid_idle': 0.8, 'fuzzy_idle': 0.8, 'pid_active': 1.3, 'fuzzy_active': 1.4}
-# the features of the tuning that act on a control server's CPU (ros1.tuning.door.FEATURES)
+# the features of the tuning that act on a control server's CPU (ros1.tuning.switch.FEATURES)
 SERVER_FEATURES = ('sync-publishers', 'sync-results', 'status-timer', 'status-list', 'clock-batching')
 
 
@@ -42,7 +42,7 @@ class Variant(object):
 
 def _server(kind, ns, tuned=True, features_off=()):
     """TutorialServer ('pid') or FuzzyServer ('fuzzy') in namespace ``ns`` ('' drives the servo)."""
-    from tutorial_controller.ros1.tuning.door import FEATURES_OFF_ENV
+    from tutorial_controller.ros1.tuning.switch import FEATURES_OFF_ENV
     node_type, action, action_kind = {'pid': ('TutorialServer', 'pid_control', 'Tutorial'),
                                       'fuzzy': ('FuzzyServer', 'fuzzy_control', 'FuzzyControl')}[kind]
     command = ['rosrun', 'tutorial_controller', node_type, '_transport_tuning:=%s' % ('true' if tuned else 'false')]

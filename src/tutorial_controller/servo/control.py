@@ -92,9 +92,9 @@ class ServoControl(Controller):
     def validate(self, goal):
         return goal_problem(goal.position, self._limits)
 
-    def starting(self, goal, measurement, new_world):
+    def starting(self, goal, measurement, restarted):
         restart = getattr(self.law, 'restart', None)
-        if new_world and restart is not None:   # a new world: the law forgets the old one's state
+        if restarted and restart is not None:   # a new world: the law forgets the old one's state
             restart()
         self.law.reset(measurement[0])
         self._settle.reset()

@@ -75,16 +75,17 @@ from tutorial_controller.air2.goal_control import SENSORS, Air2Control
 from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.server_settings import ACTION_NAME, AIR2_SETTINGS, Air2Inputs, build_control  # noqa: F401
 from tutorial_controller.msg import MotionControlAction
-from tutorial_controller.ros1.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
+from tutorial_controller.ros1.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer, ros_time_s
 from tutorial_controller.ros1.node import read_private, run_node
-from tutorial_controller.ros1.tuning import CONTROLLER_STALL_GUARD, publisher
+from tutorial_controller.ros1.tuning import CONTROLLER_STALL_GUARD, Tuning, publisher
 
 
 SERVER_PARAMS = CONTROL_PARAMS + AIR2_SETTINGS
 
 
-class Air2ControlServer(ControlServer):
-    """The action server; see the module docstring."""
+class Air2ControlServer(object):
+    """The action server; see the module docstring: AIR-2's goal control, its publishers and sensor
+    subscriptions around a ``ControlServer``."""
 
     def __init__(self, settings):
         try:
@@ -92,30 +93,32 @@ class Air2ControlServer(ControlServer):
         except (ValueError, OSError) as error:
             raise P.ParamError(str(error))
         names = [rospy.resolve_name(key) for key in SENSORS]
-        goal_control = Air2Control(control, settings, lambda: rospy.get_rostime().to_sec(), names)
-        ControlServer.__init__(self, ACTION_NAME, MotionControlAction, goal_control, self._send, settings,
-                               '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % settings['rate'])
-        self._readings = goal_control.readings
+        tuning = Tuning(settings['transport_tuning'])
+        goal_control = Air2Control(control, settings, ros_time_s, names)
         self._inputs = Air2Inputs(goal_control.readings, settings)
         guard = CONTROLLER_STALL_GUARD
-        self._wheel_pubs = [publisher(self.tuning, WHEEL_COMMAND % w, Float64, guard) for w in WHEELS]
-        self._steer_pubs = [publisher(self.tuning, STEER_COMMAND % w, Float64, guard) for w in WHEELS]
+        self._wheel_pubs = [publisher(tuning, WHEEL_COMMAND % w, Float64, guard) for w in WHEELS]
+        self._steer_pubs = [publisher(tuning, STEER_COMMAND % w, Float64, guard) for w in WHEELS]
+        self.server = ControlServer(ACTION_NAME, MotionControlAction, goal_control, self._send, settings, tuning,
+                                    '%.0f Hz, 3 motion controllers x 8 fuzzy controllers' % settings['rate'])
         for key, msg_class, callback, queue_size in (('odom', Odometry, self._on_odometry, 1),
                                                      ('imu', Imu, self._on_imu, 10),
                                                      ('joint_states', JointState, self._on_joint_states, 1)):
             rospy.Subscriber(key, msg_class, callback, queue_size=queue_size, tcp_nodelay=True)
 
+    def start(self):
+        self.server.start()
+
     # --- sensors (their own threads; only leaf locks) ---------------------------------------------
     def _on_odometry(self, msg):
         twist = msg.twist.twist
-        self._warn(self._inputs.odometry((twist.linear.x, twist.linear.y, twist.angular.z),
-                                         rospy.get_rostime().to_sec()))
+        self._warn(self._inputs.odometry((twist.linear.x, twist.linear.y, twist.angular.z), ros_time_s()))
 
     def _on_imu(self, msg):
-        self._warn(self._inputs.imu(msg.header.stamp.to_sec(), msg.angular_velocity.z, rospy.get_rostime().to_sec()))
+        self._warn(self._inputs.imu(msg.header.stamp.to_sec(), msg.angular_velocity.z, ros_time_s()))
 
     def _on_joint_states(self, msg):
-        self._warn(self._inputs.joint_states(msg.name, msg.position, msg.velocity, rospy.get_rostime().to_sec()))
+        self._warn(self._inputs.joint_states(msg.name, msg.position, msg.velocity, ros_time_s()))
 
     def _warn(self, problem):
         if problem:

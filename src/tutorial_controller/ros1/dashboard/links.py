@@ -13,7 +13,7 @@ from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from tutorial_controller.dashboard import validation
 from tutorial_controller.dashboard.model import GoalLog
 from tutorial_controller.dashboard.panels import Goals
-from tutorial_controller.dashboard.side import Subscription
+from tutorial_controller.dashboard.robot_page import Subscription
 from tutorial_controller.ros1.tuning import actions
 
 

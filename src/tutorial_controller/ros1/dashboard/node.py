@@ -5,8 +5,8 @@ then open http://localhost:8080/. Or alone, next to a running controller:
 ``rosrun tutorial_controller dashboard _controller:=fuzzy`` (AIR-2: ``_controller:=air2 __ns:=air2``).
 
 The web server is tornado; the page (the package's web/, uPlot charts shipped with it) talks to it over
-one WebSocket. What a page shows and may send is its side (``side.Side``: ``servo_side`` for 'pid' and
-'fuzzy', ``air2_side`` for 'air2', chosen from ``SIDES``); the server here knows only that interface.
+one WebSocket. What a page shows and may send is its side (``side.RobotPage``: ``servo_page`` for 'pid' and
+'fuzzy', ``air2_page`` for 'air2', chosen from ``SIDES``); the server here knows only that interface.
 ROS callbacks hand their data to the pure models; the server's own loop sends them on, about 30 frames a
 second, and only while a page is connected: with none, the fast topics are not even subscribed. A page
 may send or cancel a goal of its action and (PID) set kp/ki/kd, each request checked first against the
@@ -53,16 +53,16 @@ from tutorial_controller.dashboard.access import Access, token_problem
 from tutorial_controller.dashboard.frames import FRAME_RATE_HZ
 from tutorial_controller.params import Param, ParamError, one_of, positive
 from tutorial_controller.resources import package_file
-from tutorial_controller.ros1.dashboard import air2_side, servo_side
+from tutorial_controller.ros1.dashboard import air2_page, servo_page
 from tutorial_controller.ros1.node import bad_parameter, read_private
 from tutorial_controller.ros1.tuning import TUNING_PARAM, Tuning
 
 
 # ~controller -> (the side that serves its page, the controller's usual node name)
 SIDES = {
-    'pid': (servo_side.pid, 'TutorialServer'),
-    'fuzzy': (servo_side.fuzzy, 'FuzzyServer'),
-    'air2': (air2_side.Air2Side, 'air2_server'),
+    'pid': (servo_page.pid, 'TutorialServer'),
+    'fuzzy': (servo_page.fuzzy, 'FuzzyServer'),
+    'air2': (air2_page.Air2Page, 'air2_server'),
 }
 
 
@@ -84,7 +84,7 @@ REFUSED = ('This dashboard needs its token: open the address it printed to its l
 
 
 class Dashboard(object):
-    """The web server of one side (``side.Side``): its page, the static files and the WebSocket, each
+    """The web server of one side (``side.RobotPage``): its page, the static files and the WebSocket, each
     admitted by ``access`` (``access.Access``); frames while pages are connected."""
 
     def __init__(self, side, access, bind='127.0.0.1', port=0):

@@ -52,40 +52,46 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.joint_state import JointStateReader, read_joint
-from tutorial_controller.ros1.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer
-from tutorial_controller.ros1.tuning import CONTROLLER_STALL_GUARD, publisher
+from tutorial_controller.ros1.control_server import CONTROL_PARAMS, WARN_PERIOD, ControlServer, ros_time_s
+from tutorial_controller.ros1.tuning import CONTROLLER_STALL_GUARD, Tuning, publisher
 from tutorial_controller.servo.control import COMMAND_TOPIC, ENCODER_TOPIC, ERROR_TOPIC, SERVO_SETTINGS, ServoControl
 
 
 SERVO_PARAMS = CONTROL_PARAMS + SERVO_SETTINGS
 
 
-class ServoActionServer(ControlServer):
-    """Runs ``law`` on the servo for each goal of ``action_name`` (see the module docstring)."""
+class ServoActionServer(object):
+    """Runs ``law`` on the servo for each goal of ``action_name`` (see the module docstring): the servo's
+    controller, its publishers and encoder subscription around a ``ControlServer``."""
 
     def __init__(self, action_name, action_class, law, settings):
-        self._settings = settings
-        control = ServoControl(law, settings, clock=lambda: rospy.get_rostime().to_sec())
-        ControlServer.__init__(self, action_name, action_class, control, self._send, settings,
-                               '%.0f Hz, %s commands' % (settings['rate'], settings['command_mode']))
-        self._joint_reader = JointStateReader([settings['joint_name']])
+        self._joint_name = settings['joint_name']
+        self._joint_reader = JointStateReader([self._joint_name])
+        tuning = Tuning(settings['transport_tuning'])
+        self.controller = ServoControl(law, settings, clock=ros_time_s)
         # A stalled subscriber cannot block the control step: tuned, its writes time out (the stall guard);
         # plain, rospy's queued publishers write from threads of their own.
-        self._command_pub = publisher(self.tuning, COMMAND_TOPIC, Float64, CONTROLLER_STALL_GUARD)
-        self._error_pub = publisher(self.tuning, ERROR_TOPIC, Vector3, CONTROLLER_STALL_GUARD)
+        self._command_pub = publisher(tuning, COMMAND_TOPIC, Float64, CONTROLLER_STALL_GUARD)
+        self._error_pub = publisher(tuning, ERROR_TOPIC, Vector3, CONTROLLER_STALL_GUARD)
+        self.server = ControlServer(action_name, action_class, self.controller, self._send, settings, tuning,
+                                    '%.0f Hz, %s commands' % (settings['rate'], settings['command_mode']))
+        self.lock = self.server.lock
         rospy.Subscriber(ENCODER_TOPIC, JointState, self._on_joint_state, queue_size=1, tcp_nodelay=True)
 
     @property
     def law(self):
         return self.controller.law
 
+    def start(self):
+        self.server.start()
+
     # --- encoder (its own thread; only the readings' leaf lock) -----------------------------------
     def _on_joint_state(self, msg):
-        position, problem = read_joint(msg.name, msg.position, self._settings['joint_name'], self._joint_reader)
+        position, problem = read_joint(msg.name, msg.position, self._joint_name, self._joint_reader)
         if problem:
             rospy.logwarn_throttle(WARN_PERIOD, '%s: %s' % (rospy.get_name(), problem))
             return
-        self.controller.readings.put('position', position, rospy.get_rostime().to_sec())
+        self.controller.readings.put('position', position, ros_time_s())
 
     # --- the control thread -----------------------------------------------------------------------
     def _send(self, output):

@@ -5,7 +5,7 @@ every one used here, and a unit test checks them against the installed versions.
 ``~transport_tuning`` (``TUNING_PARAM``, default true) once into a ``Tuning``, which every function here
 takes first. With it off, only public rospy/actionlib API is used and the package behaves the same
 (every goal, fault and restart rule holds), at more CPU and latency; a feature whose internals are
-missing at run time runs its plain path the same way, after one error line naming it (``door.feature``).
+missing at run time runs its plain path the same way, after one error line naming it (``switch.feature``).
 
 What the tuning does, each in one module (what it buys is measured in docs/benchmarks.md):
 
@@ -16,7 +16,7 @@ What the tuning does, each in one module (what it buys is measured in docs/bench
   the control thread's (the timer dies when ROS time jumps back), a pre-jump cancel-all forgotten; an
   action client without feedback.
 """
-from tutorial_controller.ros1.tuning.door import TUNING_PARAM, Tuning, feature
+from tutorial_controller.ros1.tuning.switch import TUNING_PARAM, Tuning, feature
 from tutorial_controller.ros1.tuning.publishers import (CONTROLLER_STALL_GUARD, SIMULATOR_STALL_GUARD, StallGuard,
                                                         make_synchronous, publisher)
 

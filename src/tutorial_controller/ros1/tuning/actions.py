@@ -24,7 +24,7 @@ no longer ``wait_for_server`` (its owner judges the server by the status it hear
 import rospy
 from actionlib_msgs.msg import GoalStatusArray
 
-from tutorial_controller.ros1.tuning.door import feature
+from tutorial_controller.ros1.tuning.switch import feature
 from tutorial_controller.ros1.tuning.publishers import make_synchronous
 
 

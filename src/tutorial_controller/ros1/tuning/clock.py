@@ -3,7 +3,7 @@
 ``ClockBatching(tuning, subscriber)``: the kernel wakes rospy's /clock receive thread once ``set_mark(n)``
 messages wait (``SO_RCVLOWAT`` on the connection's socket), and rospy deserializes only the last of each
 batch (its /clock queue is 1); ``bytes_received()`` counts what the connection read (``stat_bytes``), from
-which the owner learns the clock's message period (``control.timing.ClockPeriod``). Plain: every message
+which the owner learns the clock's message period (``control.timing.ClockMessagePeriod``). Plain: every message
 wakes the receive thread.
 
 ``take_over_clock(tuning)``: for the node that publishes /clock, it need not also receive its own clock (at
@@ -16,7 +16,7 @@ import socket
 import rospy.impl.simtime as simtime
 import rospy.rostime
 
-from tutorial_controller.ros1.tuning.door import feature
+from tutorial_controller.ros1.tuning.switch import feature
 from tutorial_controller.ros1.tuning.publishers import connection_sockets
 
 

@@ -7,7 +7,7 @@ in the first Noetic releases, rospy 1.15.0 and actionlib 1.13.0). One difference
 1.15.12 ``recv_buff`` did not take EAGAIN as "nothing yet", so the dashboard's batched reads
 (``readers.receive_batch``) need 1.15.12 or later. ``test/unit/test_tuning_internals.py`` asserts that the
 installed rospy and actionlib still have every one, so an upgrade that drops one fails ``make unit`` in seconds; at run time the feature that
-needs it would fall back to its plain path (``door.feature``).
+needs it would fall back to its plain path (``switch.feature``).
 """
 import collections
 import importlib
@@ -19,7 +19,7 @@ ROSPY_CHECKED = '1.15.15'
 ACTIONLIB_CHECKED = '1.14.0'
 
 # how: 'attr' (on the class or module) or 'source' (an instance attribute or a module global assigned in the
-# source); feature: what is off without it (``door.FEATURES``); noetic: True/False once read in noetic-devel, None: not yet read
+# source); feature: what is off without it (``switch.FEATURES``); noetic: True/False once read in noetic-devel, None: not yet read
 Internal = collections.namedtuple('Internal', 'module owner attribute how feature noetic')
 
 

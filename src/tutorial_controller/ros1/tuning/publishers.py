@@ -16,7 +16,7 @@ import xmlrpc.client
 import rosgraph
 import rospy
 
-from tutorial_controller.ros1.tuning.door import feature
+from tutorial_controller.ros1.tuning.switch import feature
 
 
 SYNC = 'sync-publishers'

@@ -11,7 +11,7 @@ import socket
 import struct
 
 from tutorial_controller.ros1.tuning.clock import set_receive_options
-from tutorial_controller.ros1.tuning.door import feature
+from tutorial_controller.ros1.tuning.switch import feature
 
 
 BATCHED_READS = 'batched-reads'

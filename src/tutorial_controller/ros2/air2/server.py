@@ -36,6 +36,7 @@ from tutorial_controller.air2.server_settings import (ACTION_NAME, AIR2_SETTINGS
                                                       tuned_gains)
 from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.ros2 import qos
+from tutorial_controller.ros2.clock_feed import step_waiter
 from tutorial_controller.ros2.control_server import Ros2ControlServer, run_server
 from tutorial_controller.ros2.params import declare
 from tutorial_controller.sim.throttle import WallThrottle
@@ -82,14 +83,15 @@ class Ros2Air2Server(object):
         except (ValueError, OSError) as error:
             raise P.ParamError(str(error))
         names = [node.resolve_topic_name(key) for key in SENSORS]
-        goal_control = Air2Control(control, settings, lambda: self.server.clock_s(), names)
-        self.server = Ros2ControlServer(node, ACTION_NAME, MotionControl, goal_control, self._send, settings,
-                                        use_sim_time, '%.0f Hz, 3 motion controllers x 8 fuzzy controllers'
-                                        % settings['rate'])
+        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time)
+        goal_control = Air2Control(control, settings, self._waiter.time_s, names)
         self._inputs = Air2Inputs(goal_control.readings, settings)
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
         self._wheel_pubs = [node.create_publisher(Float64, WHEEL_COMMAND % w, qos.sent_commands()) for w in WHEELS]
         self._steer_pubs = [node.create_publisher(Float64, STEER_COMMAND % w, qos.sent_commands()) for w in WHEELS]
+        self.server = Ros2ControlServer(node, ACTION_NAME, MotionControl, goal_control, self._send, settings,
+                                        self._waiter, '%.0f Hz, 3 motion controllers x 8 fuzzy controllers'
+                                        % settings['rate'])
         imu_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)   # ROS 1's queue of 10: the filter
         self._subscriptions = [
             node.create_subscription(Odometry, 'odom', self._on_odometry, qos.commands()),
@@ -105,18 +107,18 @@ class Ros2Air2Server(object):
     # --- sensors (the executor's thread; only leaf locks) ------------------------------------------
     def _on_odometry(self, msg):
         twist = msg.twist.twist
-        self._warn(self._inputs.odometry((twist.linear.x, twist.linear.y, twist.angular.z), self.server.clock_s()))
+        self._warn(self._inputs.odometry((twist.linear.x, twist.linear.y, twist.angular.z), self._waiter.time_s()))
 
     def _on_imu(self, msg):
         stamp = msg.header.stamp
-        self._warn(self._inputs.imu(stamp.sec + 1e-9 * stamp.nanosec, msg.angular_velocity.z, self.server.clock_s()))
+        self._warn(self._inputs.imu(stamp.sec + 1e-9 * stamp.nanosec, msg.angular_velocity.z, self._waiter.time_s()))
 
     def _on_joint_states(self, msg):
-        self._warn(self._inputs.joint_states(msg.name, msg.position, msg.velocity, self.server.clock_s()))
+        self._warn(self._inputs.joint_states(msg.name, msg.position, msg.velocity, self._waiter.time_s()))
 
     def _warn(self, problem):
         if problem and self._warn_throttle():
-            self.server.say('warning', problem)
+            self.server.log_line('warning', problem)
 
     # --- the control thread -----------------------------------------------------------------------
     def _send(self, output):

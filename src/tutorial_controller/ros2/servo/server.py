@@ -40,6 +40,7 @@ from tutorial_controller_interfaces.action import FuzzyControl, Tutorial
 from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.ros2 import qos
+from tutorial_controller.ros2.clock_feed import step_waiter
 from tutorial_controller.ros2.control_server import Ros2ControlServer, run_server
 from tutorial_controller.ros2.params import declare
 from tutorial_controller.servo import fuzzy_settings
@@ -62,12 +63,13 @@ class Ros2ServoServer(object):
         self._joint_name = settings['joint_name']
         self._joint_reader = JointStateReader([self._joint_name])
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
-        self.controller = ServoControl(law, settings, clock=lambda: self.server.clock_s())
-        self.server = Ros2ControlServer(node, action_name, action_type, self.controller, self._send, settings,
-                                        use_sim_time, '%.0f Hz, %s commands' % (settings['rate'],
-                                                                                settings['command_mode']))
+        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time)
+        self.controller = ServoControl(law, settings, clock=self._waiter.time_s)
         self._command_pub = node.create_publisher(Float64, COMMAND_TOPIC, qos.sent_commands())
         self._error_pub = node.create_publisher(Vector3, ERROR_TOPIC, qos.readings())
+        self.server = Ros2ControlServer(node, action_name, action_type, self.controller, self._send, settings,
+                                        self._waiter, '%.0f Hz, %s commands' % (settings['rate'],
+                                                                                settings['command_mode']))
         self._encoder = node.create_subscription(JointState, ENCODER_TOPIC, self._on_joint_state, qos.commands())
 
     def start(self):
@@ -81,9 +83,9 @@ class Ros2ServoServer(object):
         position, problem = read_joint(msg.name, msg.position, self._joint_name, self._joint_reader)
         if problem:
             if self._warn_throttle():
-                self.server.say('warning', problem)
+                self.server.log_line('warning', problem)
             return
-        self.controller.readings.put('position', position, self.server.clock_s())
+        self.controller.readings.put('position', position, self._waiter.time_s())
 
     # --- the control thread -----------------------------------------------------------------------
     def _send(self, output):
@@ -100,9 +102,9 @@ class Ros2ServoServer(object):
         with self.server.lock:
             changed, error = retune(self.law, requested)
         if error is not None:
-            self.server.say('error', 'gains not changed: %s' % error)
+            self.server.log_line('error', 'gains not changed: %s' % error)
         elif changed:
-            self.server.say('info', gains_text(self.law))
+            self.server.log_line('info', gains_text(self.law))
 
 
 def build_pid(node, use_sim_time):

@@ -1,6 +1,6 @@
 """A page of the dashboard as its web server sees it (pure, no rospy): what the page shows and what it
 may send. The web server (``node.Dashboard``) knows a side only through this interface; the servo side
-(``servo_side``) and the AIR-2 side (``air2_side``) build it from the ``panels`` and their ROS links.
+(``servo_page``) and the AIR-2 side (``air2_page``) build it from the ``panels`` and their ROS links.
 
 A side has
 - ``page``: the file in the package's web/ its page is served from;
@@ -32,7 +32,7 @@ class Request(collections.namedtuple('Request', 'handler limit blocking', defaul
     __slots__ = ()
 
 
-class Side(object):
+class RobotPage(object):
     """What one page shows and may send. ``samples``: the ``frames.FrameBuffer`` of its plot;
     ``panels``: its other content (``panels.Panel``); ``held``: what ``start``/``stop`` take and drop
     (an object with ``start()`` and ``stop()``, or None)."""

@@ -10,12 +10,12 @@ from tutorial_controller.dashboard import validation
 from tutorial_controller.dashboard.frames import FrameBuffer
 from tutorial_controller.dashboard.model import UnrolledPath
 from tutorial_controller.dashboard.panels import Feedback, Latest, Path
-from tutorial_controller.dashboard.side import Request, Side, Subscription
+from tutorial_controller.dashboard.robot_page import Request, RobotPage, Subscription
 from tutorial_controller.msg import MotionControlAction, MotionControlActionFeedback, MotionControlGoal
 from tutorial_controller.ros1.dashboard.links import ActionLink, HeldSubscriptions
 
 
-class Air2Side(Side):
+class Air2Page(RobotPage):
     page = 'air2.html'
 
     def __init__(self, settings, server, tuning):
@@ -36,7 +36,7 @@ class Air2Side(Side):
                   'max_linear_speed': self.switcher.max_linear_speed,
                   'max_angular_speed': self.switcher.max_angular_speed,
                   'tank_radius': self.path.tank_radius}
-        super(Air2Side, self).__init__(
+        super(Air2Page, self).__init__(
             config, FrameBuffer(('x_dot', 'y_dot', 'theta_dot')),
             [Path(self.path), Feedback(self.feedback), self.action.panel()],
             {'goal': Request(self.goal, limit='goal'), 'cancel': Request(self.action.cancel)}, held)

@@ -12,7 +12,7 @@ from tutorial_controller.dashboard import validation
 from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, BatchTimes, FrameBuffer
 from tutorial_controller.dashboard.model import StepRecord
 from tutorial_controller.dashboard.panels import Gains, StepFigures
-from tutorial_controller.dashboard.side import Request, Side, Subscription
+from tutorial_controller.dashboard.robot_page import Request, RobotPage, Subscription
 from tutorial_controller.msg import FuzzyControlAction, FuzzyControlGoal, TutorialAction, TutorialGoal
 from tutorial_controller.ros1.dashboard.links import ActionLink, GainsLink, HeldSubscriptions
 from tutorial_controller.ros1.servo.server import SERVO_PARAMS
@@ -29,7 +29,7 @@ ERROR_BATCH_MESSAGES = 4
 ERROR_BATCH_TIMEOUT = 0.04
 
 
-class ServoSide(Side):
+class ServoPage(RobotPage):
     """``action`` with its ``action_class`` and ``goal_class`` (a ``position`` goal); ``gains``: the
     server has kp/ki/kd through dynamic_reconfigure."""
     page = 'servo.html'
@@ -57,7 +57,7 @@ class ServoSide(Side):
         config = {'page': 'servo', 'controller': settings['controller'], 'action': self.action.name,
                   'server': rospy.resolve_name(server), 'limits': self.limits, 'window': settings['window'],
                   'gains': gains}
-        super(ServoSide, self).__init__(config, FrameBuffer(('setpoint', 'position', 'error')), panels, requests,
+        super(ServoPage, self).__init__(config, FrameBuffer(('setpoint', 'position', 'error')), panels, requests,
                                         held)
 
     def _on_raw_error(self, msg):
@@ -104,9 +104,9 @@ def raw_reads(tuning):
 
 def pid(settings, server, tuning):
     """TutorialServer's page: action pid_control, gains through dynamic_reconfigure."""
-    return ServoSide(settings, server, tuning, 'pid_control', TutorialAction, TutorialGoal, gains=True)
+    return ServoPage(settings, server, tuning, 'pid_control', TutorialAction, TutorialGoal, gains=True)
 
 
 def fuzzy(settings, server, tuning):
     """FuzzyServer's page: action fuzzy_control."""
-    return ServoSide(settings, server, tuning, 'fuzzy_control', FuzzyControlAction, FuzzyControlGoal, gains=False)
+    return ServoPage(settings, server, tuning, 'fuzzy_control', FuzzyControlAction, FuzzyControlGoal, gains=False)

@@ -1,25 +1,25 @@
-"""The control thread's alarm clock, pure: woken when ROS time reaches the next step, not on every tick.
+"""How the control thread waits for its next step, pure: woken when ROS time reaches the step, not on every tick.
 
-``StepAlarm(period_ns, use_sim_time, ros_now_ns)``: ``wait(due_ns, wall_timeout)`` returns once ROS time has
+``StepWaiter(period_ns, use_sim_time, ros_now_ns)``: ``wait(due_ns, wall_timeout)`` returns once ROS time has
 reached ``due_ns`` (None: no step due), once ``wall_timeout`` wall seconds have passed (liveness must be
 checked when ROS time stops), or once ``wake()`` is called (a goal came, shutdown). ``now_ns()`` is this
 clock's ROS time and ``take_jump()`` the time ROS time jumped back to (once), or None: the clock is the one
 detector of a restart (``timing.JumpDetector``), and its time and its jumps come from the same messages.
-``pace()``: ROS s per wall s lately (``timing.ClockPace``; 1.0 on wall time), for the readings' age bound.
+``pace()``: ROS s per wall s lately (``timing.TimeFactorMeter``; 1.0 on wall time), for the readings' age bound.
 
-On simulated time the middleware's /clock callback hands every message to ``on_clock(now_ns, wall)``, which
-notifies the control thread only when a message reaches the step; ``_after_clock(now_ns)`` (with the
-condition held) is a middleware's hook there (rospy's clock batching). On wall time ``ros_now_ns()`` is the
-middleware's clock, and the wait takes the time left to the step as its timeout. Both adapters'
-step clocks (``ros1.step_clock``, ``ros2.step_clock``) are this one with their /clock subscription.
+On simulated time a middleware's /clock feed (``ros1.clock_feed``, ``ros2.clock_feed``) hands every message to
+``on_clock(now_ns, wall, then)``, which notifies the control thread only when a message reaches the step;
+``then(now_ns, due_ns)``, called with the waiter's condition held, is the feed's own work after each message
+(rospy's clock batching). On wall time ``ros_now_ns()`` is the middleware's clock, and the wait takes the
+time left to the step as its timeout.
 """
 import threading
 import time
 
-from tutorial_controller.control.timing import ClockPace, JumpDetector
+from tutorial_controller.control.timing import TimeFactorMeter, JumpDetector
 
 
-class StepAlarm(object):
+class StepWaiter(object):
     def __init__(self, period_ns, use_sim_time, ros_now_ns):
         self.period_ns = int(period_ns)
         self.use_sim_time = bool(use_sim_time)
@@ -29,22 +29,20 @@ class StepAlarm(object):
         self._woken = False
         self._jumps = JumpDetector()
         self._jump = None          # ns of a jump back not yet taken
-        self._pace = ClockPace()
+        self._pace = TimeFactorMeter()
 
     # --- the receive thread of /clock --------------------------------------------------------------
-    def on_clock(self, now, wall=None):
+    def on_clock(self, now, wall=None, then=None):
         wall = time.monotonic() if wall is None else wall
         with self._cond:
             self._pace.observe(wall, now)
             if self._jumps.observe(now):
                 self._jump = now
                 self._cond.notify_all()
-            self._after_clock(now)
+            if then is not None:
+                then(now, self._due)
             if self._due is not None and now >= self._due:
                 self._cond.notify_all()
-
-    def _after_clock(self, now):
-        """With ``_cond`` held, after each /clock message: a middleware's hook."""
 
     # --- the control thread ------------------------------------------------------------------------
     def now_ns(self):
@@ -59,6 +57,10 @@ class StepAlarm(object):
         control thread's, in ``now_ns``)."""
         with self._cond:
             return self._now()
+
+    def time_s(self):
+        """``time_ns`` in seconds: the clock a controller and the readings' stamps use."""
+        return self.time_ns() / 1e9
 
     def _now(self):
         """With ``_cond`` held: the latest /clock this clock has seen on sim time (the middleware's until then)."""

@@ -7,7 +7,7 @@ from tutorial_controller.dashboard.frames import FRAME_RATE_HZ, FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog, StepRecord, UnrolledPath
 from tutorial_controller.dashboard.panels import (EVERY_SECOND, METRICS_EVERY, Feedback, Gains, Goals, Latest, Path,
                                                   StepFigures)
-from tutorial_controller.dashboard.side import RESTART_TEXT, Request, Side, Subscription
+from tutorial_controller.dashboard.robot_page import RESTART_TEXT, Request, RobotPage, Subscription
 
 
 class Reported(object):
@@ -32,7 +32,7 @@ def test_opening_says_hello_then_the_history_then_each_panel():
     samples.take()
     goals, log, _ = goals_panel()
     log.on_goal('g1', 1.0, 0.5)
-    side = Side({'page': 'servo', 'limits': (-1, 1)}, samples, [goals, Gains(Reported())], {})
+    side = RobotPage({'page': 'servo', 'limits': (-1, 1)}, samples, [goals, Gains(Reported())], {})
     messages = side.opening()
     assert types(messages) == ['hello', 'history', 'goals', 'gains']
     assert messages[0] == {'type': 'hello', 'page': 'servo', 'limits': (-1, 1)}
@@ -43,7 +43,7 @@ def test_opening_says_hello_then_the_history_then_each_panel():
 
 def test_a_frame_sends_new_samples_and_nothing_when_there_are_none():
     samples = FrameBuffer(('v',))
-    side = Side({}, samples, [], {})
+    side = RobotPage({}, samples, [], {})
     assert side.frame(1) == []
     samples.add((1.0, 2.0))
     samples.add((1.1, 3.0))
@@ -53,7 +53,7 @@ def test_a_frame_sends_new_samples_and_nothing_when_there_are_none():
 
 def test_a_jump_back_of_ros_time_resets_the_page_then_its_path():
     samples, path = FrameBuffer(('v',)), UnrolledPath(7.5)
-    side = Side({}, samples, [Path(path)], {})
+    side = RobotPage({}, samples, [Path(path)], {})
     samples.add((5.0, 0.0))
     path.add(7.5, 0.0, 0.0)
     assert types(side.frame(1)) == ['samples', 'path']
@@ -142,7 +142,7 @@ def test_subscriptions_are_held_from_start_to_stop_and_work_runs_before_each_fra
         def stop(self):
             calls.append('stop')
 
-    class Counting(Side):
+    class Counting(RobotPage):
         def before_frame(self, count):
             calls.append(count)
 
@@ -151,7 +151,7 @@ def test_subscriptions_are_held_from_start_to_stop_and_work_runs_before_each_fra
     side.frame(7)
     side.stop()
     assert calls == ['start', 7, 'stop']
-    Side({}, FrameBuffer(('v',)), [], {}).start()   # holding nothing is fine
+    RobotPage({}, FrameBuffer(('v',)), [], {}).start()   # holding nothing is fine
 
 
 def test_the_interface_types():
