@@ -170,7 +170,7 @@ MUTANTS = [
            "    def clock_jumped(self, now_ns):\n        return []\n",
            ['pid_time_jump.test'], 'a simulator restart neither ends the goal nor lets new goals in'),
     Mutant('jump-keeps-old-readings', SRC + 'control/lifecycle.py',
-           "        self.controller.readings.drop_after(now_ns / 1e9)\n",
+           "        self._readings.drop_after(now_ns / 1e9)\n",
            "",
            ['test/unit/test_lifecycle.py', 'pid_restart_before_reading.test'],
            "a jump back keeps the old world's readings: a goal sent before the new simulator's first reading "
@@ -192,9 +192,9 @@ MUTANTS = [
            "import collections\nimport enum\n",
            "import collections\nimport enum\n\nimport rospy  # noqa: F401\n",
            ['test/unit/test_architecture.py'], 'the pure lifecycle reaches into rospy'),
-    Mutant('private-attribute-outside-the-door', SRC + 'ros1/servo/server.py',
-           "        self.controller.readings.put('position', position, rospy.get_rostime().to_sec())",
-           "        self.controller.readings.put('position', position, rospy.rostime._set_rostime and rospy.get_rostime().to_sec())",
+    Mutant('private-attribute-outside-the-switch', SRC + 'ros1/servo/server.py',
+           "        self.controller.readings.put('position', position, ros_time_s())",
+           "        self.controller.readings.put('position', position, rospy.rostime._set_rostime and ros_time_s())",
            ['test/unit/test_tuning_internals.py'], 'a private rospy attribute used outside ros1/tuning/'),
     Mutant('tuning-ignores-the-switch', SRC + 'ros1/tuning/switch.py',
            "        return self.enabled and name not in self._off",
@@ -226,8 +226,8 @@ MUTANTS = [
            ['terminal_stopped.test'], "the client's active line written in actionlib's status thread: a stopped "
            'terminal holds it, and the transitions of the goals sent meanwhile are missed'),
     Mutant('sim-warning-in-the-loop', SRC + 'ros1/simulator.py',
-           "    def warn(self, text):\n        self._lines.put(self._rospy.logwarn, text)\n",
-           "    def warn(self, text):\n        self._rospy.logwarn(text)\n",
+           "    def warn(self, text):\n        self._lines.put(rospy.logwarn, text)\n",
+           "    def warn(self, text):\n        rospy.logwarn(text)\n",
            ['terminal_stopped.test'], "the simulator's loop writes its warnings itself: a stopped terminal stops "
            'the physics and /clock'),
     Mutant('log-budget-clock-back-ignored', SRC + 'control/log_lines.py',

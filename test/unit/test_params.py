@@ -4,7 +4,7 @@ import math
 import pytest
 
 from tutorial_controller import params as P
-from tutorial_controller.ros1.servo.sim_node import PARAMS as SIM_PARAMS
+from tutorial_controller.servo.simulation import PARAMS as SIM_PARAMS
 
 
 def test_missing_names_take_their_default_and_values_are_converted():
