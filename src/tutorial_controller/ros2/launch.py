@@ -1,6 +1,8 @@
 """One command per scenario on ROS 2, in place of ``roslaunch`` (``ros2 launch`` has no wheel on PyPI): the
-same node set as ``launch/tutorial.launch``, ``fuzzycontrol.launch`` and ``air2.launch``, with the same
-arguments (those that mean something on ROS 2), each node a process of the ROS 2 venv's python; SIGINT
+same node set as ``launch/tutorial.launch``, ``fuzzycontrol.launch`` and ``air2.launch``, with their
+arguments, defaults and docs read from those files (``launch_args``: every ``<arg>`` but the ROS-1-only
+ones, ``ROS1_ONLY``; the command mode a file gives the simulator it includes, ``included_values``), each node
+a process of the ROS 2 venv's python; SIGINT
 (Ctrl-C) or SIGTERM stops them all (SIGINT to each, the last started first; SIGKILL to one still running
 after ``STOP_S``)::
 
@@ -18,6 +20,7 @@ has ended, with the first non-zero exit status of a node (0 after a stop).
 """
 import collections
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -25,6 +28,7 @@ import threading
 import time
 
 import yaml
+from xml.etree import ElementTree
 
 from tutorial_controller.resources import package_file
 
@@ -39,43 +43,37 @@ ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'record': 'rosbag has no wheel
              'token': 'the dashboard is a rospy node', 'transport_tuning': 'the tuning is rospy\'s',
              'server_respawn': 'no respawn on ROS 2 here', 'sim_respawn': 'no respawn on ROS 2 here'}
 
-SERVO_ARGS = collections.OrderedDict([
-    ('use_sim_time', ('true', "run on the simulator's /clock")),
-    ('gui', ('false', 'open the PyBullet GUI')),
-    ('real_time_factor', ('1.0', 'simulated s per wall s; 0: as fast as possible')),
-    ('clock_rate', ('1000.0', '/clock messages per simulated s')),
-    ('rate', ('100.0', 'control rate of the server, Hz')),
-    ('goal_tolerance', ('0.0', 'rad; > 0: goals succeed once settled (0: run until preempted)')),
-    ('sensor_timeout', ('0.5', 's of encoder silence (sim time) that aborts a goal')),
-    ('realtime_priority', ('0', "1-99: the server's threads on SCHED_RR at that priority")),
-    ('command_timeout', ('0.2', 's of sim time: the simulator replaces an older command by the safe one')),
-    ('sim_realtime_priority', ('0', "1-99: the simulator's threads on SCHED_RR at that priority")),
-    ('client', ('true', 'start the client (/cmd_pos -> goals)')),
-    ('output', ('screen', "the nodes' output: screen or log")),
-])
-FUZZY_ARGS = collections.OrderedDict(list(SERVO_ARGS.items()) + [
-    ('definition', ('', 'fuzzy definition: YAML, or an .fll file saved by QtFuzzyLite (empty: the package\'s)')),
-    ('out_of_range', ('zero', 'zero (fuzzylite, the original) or clamp (scikit-fuzzy)')),
-])
-AIR2_ARGS = collections.OrderedDict([
-    ('ns', ('air2', "the robot's namespace")),
-    ('use_sim_time', ('true', "run on the simulator's /clock")),
-    ('gui', ('false', 'open the PyBullet GUI')),
-    ('real_time_factor', ('1.0', 'simulated s per wall s (with the controllers in the loop: a paced factor)')),
-    ('imu_gyro_noise', ('0.02', 'std dev of the gyro noise, rad/s')),
-    ('seed', ('0', 'seed of the IMU noise')),
-    ('client', ('true', 'start the cmd_vel client')),
-    ('goal_tolerance', ('0.0', 'fraction of the set-point; > 0: goals succeed once settled')),
-    ('sensor_timeout', ('0.5', 's of sensor silence that aborts a goal (sim time)')),
-    ('realtime_priority', ('0', "1-99: the server's threads on SCHED_RR at that priority")),
-    ('imu_topic', ('imu', 'the IMU topic the server listens to')),
-    ('output', ('screen', "the nodes' output: screen or log")),
-    ('sim_realtime_priority', ('0', "1-99: the simulator's threads on SCHED_RR at that priority")),
-    ('command_timeout', ('1.0', 's of sim time: the simulator stops and holds a wheel whose command is older')),
-])
+PACKAGE_DIR = re.compile(r'\$\(find tutorial_controller\)')
+ENV = re.compile(r'\$\(env (\w+)\)')
 
 
-def _servo(kind, command_mode, a):
+def _substituted(text):
+    """A launch file's value with ``$(find tutorial_controller)`` and ``$(env NAME)`` resolved (as roslaunch
+    does; an unset variable gives ''); any other substitution is a LaunchError."""
+    text = ENV.sub(lambda match: os.environ.get(match.group(1), ''), PACKAGE_DIR.sub(package_file(), text))
+    if '$(' in text:
+        raise LaunchError('a launch file substitution the ROS 2 launcher does not resolve: %r' % text)
+    return text
+
+
+def launch_args(name):
+    """The arguments of ``launch/<name>`` that mean something on ROS 2 (not in ``ROS1_ONLY``), in the file's
+    order: name -> (default, doc), as the file says them."""
+    root = ElementTree.parse(package_file('launch', name)).getroot()
+    return collections.OrderedDict((arg.get('name'), (_substituted(arg.get('default')), arg.get('doc', '')))
+                                   for arg in root.findall('arg')
+                                   if arg.get('default') is not None and arg.get('name') not in ROS1_ONLY)
+
+
+def included_values(name):
+    """The fixed values (no substitution) that ``launch/<name>`` gives the files it includes: arg -> value."""
+    root = ElementTree.parse(package_file('launch', name)).getroot()
+    return {arg.get('name'): arg.get('value') for include in root.iter('include') for arg in include.findall('arg')
+            if '$(' not in arg.get('value', '$(')}
+
+
+def _servo(kind, launch_file, a):
+    command_mode = included_values(launch_file)['command_mode']
     sim = {'command_mode': command_mode, 'use_sim_time': a['use_sim_time'], 'gui': a['gui'],
            'real_time_factor': a['real_time_factor'], 'clock_rate': a['clock_rate'],
            'command_timeout': a['command_timeout'], 'realtime_priority': a['sim_realtime_priority']}
@@ -121,18 +119,20 @@ def _air2(a):
     return nodes
 
 
-SCENARIOS = {
-    'tutorial': ('the chapter\'s PID experiment (launch/tutorial.launch): servo_sim on velocity commands, '
-                 'TutorialServer, TutorialClient', SERVO_ARGS, lambda a: _servo('pid', 'velocity', a)),
-    'fuzzycontrol': ('the chapter\'s fuzzy experiment (launch/fuzzycontrol.launch): servo_sim on position '
-                     'commands, FuzzyServer, FuzzyClient', FUZZY_ARGS, lambda a: _servo('fuzzy', 'position', a)),
-    'air2': ('AIR-2 (launch/air2.launch): air2_sim, air2_odometry, air2_server, air2_client in the robot\'s '
-             'namespace', AIR2_ARGS, _air2),
-}
-
-
 class LaunchError(ValueError):
     pass
+
+
+SCENARIOS = {   # name -> (what it starts, its arguments from its launch file, the node set from their values)
+    'tutorial': ('the chapter\'s PID experiment (launch/tutorial.launch): servo_sim on velocity commands, '
+                 'TutorialServer, TutorialClient', launch_args('tutorial.launch'),
+                 lambda a: _servo('pid', 'tutorial.launch', a)),
+    'fuzzycontrol': ('the chapter\'s fuzzy experiment (launch/fuzzycontrol.launch): servo_sim on position '
+                     'commands, FuzzyServer, FuzzyClient', launch_args('fuzzycontrol.launch'),
+                     lambda a: _servo('fuzzy', 'fuzzycontrol.launch', a)),
+    'air2': ('AIR-2 (launch/air2.launch): air2_sim, air2_odometry, air2_server, air2_client in the robot\'s '
+             'namespace', launch_args('air2.launch'), _air2),
+}
 
 
 def _value(value):
