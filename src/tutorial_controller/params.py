@@ -69,6 +69,12 @@ class Lazy(object):
         self.function = function
 
 
+def documented(specs):
+    """The ``:ROS Parameters:`` lines of ``specs`` for a module docstring, one a spec: ``~name``, its default
+    and its meaning (``~`` marks a node's own parameter on both middlewares, as the ParamError lines do)."""
+    return ''.join('\n    ``~%s`` (default %r): %s' % (spec.name, spec.default, spec.doc) for spec in specs)
+
+
 def validate(specs, raw):
     """Converts and checks ``raw`` (name -> value, missing names take their default); returns a dict."""
     return {spec.name: spec.convert(raw.get(spec.name, spec.default)) for spec in specs}

@@ -1,6 +1,7 @@
-"""One source of truth per parameter: the ``Param`` specs. The nodes' ``:ROS Parameters:`` docstring blocks,
-the docs' parameter tables and cfg/Pid.cfg are checked against them: every spec is documented, nothing
-documented is missing from the specs, and every default written down is the spec's.
+"""One source of truth per parameter: the ``Param`` specs. The nodes' ``:ROS Parameters:`` docstring blocks
+(the rospy nodes' and the rclpy nodes'), the docs' parameter tables and cfg/Pid.cfg are checked against them:
+every spec is documented, nothing documented is missing from the specs, and every default written down is
+the spec's. rclpy is not installed here: a ROS 2 module is read as its pure part (``pure_namespace``).
 """
 import ast
 import importlib
@@ -15,17 +16,17 @@ from tutorial_controller.fuzzy import load_definition, package_definition_path
 ROOT = os.path.join(os.path.dirname(__file__), '..', '..')
 
 
-def fuzzy_node_specs(module):
+def fuzzy_node_specs(servo_params):
     from tutorial_controller.servo.control import with_command_mode
     from tutorial_controller.servo.fuzzy_settings import DEFINITION_PARAMS, law_params
     definition = load_definition(package_definition_path('servo'))
-    return DEFINITION_PARAMS + law_params(definition) + with_command_mode(module.SERVO_PARAMS, 'position')
+    return DEFINITION_PARAMS + law_params(definition) + with_command_mode(servo_params, 'position')
 
 
 NODES = {   # module -> its specs
     'tutorial_controller.ros1.servo.server': lambda m: m.SERVO_PARAMS,
     'tutorial_controller.ros1.servo.pid_node': lambda m: m.NODE_PARAMS,
-    'tutorial_controller.ros1.servo.fuzzy_node': fuzzy_node_specs,
+    'tutorial_controller.ros1.servo.fuzzy_node': lambda m: fuzzy_node_specs(m.SERVO_PARAMS),
     'tutorial_controller.ros1.servo.client': lambda m: importlib.import_module(
         'tutorial_controller.ros1.goal_client').CLIENT_PARAMS,
     'tutorial_controller.ros1.goal_client': lambda m: m.CLIENT_PARAMS,
@@ -93,6 +94,82 @@ def check_mentions(text, specs, where):
 def test_docstring_matches_the_specs(module_name):
     module = importlib.import_module(module_name)
     assert check_mentions(parameters_block(module.__doc__), NODES[module_name](module), module_name) == []
+
+
+def pure_namespace(module_name):
+    """What a module's top level makes without its middleware: its docstring (``__doc__``, with what the
+    module appends to it) and the names it binds, every top-level statement but the classes run in turn,
+    those that need a module not installed here (rclpy, the ROS 2 messages) and whatever uses their names
+    left out. The specs a ROS 2 node declares so come from the node's own code."""
+    path = os.path.join(ROOT, 'src', *module_name.split('.')) + '.py'
+    tree = ast.parse(open(path).read(), path)
+    namespace = {'__name__': module_name, '__doc__': ast.get_docstring(tree, clean=False)}
+    for statement in tree.body[1:]:
+        if isinstance(statement, ast.ClassDef):
+            continue
+        try:
+            exec(compile(ast.Module([statement], type_ignores=[]), path, 'exec'), namespace)
+        except (ImportError, NameError):
+            continue
+    return namespace
+
+
+def ros2_client_specs(namespace):
+    return pure_namespace('tutorial_controller.ros2.goal_client')['CLIENT_PARAMS']
+
+
+ROS2_NODES = {   # module -> {label of its block's section (None: the whole block): the specs it declares}
+    'tutorial_controller.ros2.servo.server': {
+        'PID:': lambda ns: ns['PID_PARAMS'] + ns['SERVO_PARAMS'],
+        'Fuzzy:': lambda ns: fuzzy_node_specs(ns['SERVO_PARAMS'])},
+    'tutorial_controller.ros2.servo.sim_node': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.servo.client': {None: ros2_client_specs},
+    'tutorial_controller.ros2.goal_client': {None: lambda ns: ns['CLIENT_PARAMS']},
+    'tutorial_controller.ros2.air2.server': {None: lambda ns: ns['NODE_PARAMS']},
+    'tutorial_controller.ros2.air2.odometry_node': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.air2.sim_node': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.air2.client': {None: ros2_client_specs},
+}
+
+
+def section(block, label, labels):
+    """The lines of ``block`` before its first section label, and those of section ``label`` (a line that
+    starts with it, up to the next label's line)."""
+    if label is None:
+        return block
+    starts = re.compile(r'^\s*(%s)' % '|'.join(re.escape(other) for other in labels), re.M)
+    marks = list(starts.finditer(block))
+    common = block[:marks[0].start()] if marks else block
+    for i, mark in enumerate(marks):
+        if mark.group(1) == label:
+            return common + block[mark.start():marks[i + 1].start() if i + 1 < len(marks) else len(block)]
+    raise AssertionError('no section %s' % label)
+
+
+@pytest.mark.parametrize('module_name', sorted(ROS2_NODES))
+def test_ros2_docstring_matches_the_specs(module_name):
+    namespace = pure_namespace(module_name)
+    block = parameters_block(namespace['__doc__'])
+    problems = []
+    for label, specs in ROS2_NODES[module_name].items():
+        where = module_name + (' ' + label.rstrip(':') if label else '')
+        problems += check_mentions(section(block, label, [l for l in ROS2_NODES[module_name] if l]),
+                                   specs(namespace), where)
+    assert problems == []
+
+
+def test_every_ros2_node_is_checked():
+    folder = os.path.join(ROOT, 'src', 'tutorial_controller', 'ros2')
+    nodes = set()
+    for directory, _, files in os.walk(folder):
+        for name in files:
+            text = open(os.path.join(directory, name)).read() if name.endswith('.py') else ''
+            if re.search(r'^\s*(\w+ = )?(declare\(node|run_simulator\(|run_client\()', text, re.M) or \
+                    ':ROS Parameters:' in text:
+                relative = os.path.relpath(os.path.join(directory, name[:-3]), os.path.join(ROOT, 'src'))
+                nodes.add(relative.replace(os.sep, '.'))
+    # ros2.params declares whatever it is given; ros2.simulator is the sims' main(), each sim is checked
+    assert nodes - {'tutorial_controller.ros2.params', 'tutorial_controller.ros2.simulator'} == set(ROS2_NODES)
 
 
 def test_the_check_fires():

@@ -13,6 +13,9 @@ state only (the server's log line gives the reason); the active line comes when 
 unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more.
 
 ``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer.
+
+:ROS Parameters:
+    ``~feedback_log_period`` (float, 1.0): s between feedback log lines (of every client node it runs).
 """
 import functools
 import threading

@@ -51,6 +51,7 @@ from tutorial_controller.air2.plant import PHYSICAL_PARAMS  # noqa: F401 (the no
 from tutorial_controller.air2.simulation import GROUND_TRUTH_TOPIC, NODE_PARAMS
 from tutorial_controller.air2.simulation import PARAMS as SIMULATION_PARAMS  # noqa: F401
 from tutorial_controller.air2.simulation import TANK_MARKER_TOPIC, Air2Simulation
+from tutorial_controller.params import documented
 from tutorial_controller.ros1.simulator import RospyLog, run_simulator, stamp
 from tutorial_controller.ros1.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
 from tutorial_controller.ros1.tuning.clock import take_over_clock
@@ -59,7 +60,7 @@ from tutorial_controller.ros1.tuning.clock import take_over_clock
 PARAMS = SIMULATION_PARAMS + [TUNING_PARAM]
 
 if __doc__:   # absent under python -OO
-    __doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
+    __doc__ += documented(PARAMS)
 
 
 class Air2Sim(object):

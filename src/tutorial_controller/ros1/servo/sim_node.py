@@ -23,6 +23,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller import joint_state
+from tutorial_controller.params import documented
 from tutorial_controller.ros1.simulator import RospyLog, run_simulator, stamp
 from tutorial_controller.ros1.tuning import SIMULATOR_STALL_GUARD, TUNING_PARAM, Tuning, publisher
 from tutorial_controller.ros1.tuning.clock import take_over_clock
@@ -33,7 +34,7 @@ from tutorial_controller.servo.simulation import ServoSimulation
 PARAMS = SIMULATION_PARAMS + [TUNING_PARAM]
 
 if __doc__:   # absent under python -OO
-    __doc__ += ''.join('\n    ``~%s`` (default %r): %s' % (p.name, p.default, p.doc) for p in PARAMS)
+    __doc__ += documented(PARAMS)
 
 
 class ServoSim(object):

@@ -6,6 +6,12 @@
 Subscribes ``joint_states``; publishes ``odom`` (nav_msgs/Odometry), one per reading and with its stamp,
 and ``/tf`` odom -> base_link when ``publish_tf`` (needs tf2_msgs: see ``ros2.air2.sim_node``). The readings
 are handled in the executor's thread as they come (a reading queue of 1000, as on ROS 1).
+
+:ROS Parameters:
+    ``air2.odometry.PARAMS``, declared with their ranges (``ros2.params``). The list that follows here (see
+    ``pydoc``) is appended from those specs, so that it cannot drift from them: each name, its default and
+    its meaning with the unit.
+    ``use_sim_time`` (bool, false): ROS 2's own switch (true: the readings' stamps are sim time).
 """
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
@@ -14,12 +20,16 @@ from sensor_msgs.msg import JointState
 
 from tutorial_controller.air2 import messages
 from tutorial_controller.air2.odometry import PARAMS, WheelOdometry
-from tutorial_controller.params import ParamError
+from tutorial_controller.params import ParamError, documented
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.air2.sim_node import tf_publisher
 from tutorial_controller.ros2.node import bad_parameter, exit_now, finish, nanoseconds, spin_until_stopped, start
 from tutorial_controller.ros2.params import declare
 from tutorial_controller.sim.throttle import WallThrottle
+
+
+if __doc__:   # absent under python -OO
+    __doc__ += documented(PARAMS)
 
 
 class Ros2Air2Odometry(object):

@@ -7,6 +7,12 @@ Subscribes ``<wheel>_wheel/command`` and ``<wheel>_steer/command`` (std_msgs/Flo
 ``joint_states``, ``imu``, ``ground_truth/odom``, ``tank_marker`` (transient local, as ROS 1's latch) and,
 with ``use_sim_time`` true, ``/clock`` (see ``ros2.simulator``). ``/tf`` (``publish_tf``) needs
 tf2_msgs, which has no wheel on PyPI: without it the node says so once and publishes the rest.
+
+:ROS Parameters:
+    ``air2.simulation.PARAMS``, declared with their ranges (``ros2.params``). The list that follows here (see
+    ``pydoc``) is appended from those specs, so that it cannot drift from them: each name, its default and
+    its meaning with the unit.
+    ``use_sim_time`` (bool, false): ROS 2's own switch (see above).
 """
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
@@ -17,9 +23,14 @@ from visualization_msgs.msg import Marker
 from tutorial_controller.air2 import messages
 from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
 from tutorial_controller.air2.simulation import GROUND_TRUTH_TOPIC, PARAMS, TANK_MARKER_TOPIC, Air2Simulation
+from tutorial_controller.params import documented
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.node import stamp
 from tutorial_controller.ros2.simulator import ClockPublisher, RclpyLog, run_simulator
+
+
+if __doc__:   # absent under python -OO
+    __doc__ += documented(PARAMS)
 
 
 try:   # no wheel on PyPI: without it the nodes publish no /tf

@@ -16,15 +16,16 @@ parameter is read once, as on ROS 1.
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or the encoder makes no
     progress for that long.
     ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority.
-    ``~joint_name`` (str, 'servo_joint'), ``~command_mode`` (str, 'velocity'; the fuzzy server's default
-    'position'), ``~position_limits`` ([float, float], [-pi, pi]), ``~sensor_timeout`` (float, 0.5),
-    ``~goal_tolerance`` (float, 0.0), ``~settle_time`` (float, 0.5): as ``ros1.servo.server``'s.
-    PID: ``~kp`` (1.5), ``~ki`` (0.1), ``~kd`` (0.0), ``~output_min`` (-pi), ``~output_max`` (pi),
-    ``~anti_windup`` ('clamp'), ``~tracking_gain`` (1.0), ``~derivative_on`` ('error'),
-    ``~derivative_filter`` (0.0), ``~gain_transfer_time`` (0.5): as ``ros1.servo.pid_node``'s.
-    Fuzzy: ``~definition`` (str, ''), ``~out_of_range`` (str, 'zero'), ``~gain`` (float, the definition's),
-    ``~output_min`` / ``~output_max`` (float, the definition's): as ``ros1.servo.fuzzy_node``'s.
+    ``~joint_name`` (str, 'servo_joint'), ``~position_limits`` ([float, float], [-pi, pi]),
+    ``~sensor_timeout`` (float, 0.5), ``~goal_tolerance`` (float, 0.0), ``~settle_time`` (float, 0.5): as
+    ``ros1.servo.server``'s.
     ``use_sim_time`` (bool, false): ROS 2's own switch; true runs the control on /clock.
+    PID: ``~command_mode`` (str, 'velocity'), ``~kp`` (1.5), ``~ki`` (0.1), ``~kd`` (0.0), ``~output_min``
+    (-pi), ``~output_max`` (pi), ``~anti_windup`` ('clamp'), ``~tracking_gain`` (1.0), ``~derivative_on``
+    ('error'), ``~derivative_filter`` (0.0), ``~gain_transfer_time`` (0.5): as ``ros1.servo.pid_node``'s.
+    Fuzzy: ``~command_mode`` (str, 'position'), ``~definition`` (str, ''), ``~out_of_range`` (str, 'zero'),
+    ``~gain`` (float, the definition's), ``~output_min`` / ``~output_max`` (float, the definition's): as
+    ``ros1.servo.fuzzy_node``'s.
 
 :Subscribed topics: ``/sensor/encoder/servo`` (sensor_msgs/JointState).
 :Published topics: ``/motor/servo`` (std_msgs/Float64), ``/control/error`` (geometry_msgs/Vector3: x

@@ -6,18 +6,29 @@ Subscribes ``/motor/servo`` (std_msgs/Float64: target angle in position mode, ta
 mode). Publishes ``/sensor/encoder/servo`` (sensor_msgs/JointState, header.stamp = when the reading was
 sampled) at ``encoder_rate``, and with ``use_sim_time`` true ``/clock`` at ``clock_rate``, paced by
 ``real_time_factor`` (see ``ros2.simulator`` for what ``use_sim_time`` means for the node that makes the
-clock). Parameters: ``servo.simulation.PARAMS``, declared with their ranges (``ros2.params``).
+clock)::
 
     python -m tutorial_controller.ros2.servo.sim_node --ros-args -p use_sim_time:=true -p command_mode:=position
+
+:ROS Parameters:
+    ``servo.simulation.PARAMS``, declared with their ranges (``ros2.params``). The list that follows here (see
+    ``pydoc``) is appended from those specs, so that it cannot drift from them: each name, its default and
+    its meaning with the unit.
+    ``use_sim_time`` (bool, false): ROS 2's own switch (see above).
 """
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller import joint_state
+from tutorial_controller.params import documented
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.node import stamp
 from tutorial_controller.ros2.simulator import ClockPublisher, RclpyLog, run_simulator
 from tutorial_controller.servo.simulation import PARAMS, ServoSimulation
+
+
+if __doc__:   # absent under python -OO
+    __doc__ += documented(PARAMS)
 
 
 class Ros2ServoSim(object):
