@@ -57,8 +57,8 @@
       <rosparam command="load" file="$(find tutorial_controller)/config/air2.yaml"/>
     </node>
 
-    <!-- robot_state_publisher 1.15 asks the master for tf_prefix (two XML-RPC calls) each time it publishes:
-         at 50 Hz and 10x real time that kept the master at a quarter of a core, so it publishes at tf_rate. -->
+    <!-- robot_state_publisher 1.15 asks the master for tf_prefix (two XML-RPC calls) each time it publishes,
+         which at a fast real-time factor keeps the master busy: it publishes at tf_rate (docs/benchmarks.md). -->
     <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
           name="robot_state_publisher" output="$(arg output)">
       <param name="publish_frequency" value="$(arg tf_rate)"/>

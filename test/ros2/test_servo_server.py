@@ -138,8 +138,8 @@ def _set(probe, node_name, name, value):
 
 def test_the_gains_change_live_without_a_bump(nodes, probe):
     # Half real time on a 200 Hz /clock (every 100 Hz step kept): rclpy takes /clock and the encoder one
-    # message at a time, and on a slow machine at twice real time the server's readings came in bursts, a
-    # jump of up to 0.59 rad/s between two steps that was no gain change's.
+    # message at a time, and faster than that a slow machine hands the server its readings in bursts, a
+    # jump between two steps that would look like a gain change's (docs/benchmarks.md, ROS 2 against ROS 1).
     rig = ServoRig(nodes, probe, rtf=0.5, sim=[('clock_rate', 200.0)])
     first = len(rig.heard(rig.commands))   # the goal's first command: the warm-up's are all in
     rig.send(1.0)

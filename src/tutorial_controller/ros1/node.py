@@ -62,7 +62,7 @@ def freeze_set_up():
     """After a node's set-up: one full collection, then the objects that survive it (the imports: rospy,
     genpy, numpy, the message classes; about 70 thousand) leave the cyclic collector's view
     (``gc.freeze``). They are never garbage, and a full collection that walks them holds the GIL, so
-    every thread of the node stops: 206 ms in the PID server during a goal flood, 7 ms with them frozen."""
+    every thread of the node stops for the whole walk (the figures: docs/benchmarks.md, Goal flood)."""
     gc.collect()
     gc.freeze()
 

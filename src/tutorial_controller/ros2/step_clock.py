@@ -3,8 +3,8 @@ subscription (sim time) or the node's clock (wall time).
 
 /clock comes 1000 times a simulated second and more; rclpy's executor rebuilds its wait set from every
 entity of a node at each message it takes (a server node's action server, parameter services and
-subscriptions: a few hundred microseconds), so the node of the server fell behind /clock at twice real time
-and its steps came in bursts, some skipped. The subscription is on a node of its own (``<server>_clock``,
+subscriptions), so on the server's node /clock would wait behind everything else and its steps come in
+bursts, some skipped (docs/benchmarks.md, ROS 2 against ROS 1). The subscription is on a node of its own (``<server>_clock``,
 no parameter services, no rosout), spun by a thread of its own.
 
 The server node's rclpy clock stays on wall time (its ``use_sim_time`` is set back to false, as the

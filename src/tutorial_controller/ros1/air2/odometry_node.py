@@ -50,8 +50,8 @@ class Air2Odometry(object):
         # Every reading is integrated and published, also after the node lost the CPU for a while: written
         # from the callback (no writer thread that can fall behind and drop), never blocking on a stalled
         # subscriber (the simulators' guard), and a receive queue of 1000 readings (2 wall s at 10x real
-        # time; rospy keeps only the last ``queue_size`` of what one read brings: with 100, stopped for
-        # 0.5 wall s at 10x, 99 of 230 readings were lost)
+        # time; rospy keeps only the last ``queue_size`` of what one read brings, so a short queue loses
+        # readings after a pause: docs/benchmarks.md, The AIR-2 simulator)
         self.tf_pub = None
         if cfg['publish_tf']:
             self.tf_pub = publisher(self.tuning, '/tf', TFMessage, SIMULATOR_STALL_GUARD)
