@@ -213,6 +213,32 @@ def test_log_budget_one_line_per_period_with_the_count_left_out():
     assert budget.take('preempt') == (True, 2)
 
 
+def test_a_burst_of_refused_goals_says_every_reason_and_sums_up_each_under_its_own():
+    """Seven bad goals in a burst, two distinct reasons: each reason's first line at once, and the rest of
+    each reason summed up in one line under that reason a period later (none under the other's)."""
+    import threading
+    from tutorial_controller.control.log_lines import LogLines
+    written, all_in = [], threading.Event()
+
+    def write(error, text):
+        written.append((error, text))
+        if len(written) == 4:
+            all_in.set()
+    lines = LogLines('test_log', write, period=0.2)
+    lines.start()
+    finite = 'goal %s rejected: goal position %s is not a finite number'
+    outside = 'goal %s rejected: goal position %s rad is outside ~position_limits [-3.14159, 3.14159]'
+    burst = [finite % (v, v) for v in ('nan', 'inf', '-inf')] + [outside % (v, v) for v in ('1e+308', '-1e+308', '4', '-4')]
+    for text in burst:
+        lines.line('rejected', True, text)
+    assert all_in.wait(5.0), written
+    assert written[:2] == [(True, burst[0]), (True, burst[3])]
+    assert sorted(written[2:]) == sorted([(True, burst[2] + ' (2 like it in the last 0.2 s)'),
+                                          (True, burst[6] + ' (3 like it in the last 0.2 s)')])
+    threading.Event().wait(0.3)   # a period and a half more: no other line comes
+    assert len(written) == 4, written
+
+
 def test_log_budget_lets_a_line_out_when_its_clock_went_back():
     """On ROS time (the action client's feedback lines), a simulator restart sends the clock back: the next
     line goes out at once, as rospy's throttle does, instead of waiting for the old time to come again."""

@@ -4,11 +4,15 @@ A log line takes milliseconds (rosout's serialization, the log file), and a term
 (Ctrl-S, a paused or slow remote terminal) holds the thread that writes it until it reads again. So a
 loop or a middleware callback hands its lines to ``LineWriter``, a thread that writes them (the control
 server's goal ends, the action client's lines, the servo simulator's warnings). ``LogLines(name, write)`` keeps
-at most one line per ``period`` wall s for each kind (``LogBudget``; the count of those left out goes into
-the next) and hands them to its ``LineWriter``, which calls ``write(error, text)``; at most ``most`` wait,
-the rest are counted in ``dropped``. No middleware here: the adapter supplies ``write``.
+at most one line per ``period`` wall s for each reason (``LogBudget``, keyed by the line's kind and its text
+with the numbers left out: ``reason_of``), so a burst of refused goals says every distinct reason at once;
+the lines of a reason left out are summed up in one line at the end of its period, under that reason. It
+hands them to its ``LineWriter``, which calls ``write(error, text)``; at most ``most`` wait, the rest are
+counted in ``dropped``. No middleware here: the adapter supplies ``write``.
 """
 import collections
+import heapq
+import re
 import threading
 import time
 
@@ -35,14 +39,26 @@ class LogBudget(object):
         return False, None
 
 
+NUMBER = re.compile(r'[-+]?(?:(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?|nan|inf)', re.IGNORECASE)
+
+
+def reason_of(kind, text):
+    """A line's budget key: its kind and its text with every number (nan and inf included) left out, so that
+    "goal 4 rejected: ... outside ..." and "goal -4 rejected: ... outside ..." share one reason."""
+    return kind, NUMBER.sub('#', text)
+
+
 class LineWriter(object):
-    """Calls queued with ``put(function, *args)`` run in order in a thread of its own (``start()``);
-    ``flush(timeout)`` waits (wall s) until every one ran and says whether they all did."""
+    """Calls queued with ``put(function, *args)`` run in order in a thread of its own (``start()``), and
+    calls scheduled with ``put_at(wall, function)`` once the monotonic clock reaches ``wall``;
+    ``flush(timeout)`` waits (wall s) until every queued one ran and says whether they all did."""
 
     def __init__(self, name, most=1000):
         self._name, self._most = name, most
         self._cond = threading.Condition()
         self._lines = collections.deque()
+        self._later = []   # heap of (wall, sequence, function)
+        self._sequence = 0
         self._writing = False
         self.dropped = 0
 
@@ -59,11 +75,20 @@ class LineWriter(object):
             self._lines.append((function, args))
             self._cond.notify_all()
 
+    def put_at(self, wall, function):
+        with self._cond:
+            self._sequence += 1
+            heapq.heappush(self._later, (wall, self._sequence, function))
+            self._cond.notify_all()
+
     def _run(self):
         while True:
             with self._cond:
                 while not self._lines:
-                    self._cond.wait()
+                    if self._later and self._later[0][0] <= time.monotonic():
+                        self._lines.append((heapq.heappop(self._later)[2], ()))
+                        break
+                    self._cond.wait(self._later[0][0] - time.monotonic() if self._later else None)
                 function, args = self._lines.popleft()
                 self._writing = True
             try:
@@ -85,24 +110,40 @@ class LineWriter(object):
 
 
 class LogLines(object):
-    """Goal-end lines under a budget, written off the caller's thread by ``write(error, text)``."""
+    """Goal-end lines under a budget per reason, written off the caller's thread by ``write(error, text)``."""
 
-    def __init__(self, name, write, period=LOG_PERIOD_S):
-        self._budget = LogBudget(period)
+    def __init__(self, name, write, period=LOG_PERIOD_S, clock=time.monotonic):
+        self._budget = LogBudget(period, clock)
+        self._clock = clock
         self._lock = threading.Lock()   # ``line`` may come from more than one thread (a leaf lock)
         self._writer = LineWriter(name)
         self._write = write
+        self._left_out = {}   # reason -> [count, error, last text] of the lines held back in its period
         self.period = period
 
     def start(self):
         self._writer.start()
 
     def line(self, kind, error, text):
+        reason = reason_of(kind, text)
         with self._lock:
-            go, left_out = self._budget.take(kind)
+            go, _ = self._budget.take(reason)
+            if not go:
+                held = self._left_out.get(reason)
+                if held is None:
+                    self._left_out[reason] = [1, error, text]
+                    self._writer.put_at(self._clock() + self.period, lambda: self._sum_up(reason))
+                else:
+                    held[0] += 1
+                    held[2] = text
         if go:
-            more = ' (and %d more like it in the last %g s)' % (left_out, self.period) if left_out else ''
-            self._writer.put(self._write, error, text + more)
+            self._writer.put(self._write, error, text)
+
+    def _sum_up(self, reason):
+        """On the writer's thread, a period after a reason's first line held back: one line for them all."""
+        with self._lock:
+            count, error, text = self._left_out.pop(reason)
+        self._write(error, '%s (%d like it in the last %g s)' % (text, count, self.period))
 
     def put(self, function, *args):
         """Any other line, off the caller's thread and outside the budget."""
