@@ -9,7 +9,8 @@ import pytest
 
 from fll_points import points, same
 from tutorial_controller.fuzzy import compile_definition, load_definition
-from tutorial_controller.fuzzy.formats.fis import fis_losses, read_fis, to_fis
+from tutorial_controller.fuzzy.formats.fis_reader import read_fis
+from tutorial_controller.fuzzy.formats.fis_writer import fis_losses, to_fis
 from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
 
 EXAMPLES = '/usr/share/doc/fuzzylite/examples'
@@ -93,7 +94,7 @@ def load_text(text, extension, folder=None):
 
 
 @pytest.mark.parametrize('text, extension, line, words', [
-    (_with(FIS, "'trimf',[0 1 1]\n\n[Output1]", "'binarymf',[0 1]\n\n[Output1]"), 'fis', 14, "'binarymf' is not supported"),
+    (_with(FIS, "'trimf',[0 1 1]\n\n[Output1]", "'stepmf',[0 1]\n\n[Output1]"), 'fis', 14, "'stepmf' is not supported"),
     (_with(FIS, "DefuzzMethod='centroid'", "DefuzzMethod='median'"), 'fis', 8, "DefuzzMethod 'median'"),
     (_with(FIS, "Type='mamdani'", "Colour='red'"), 'fis', 3, "key 'Colour' is not supported"),
     (_with(FIS, '1, 1 (1) : 1', '1.7, 1 (1) : 1'), 'fis', 23, 'no hedge is defined in FIS'),

@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, seed, settings
 from fll_generator import engine
 from fll_points import points, same
 from tutorial_controller.fuzzy import compile_definition, read_fll
-from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.fuzzy.general_controller import GeneralController
 from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
 
 EXAMPLES = int(os.environ.get('FUZZ_EXAMPLES', '200'))

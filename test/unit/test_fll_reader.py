@@ -105,11 +105,11 @@ def _with(old, new):
 
 @pytest.mark.parametrize('text, line, words', [
     (_with('Triangle 0.000 1.000 1.000\nOutputVariable', 'Smooth 0.5 0.5\nOutputVariable'), 6, "term class 'Smooth'"),
-    (_with('activation: General', 'activation: Highest'), 20, "activation 'Highest' is not supported"),
+    (_with('activation: General', 'activation: Sometimes'), 20, "activation 'Sometimes' is not one of fuzzylite's"),
+    (_with('activation: General', 'activation: Highest'), 20, 'expected a number'),
+    (_with('activation: General', 'activation: Threshold => 0.5'), 20, 'takes "comparison value"'),
     (_with('defuzzifier: Centroid 100', 'defuzzifier: LargestOfArea 100'), 11, "defuzzifier 'LargestOfArea'"),
     (_with('aggregation: Maximum', 'aggregation: Average'), 10, "aggregation 'Average'"),
-    (_with('aggregation: Maximum', 'accumulation: Maximum'), 10, "'accumulation' is not supported"),
-    (_with('activation: General', 'activation: Minimum'), 20, 'a fuzzylite 4/5 file'),
     (_with('if a is high then y is high', 'if a is high and a is low then y is high'), 22, 'conjunction: none'),
     (_with('if a is high then y is high', 'if a is tall then y is high'), 22, "a has no term 'tall'"),
     (_with('if a is high then y is high', 'if a is high then y is very'), 22, 'expected a term'),
@@ -130,6 +130,15 @@ def test_unsupported_or_wrong_is_refused_with_the_feature_and_the_line(tmp_path,
     assert message.startswith('%s:%d: ' % (path, line)), message
     assert words in message, message
     assert message.count('\n') == 0
+
+
+def test_fuzzylite_5_names_are_read_as_fuzzylite_6_reads_them():
+    text = _with('aggregation: Maximum', 'accumulation: Maximum').replace('implication: Minimum\n  activation: General',
+                                                                         'activation: Minimum')
+    definition = read_fll(text.replace('default: 0.0', 'default: 0.0\n  lock-valid: true'), source='old.fll')
+    output, block = definition.outputs[0], definition.engine.blocks[0]
+    assert output.aggregation == 'Maximum' and output.lock_previous and block.implication == 'Minimum'
+    assert [note.split(': ', 1)[0] for note in definition.notes] == ['old.fll:10', 'old.fll:13', 'old.fll:20']
 
 
 def test_the_good_base_file_loads():

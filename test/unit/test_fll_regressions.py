@@ -9,7 +9,7 @@ import pytest
 
 from fll_points import points, same
 from tutorial_controller.fuzzy import compile_definition, load_definition
-from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.fuzzy.general_controller import GeneralController
 from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
 
 FOLDER = os.path.join(os.path.dirname(__file__), 'fll_regressions')

@@ -27,11 +27,11 @@ def test_fuzzy_server_from_the_shipped_fll_is_the_yaml_server():
 
 def test_fuzzy_server_refuses_a_bad_fll_with_its_line(tmp_path):
     text = to_fll(load_definition(os.path.join(CONFIG, 'servo.yaml'))).replace('activation: General',
-                                                                               'activation: Proportional')
+                                                                               'activation: Sometimes')
     path = tmp_path / 'tuned.fll'
     path.write_text(text)
-    line = text.splitlines().index('  activation: Proportional') + 1
-    with pytest.raises(ParamError, match=r"~definition .*tuned.fll:%d: activation 'Proportional' is not supported"
+    line = text.splitlines().index('  activation: Sometimes') + 1
+    with pytest.raises(ParamError, match=r"~definition .*tuned.fll:%d: activation 'Sometimes' is not one of fuzzylite's"
                        % line):
         load_settings(reader({'definition': str(path)}))
 

@@ -5,7 +5,7 @@ import os
 import pytest
 import yaml
 
-from tutorial_controller.fuzzy.formats.yaml_format import definition_from_dict
+from tutorial_controller.fuzzy.formats.yaml_reader import definition_from_dict
 from tutorial_controller.fuzzy import FuzzyDefinition, load_definition
 
 SERVO_YAML = os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'fuzzy', 'servo.yaml')

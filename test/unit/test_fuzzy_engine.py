@@ -10,9 +10,9 @@ import yaml
 
 import copy
 
-from tutorial_controller.fuzzy.formats.yaml_format import definition_from_dict
+from tutorial_controller.fuzzy.formats.yaml_reader import definition_from_dict
 from tutorial_controller.fuzzy import CompiledController, compile_definition, load_definition
-from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.fuzzy.general_controller import GeneralController
 from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
 
 pytestmark = pytest.mark.filterwarnings('ignore::DeprecationWarning')   # skfuzzy's np.maximum call

@@ -25,7 +25,7 @@ def runtime_sources():
 
 def test_no_runtime_module_imports_scikit_fuzzy():
     sources = list(runtime_sources())
-    assert any(path.endswith(os.path.join('fuzzy', 'engine.py')) for path in sources)
+    assert any(path.endswith(os.path.join('fuzzy', 'codegen.py')) for path in sources)
     offenders = [path for path in sources if any(m.split('.')[0] == 'skfuzzy' for m in imported_modules(path))]
     assert not offenders, offenders
 

@@ -1,15 +1,15 @@
 """The fast path: an optimiser of the engine model for the controllers the YAML format describes.
 
 ``compile_definition(definition)`` gives a ``CompiledController`` when the engine fits (below), else an
-``engine.GeneralController``. A compiled controller returns, bit for bit, what the general engine returns
-at every point: it is the general engine's translation of the engine into Python (``engine._Program``:
-the same membership expressions, rule degrees, firing test (degree >= 1e-6) and
-``defuzzifiers.ClipCentroid``), without the outputs' memory (nothing it fits needs it) and with each rule
+``general_controller.GeneralController``. A compiled controller returns, bit for bit, what the general engine returns
+at every point: it is the general engine's translation of the engine into Python
+(``codegen.FastPathProgram``, a variant of ``codegen.EngineProgram``: the same membership expressions,
+rule degrees, firing test (degree >= 1e-6) and ``defuzzifiers.ClipCentroid``), without the outputs' memory (nothing it fits needs it) and with each rule
 behind the tests its inputs' memberships must pass for it to fire, so only the rules the inputs activate
 are computed. A NaN input goes to the general engine.
 
 It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
-Minimum) whose rules are all "if in1 is A and in2 is B ... then out is C" in input order, weight 1, no
+Minimum, activation General) whose rules are all "if in1 is A and in2 is B ... then out is C" in input order, weight 1, no
 hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output that ``ClipCentroid`` takes
 (Centroid, Maximum, Triangles and Trapezoids of height 1) without lock-previous or lock-range.
 
@@ -18,11 +18,11 @@ so one is safe to share between threads.
 """
 import threading
 
-from tutorial_controller.fuzzy.defuzzifiers import ClipCentroid
-from tutorial_controller.fuzzy.engine import GeneralController, _Program, clip_outputs
+from tutorial_controller.fuzzy.codegen import FastPathProgram, clip_outputs, memberships_function
+from tutorial_controller.fuzzy.general_controller import GeneralController
 from tutorial_controller.fuzzy.numeric import bound
-from tutorial_controller.fuzzy.rules import Proposition
-from tutorial_controller.fuzzy.terms import Trapezoid, Triangle, memberships_function
+from tutorial_controller.fuzzy.rules import and_chain
+from tutorial_controller.fuzzy.terms import Trapezoid, Triangle
 
 _CACHE = {}
 _CACHE_LOCK = threading.Lock()
@@ -45,7 +45,7 @@ def rule_table(engine):
     if len(engine.outputs) != 1 or len(engine.blocks) != 1 or not engine.inputs:
         return None
     block, output = engine.blocks[0], engine.outputs[0]
-    if not block.enabled or block.implication != 'Minimum':
+    if not block.enabled or block.implication != 'Minimum' or block.activation.name != 'General':
         return None
     if len(engine.inputs) > 1 and block.conjunction not in ('Minimum', 'AlgebraicProduct'):
         return None
@@ -58,7 +58,7 @@ def rule_table(engine):
     for rule in block.rules:
         if rule.weight != 1.0 or len(rule.conclusions) != 1 or rule.conclusions[0].hedges:
             return None
-        propositions = _and_chain(rule.antecedent)
+        propositions = and_chain(rule.antecedent)
         if propositions is None or len(propositions) != len(engine.inputs):
             return None
         row = []
@@ -68,67 +68,6 @@ def rule_table(engine):
             row.append(engine.inputs[index].term_names.index(proposition.term))
         table.setdefault(tuple(row), []).append(output.term_names.index(rule.conclusions[0].term))
     return table
-
-
-def _and_chain(node):
-    propositions = []
-    while not isinstance(node, Proposition):
-        if node[0] != 'and' or not isinstance(node[2], Proposition):
-            return None
-        propositions.append(node[2])
-        node = node[1]
-    propositions.append(node)
-    return propositions[::-1]
-
-
-class _FastProgram(_Program):
-    """The engine as one generated function of the inputs, for an engine ``rule_table`` takes: the general
-    engine's translation (the same membership expressions, rule degrees, firing test and ClipCentroid),
-    without the outputs' memory, and with each rule behind the test of its inputs' memberships that it
-    needs to fire (>= 1e-6 under Minimum, != 0 under AlgebraicProduct), nested input by input, so that only
-    the rules the inputs activate are computed. ``result``: 'value' (the output) or 'levels'."""
-
-    def __init__(self, engine, result, general):
-        self.result, self.general = result, general
-        _Program.__init__(self, engine, False, clip_outputs(engine))
-
-    def _generate(self, clip):
-        engine = self.engine
-        block, output = engine.blocks[0], engine.outputs[0]
-        arguments = ', '.join('x%d' % i for i in range(len(engine.inputs)))
-        self.emit('def process(%s):' % arguments, -1)
-        self.emit('if %s:' % ' or '.join('x%d != x%d' % (i, i) for i in range(len(engine.inputs))))
-        self.emit('return %s(%s)' % (self.constant(self.general), arguments), 1)   # NaN: the general engine
-        self._emit_inputs()
-        self.reads_names, self.kinds = False, {0: 'clip'}
-        rows = []
-        for rule in block.rules:
-            propositions = _and_chain(rule.antecedent)
-            rows.append(([engine.inputs[i].term_names.index(p.term) for i, p in enumerate(propositions)], rule))
-        self._emit_memberships({(i, engine.inputs[i].term_names[t]) for row, _ in rows for i, t in enumerate(row)})
-        self.emit('L0 = [0.0] * %d' % len(output.terms))
-        self.emit('F0 = False')
-        self._guard = '%s != 0.0' if block.conjunction == 'AlgebraicProduct' and len(engine.inputs) > 1 else '%s >= EPS'
-        self._nest(rows, 0, block)
-        if self.result == 'levels':
-            self.emit('return L0 if F0 else None')
-        else:
-            self.emit('return %s(L0) if F0 else %r' % (self.constant(ClipCentroid(output).defuzzify), output.default))
-
-    def _nest(self, rows, level, block):
-        """The rules of ``rows`` behind the tests of input ``level``'s memberships and the next inputs'."""
-        if level == len(self.engine.inputs):
-            for _, rule in rows:
-                self._emit_rule(rule, block)
-            return
-        groups = {}
-        for row, rule in rows:
-            groups.setdefault(row[level], []).append((row, rule))
-        for term, group in sorted(groups.items()):
-            self.emit('if %s:' % (self._guard % ('m%d_%d' % (level, term))))
-            self.depth += 1
-            self._nest(group, level + 1, block)
-            self.depth -= 1
 
 
 class CompiledController(object):
@@ -141,8 +80,8 @@ class CompiledController(object):
         self.definition = definition
         self.input_count = len(engine.inputs)
         general = GeneralController(definition)
-        self.evaluate = _FastProgram(engine, 'value', lambda *inputs: general.fresh().evaluate(*inputs)).process
-        self.levels = _FastProgram(engine, 'levels', lambda *inputs: None).process
+        self.evaluate = FastPathProgram(engine, 'value', lambda *inputs: general.fresh().evaluate(*inputs)).process
+        self.levels = FastPathProgram(engine, 'levels', lambda *inputs: None).process
         self._memberships = [(v.low, v.high, v.lock_range, memberships_function(list(v.terms.values())))
                              for v in engine.inputs]
         self._output_terms = len(engine.outputs[0].terms)

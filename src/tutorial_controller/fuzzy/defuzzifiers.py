@@ -4,7 +4,8 @@
   Triangles and Trapezoids of height 1, computed without sampling at run time (below); what the general
   engine and the compiled fast path both use for such outputs, so they agree to the bit.
 * ``integral(kind, low, high, xs, ys)``: Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum and
-  LargestOfMaximum over the aggregated output sampled at the cell midpoints, scanned as fuzzylite scans.
+  LargestOfMaximum over the aggregated output sampled at the cell midpoints, scanned as fuzzylite scans;
+  ``SampledOutput``: an output's samples and its static terms' curves there, aggregated and integrated;
 * ``weighted(...)``: WeightedAverage and WeightedSum. fuzzylite 6.0 infers the type of ``Automatic`` from
   the activated term (not the term it wraps), so Automatic always behaves as Tsukamoto here too.
 
@@ -18,9 +19,11 @@ import math
 
 import numpy as np
 
-from tutorial_controller.fuzzy.numeric import MACHEPS, NAN, c_div, is_le
-from tutorial_controller.fuzzy.terms import Trapezoid, Triangle
+from tutorial_controller.fuzzy.norms import ARRAY_NORMS
+from tutorial_controller.fuzzy.numeric import ARITHMETIC_ERRORS, IEEE, MACHEPS, NAN, c_div, is_le
 
+INTEGRAL_DEFUZZIFIERS = ('Centroid', 'Bisector', 'MeanOfMaximum', 'SmallestOfMaximum', 'LargestOfMaximum')
+WEIGHTED_DEFUZZIFIERS = ('WeightedAverage', 'WeightedSum')
 MAX_CLIP_SETS = 4096   # overlapping-term sets; a sane partition has about twice the number of terms
 
 
@@ -30,15 +33,15 @@ def midpoints(low, high, resolution):
     return [low + (i + 0.5) * dx for i in range(resolution)]
 
 
-def clip_fits(output):
-    """Whether ClipCentroid computes this output (the implications are checked by the caller)."""
-    return (output.defuzzifier[0] == 'Centroid' and output.aggregation == 'Maximum'
-            and math.isfinite(output.low + output.high) and bool(output.terms)
-            and all(type(t) in (Triangle, Trapezoid) and t.height == 1.0 for t in output.terms.values()))
-
-
 class ClipCentroid(object):
     """``defuzzify(levels)``: the centroid for the activation level of each term (0 for none)."""
+
+    @staticmethod
+    def fits(output):
+        """Whether ClipCentroid computes this output (the implications are checked by the caller)."""
+        return (output.defuzzifier[0] == 'Centroid' and output.aggregation == 'Maximum'
+                and math.isfinite(output.low + output.high) and bool(output.terms)
+                and all(t.kind in ('Triangle', 'Trapezoid') and t.height == 1.0 for t in output.terms.values()))
 
     def __init__(self, output):
         xs = midpoints(output.low, output.high, output.defuzzifier[1])
@@ -98,6 +101,63 @@ def _clip_set(members, curve, xs):
         suffix_x[j] = suffix_x[j + 1] + pairs[j][1]
     head = members if len(members) > 1 else members[0]
     return (head, 1.0 if len(members) % 2 else -1.0, values, len(pairs), prefix_f, prefix_xf, suffix_x)
+
+
+def _safe_membership(term, x):
+    try:
+        return float(term.membership(x))
+    except ARITHMETIC_ERRORS:
+        with IEEE():
+            return float(term.ieee().membership(np.float64(x)))
+
+
+def _safe_value(term, x, state):
+    try:
+        return float(term.value(x, state))
+    except ARITHMETIC_ERRORS:
+        with IEEE():
+            return float(term.ieee().value(np.float64(x), state))
+
+
+class SampledOutput(object):
+    """An integral output's sample points and its static terms' curves there (for one flavour's terms);
+    ``defuzzify(fired, state)`` over the activated terms [(term, degree, implication)] in firing order."""
+
+    def __init__(self, output, terms):
+        low, high, resolution = output.low, output.high, output.defuzzifier[1]
+        self.grids = [np.array(midpoints(low, high, resolution))]
+        if output.defuzzifier[0] == 'Bisector':
+            dx = (high - low) / resolution
+            self.grids.append(np.array([high - (i + 0.5) * dx for i in range(resolution)]))
+        self.curves = {id(t): [np.array([_safe_membership(t, x) for x in g.tolist()]) for g in self.grids]
+                       for t in terms if t.static}
+        self.output = output
+
+    def defuzzify(self, fired, state):
+        output = self.output
+        aggregation = ARRAY_NORMS[output.aggregation]
+        aggregated = []
+        with IEEE():
+            for grid_index, grid in enumerate(self.grids):
+                mu = np.zeros(len(grid))
+                for term, degree, implication in fired:
+                    curve = self.curves.get(id(term))
+                    values = curve[grid_index] if curve is not None else \
+                        np.array([_safe_value(term, x, state) for x in grid.tolist()])
+                    mu = aggregation(mu, ARRAY_NORMS[implication](values, np.float64(degree)))
+                aggregated.append(mu)
+        right = (self.grids[1], aggregated[1]) if len(self.grids) > 1 else (None, None)
+        return integral(output.defuzzifier[0], output.low, output.high, self.grids[0], aggregated[0], *right)
+
+
+def activation_degree(fired, term, aggregation):
+    """An output's activation of ``term`` so far (fuzzylite's Aggregated::activationDegree): the
+    aggregation of its degrees in ``fired``, their sum without an aggregation."""
+    result = 0.0
+    for activated, degree, _ in fired:
+        if activated is term:
+            result = aggregation(result, degree) if aggregation else result + degree
+    return result
 
 
 def integral(kind, low, high, xs, ys, right_xs=None, right_ys=None):

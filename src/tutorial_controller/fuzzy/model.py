@@ -14,26 +14,24 @@ Every format reader (``formats``) describes an engine as a JSON-able dict, the *
 only when defined before it; by default inputs come first.) ``build_engine(spec)`` validates it into an
 ``Engine``; problems raise ``EngineError`` whose ``where`` is the path of the offending item (e.g.
 ``('rule_blocks', 0, 'rules', 3)``), which a reader turns into a file line. The evaluator is
-``engine.GeneralController``; ``compiled`` optimises the engines it fits.
+``general_controller.GeneralController``; ``compiled`` optimises the engines it fits.
 """
 import math
 import re
 
-from tutorial_controller.fuzzy.function import BUILTINS
+from tutorial_controller.fuzzy.activation import parse_activation
+from tutorial_controller.fuzzy.defuzzifiers import INTEGRAL_DEFUZZIFIERS, WEIGHTED_DEFUZZIFIERS
 from tutorial_controller.fuzzy.hedges import HEDGES
 from tutorial_controller.fuzzy.norms import SNORMS, TNORMS
 from tutorial_controller.fuzzy.rules import RULE_KEYWORDS, parse_rule
 from tutorial_controller.fuzzy.terms import make_term
 
-INTEGRAL_DEFUZZIFIERS = ('Centroid', 'Bisector', 'MeanOfMaximum', 'SmallestOfMaximum', 'LargestOfMaximum')
-WEIGHTED_DEFUZZIFIERS = ('WeightedAverage', 'WeightedSum')
 WEIGHTED_TYPES = ('Automatic', 'TakagiSugeno', 'Tsukamoto')
 DEFAULT_RESOLUTION = 100   # fuzzylite's, for "defuzzifier: Centroid" without a number
-ACTIVATIONS = ('General',)   # First, Last, Highest, Lowest, Proportional, Threshold: refused
-# fuzzylite keeps letters, digits, _ and . of a name; rule keywords, hedges and Function builtins would be
-# read as such in a rule or formula.
+# fuzzylite keeps letters, digits, _ and . of a name; rule keywords and hedges would be read as such in a
+# rule. A Function builtin (sin, max...) is a fine name: a formula reads it as the function, as fuzzylite.
 NAME = re.compile(r'^[A-Za-z0-9_.]+$')
-RESERVED = frozenset(RULE_KEYWORDS) | frozenset(HEDGES) | BUILTINS
+RESERVED = frozenset(RULE_KEYWORDS) | frozenset(HEDGES)
 
 
 class EngineError(ValueError):
@@ -69,9 +67,13 @@ class OutputVariable(InputVariable):
 
 
 class RuleBlock(object):
-    def __init__(self, name, enabled, conjunction, disjunction, implication, rules, description=''):
+    """name, enabled, conjunction, disjunction, implication (norm names or None), activation
+    (``activation.Activation``), rules."""
+
+    def __init__(self, name, enabled, conjunction, disjunction, implication, rules, description='', activation=None):
         self.name, self.enabled, self.rules, self.description = name, enabled, rules, description
         self.conjunction, self.disjunction, self.implication = conjunction, disjunction, implication
+        self.activation = activation or parse_activation('General')
 
 
 class Engine(object):
@@ -84,8 +86,8 @@ class Engine(object):
 
 def check_name(name, where, what):
     if not isinstance(name, str) or not NAME.match(name) or name in RESERVED:
-        raise EngineError('%s name %r: must be made of letters, digits, _ and . and not be a rule keyword, '
-                          'hedge or Function builtin' % (what, name), where)
+        raise EngineError('%s name %r: must be made of letters, digits, _ and . and not be a rule keyword '
+                          'or hedge' % (what, name), where)
     return name
 
 
@@ -191,14 +193,10 @@ def _rule_block(spec, where, inputs, outputs):
     conjunction = _norm(spec.get('conjunction'), TNORMS, where + ('conjunction',), 'conjunction')
     disjunction = _norm(spec.get('disjunction'), SNORMS, where + ('disjunction',), 'disjunction')
     implication = _norm(spec.get('implication'), TNORMS, where + ('implication',), 'implication')
-    activation = spec.get('activation') or 'General'   # fuzzylite: none means General
-    if activation in TNORMS:   # fuzzylite 4/5 (QtFuzzyLite 4, the chapter's): activation meant implication
-        raise EngineError('activation %r is a T-norm: a fuzzylite 4/5 file, where activation meant the '
-                          'implication; save it with QtFuzzyLite 6 (or write implication: %s, activation: General)'
-                          % (activation, activation), where + ('activation',))
-    if activation not in ACTIVATIONS:
-        raise EngineError('activation %r is not supported (supported: %s)' % (activation, ', '.join(ACTIVATIONS)),
-                          where + ('activation',))
+    try:
+        activation = parse_activation(spec.get('activation'))   # fuzzylite: none means General
+    except ValueError as error:
+        raise EngineError(str(error), where + ('activation',))
     rules = []
     for number, text in enumerate(spec.get('rules', ())):
         rule_where = where + ('rules', number)
@@ -217,4 +215,4 @@ def _rule_block(spec, where, inputs, outputs):
                                   % (text.strip(), output.name, output.defuzzifier[0]), rule_where)
         rules.append(rule)
     return RuleBlock(spec.get('name', ''), bool(spec.get('enabled', True)), conjunction, disjunction,
-                     implication, rules, spec.get('description', ''))
+                     implication, rules, spec.get('description', ''), activation)

@@ -7,6 +7,7 @@ raises, runs the same step again on numpy float64 scalars under ``IEEE`` (``as_i
 which compute what C computes. So an evaluation never raises and returns what fuzzylite returns.
 """
 import math
+import re
 
 import numpy as np
 
@@ -14,6 +15,7 @@ MACHEPS = 1e-6
 NAN = math.nan
 INF = math.inf
 ARITHMETIC_ERRORS = (ArithmeticError, ValueError)   # what Python raises where C gives NaN or inf
+_C_NUMBER = re.compile(r'^\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$')
 
 
 def IEEE():
@@ -97,3 +99,21 @@ def as_ieee(value):
     if isinstance(value, list):
         return [as_ieee(v) for v in value]
     return value
+
+
+def to_scalar(text):
+    """fuzzylite's Op::toScalar: a C number, nan, inf or -inf; ValueError otherwise."""
+    text = text.strip()
+    if _C_NUMBER.match(text):
+        return float(text)
+    if text in ('nan', 'inf', '-inf'):
+        return float(text)
+    raise ValueError('expected a number, got %r' % text)
+
+
+def is_numeric(text):
+    try:
+        to_scalar(text)
+        return True
+    except ValueError:
+        return False

@@ -122,3 +122,22 @@ def _proposition(tokens, position, variables, input_count, antecedent):
         raise ValueError('"any" cannot conclude a rule')
     is_output = index >= input_count
     return Proposition(is_output, index - input_count if is_output else index, term, tuple(hedges))
+
+
+def propositions(node):
+    """The propositions of an antecedent, left to right."""
+    if isinstance(node, Proposition):
+        return [node]
+    return propositions(node[1]) + propositions(node[2])
+
+
+def and_chain(node):
+    """The propositions of an antecedent made of "and" alone, left to right, else None."""
+    chain = []
+    while not isinstance(node, Proposition):
+        if node[0] != 'and' or not isinstance(node[2], Proposition):
+            return None
+        chain.append(node[2])
+        node = node[1]
+    chain.append(node)
+    return chain[::-1]

@@ -18,8 +18,10 @@ import tempfile
 import numpy as np
 
 from tutorial_controller.fuzzy import OUT_OF_RANGE_MODES, compile_definition, load_definition, package_definition_path
-from tutorial_controller.fuzzy.formats.fis import fis_losses, read_fis, to_fis
-from tutorial_controller.fuzzy.formats.fll import read_fll, to_fll
+from tutorial_controller.fuzzy.formats.fis_reader import read_fis
+from tutorial_controller.fuzzy.formats.fis_writer import fis_losses, to_fis
+from tutorial_controller.fuzzy.formats.fll_reader import read_fll
+from tutorial_controller.fuzzy.formats.fll_writer import to_fll
 from tutorial_controller.lab.fuzzylite_cli import largest_difference, run_fuzzylite_file
 
 TOLERANCE = 1e-3

@@ -25,7 +25,7 @@ import statistics
 import time
 
 from tutorial_controller.fuzzy import compile_definition, load_definition, package_definition_path, read_fll, to_fll
-from tutorial_controller.fuzzy.engine import GeneralController
+from tutorial_controller.fuzzy.general_controller import GeneralController
 from tutorial_controller.lab import processes, servo_bench
 from tutorial_controller.lab.skfuzzy_model import build_skfuzzy
 

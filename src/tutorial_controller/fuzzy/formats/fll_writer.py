@@ -51,6 +51,6 @@ def to_fll(definition):
         lines += ['  enabled: %s' % _flag(block.enabled)]
         lines += ['  %s: %s' % (key, getattr(block, key) or 'none') for key in ('conjunction', 'disjunction',
                                                                                  'implication')]
-        lines += ['  activation: General']
+        lines += ['  activation: %s' % block.activation.text]
         lines += ['  rule: %s' % rule.text for rule in block.rules]
     return '\n'.join(lines) + '\n'

@@ -1,4 +1,4 @@
-"""IEC 61131-7 FCL, read as fuzzylite 6.0's importer reads it (pure, no rospy).
+"""The FCL reader: IEC 61131-7 FCL, read as fuzzylite 6.0's importer reads it (pure, no rospy).
 
 ``load_fcl(path)``/``read_fcl(text, source)`` give a FuzzyDefinition. ``//`` and ``#`` start comments,
 ``;`` is dropped. FUNCTION_BLOCK name; VAR_INPUT/VAR_OUTPUT declare the variables ("name : REAL");
@@ -9,9 +9,10 @@ the integral ones at fuzzylite's default resolution, 100), ACCU : S-norm, DEFAUL
 (NC: lock-previous), LOCK : PREVIOUS | RANGE; RULEBLOCK: AND, OR, ACT (T-norm: the implication),
 ENABLED, RULE n : fuzzylite's rule text. Norms: MIN PROD BDIF DPROD EPROD HPROD NMIN, MAX ASUM BSUM NSUM
 DSUM ESUM HSUM NMAX, NONE, or a fuzzylite class name. Anything else is refused naming the file line.
+The writer is ``fcl_writer.to_fcl``.
 """
-from tutorial_controller.fuzzy.formats.common import is_numeric, to_scalar, valid_name
-from tutorial_controller.fuzzy.formats.fll import definition_at_lines, new_block, new_variable
+from tutorial_controller.fuzzy.formats.common import definition_at_lines, new_block, new_variable, valid_name
+from tutorial_controller.fuzzy.numeric import is_numeric, to_scalar
 
 TNORMS = {'NONE': None, 'MIN': 'Minimum', 'PROD': 'AlgebraicProduct', 'BDIF': 'BoundedDifference',
           'DPROD': 'DrasticProduct', 'EPROD': 'EinsteinProduct', 'HPROD': 'HamacherProduct', 'NMIN': 'NilpotentMinimum'}

@@ -1,20 +1,17 @@
-"""fuzzylite's FLL (what QtFuzzyLite saves): ``read_fll``/``load_fll``; the writer ``to_fll`` is in
-``fll_writer`` (pure).
+"""The FLL reader (fuzzylite's format, what QtFuzzyLite saves): ``read_fll``/``load_fll`` (pure, no rospy).
 
-The reader takes every key fuzzylite 6.0 writes; anything the model refuses, or a key it does not know,
-raises one ValueError naming the file line (``servo.fll:12: ...``); nothing is half-loaded. The
+The reader takes every key fuzzylite 6.0 reads, fuzzylite 5's names as fuzzylite 6.0 takes them
+(``accumulation`` is the aggregation, ``lock-valid`` lock-previous, a T-norm as ``activation`` the
+implication; each named in ``definition.notes``); anything the model refuses, or a key fuzzylite does not
+know, raises one ValueError naming the file line (``servo.fll:12: ...``); nothing is half-loaded. The
 incremental law's defaults (gain, limits) are not FLL: the engine's description carries them
 (``description: law: gain G limits LOW HIGH``), which QtFuzzyLite keeps; without it a file gets gain 1
-and no limits. ``to_fll(definition)`` writes the engine back (numbers with full precision, variables in
-file order), the canonical text behind ``definition.digest``: a YAML definition and its FLL export are
-the same definition.
+and no limits. The writer is ``fll_writer.to_fll``.
 """
-import math
 import re
 
-from tutorial_controller.fuzzy.definition import FuzzyDefinition
-from tutorial_controller.fuzzy.formats.fll_writer import law_description, to_fll  # noqa: F401 (the format's writer)
-from tutorial_controller.fuzzy.model import EngineError
+from tutorial_controller.fuzzy.formats.common import definition_at_lines, new_block, new_variable
+from tutorial_controller.fuzzy.norms import TNORMS
 
 _SECTIONS = {'Engine', 'InputVariable', 'OutputVariable', 'RuleBlock'}
 _KEYS = {
@@ -24,8 +21,7 @@ _KEYS = {
                        'default', 'lock-previous'},
     'RuleBlock': {'description', 'enabled', 'conjunction', 'disjunction', 'implication', 'activation', 'rule'},
 }
-_RENAMED = {'accumulation': 'aggregation (fuzzylite 5 name; save the file with QtFuzzyLite 6)',
-            'lock-valid': 'lock-previous (fuzzylite 5 name)'}
+_RENAMED = {'accumulation': 'aggregation', 'lock-valid': 'lock-previous'}   # fuzzylite 5's names, 6.0 reads them
 _LAW = re.compile(r'law:\s*gain\s+(?P<gain>\S+)(?:\s+limits\s+(?P<low>\S+)\s+(?P<high>\S+))?')
 
 
@@ -37,24 +33,12 @@ def load_fll(path):
 
 def read_fll(text, source='<fll>'):
     """The FuzzyDefinition of the FLL ``text``; ValueError 'source:line: reason' on anything unsupported."""
-    spec, lines = parse_fll(text, source)
-    return definition_at_lines(spec, lines, source, law_of(spec.get('description', ''), source,
-                                                          lines.get(('description',), 1)))
-
-
-def definition_at_lines(spec, lines, source, law=None):
-    """FuzzyDefinition(spec, law), an EngineError becoming 'source:line: reason' (every reader's)."""
-    try:
-        return FuzzyDefinition(spec, law)
-    except EngineError as error:
-        raise ValueError('%s:%s: %s' % (source, line_of(error.where, lines), error))
-
-
-def line_of(where, lines):
-    for length in range(len(where), -1, -1):
-        if where[:length] in lines:
-            return lines[where[:length]]
-    return 1
+    notes = []
+    spec, lines = parse_fll(text, source, notes)
+    definition = definition_at_lines(spec, lines, source, law_of(spec.get('description', ''), source,
+                                                                lines.get(('description',), 1)))
+    definition.notes = notes
+    return definition
 
 
 def _fail(source, number, message):
@@ -79,21 +63,10 @@ def _operator(value):
     return None if value in ('none', '') else value
 
 
-def new_variable(name, output, position):
-    variable = {'name': name, 'description': '', 'enabled': True, 'range': [0.0, 1.0], 'lock_range': False,
-                'terms': [], 'position': position}
-    if output:
-        variable.update(aggregation=None, defuzzifier=None, default=math.nan, lock_previous=False)
-    return variable
-
-
-def new_block(name):
-    return {'name': name, 'description': '', 'enabled': True, 'conjunction': None, 'disjunction': None,
-            'implication': None, 'activation': 'General', 'rules': []}
-
-
-def parse_fll(text, source):
-    """FLL text -> (engine description dict, {item path: line number})."""
+def parse_fll(text, source, notes=None):
+    """FLL text -> (engine description dict, {item path: line number}); what fuzzylite 5 named otherwise is
+    read as fuzzylite 6.0 reads it and told in ``notes`` ('source:line: ...')."""
+    notes = [] if notes is None else notes
     spec = {'name': '', 'description': '', 'inputs': [], 'outputs': [], 'rule_blocks': []}
     lines = {}
     current, kind, path = None, None, ()
@@ -126,8 +99,13 @@ def parse_fll(text, source):
             continue
         if current is None:
             _fail(source, number, 'the file must start with "Engine: name", got %r' % line)
-        if key in _RENAMED:
-            _fail(source, number, '%r is not supported: use %s' % (key, _RENAMED[key]))
+        if key in _RENAMED and kind == 'OutputVariable':
+            notes.append('%s:%d: %s is fuzzylite 5\'s name: read as %s' % (source, number, key, _RENAMED[key]))
+            key = _RENAMED[key]
+        if key == 'activation' and value in TNORMS:   # fuzzylite 4/5's activation is 6.0's implication
+            notes.append('%s:%d: activation %s is a T-norm (fuzzylite 5): read as the implication'
+                         % (source, number, value))
+            key = 'implication'
         if key not in _KEYS[kind]:
             _fail(source, number, '%s: unknown key %r (known: %s)' % (kind, key, ', '.join(sorted(_KEYS[kind]))))
         item = path + (key.replace('-', '_'),)

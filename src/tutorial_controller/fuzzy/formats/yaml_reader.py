@@ -1,4 +1,5 @@
-"""The package's YAML format (config/fuzzy/servo.yaml), read into the engine model (pure, no rospy)::
+"""The YAML reader: the package's own format (config/fuzzy/servo.yaml), read into the engine model (pure,
+no rospy); the writer is ``yaml_writer.to_yaml``::
 
     name: servo                     # free text (spaces become _), used in the FLL export and in messages
     inputs:                         # one or more, in the order the rules and evaluate() take them
@@ -123,8 +124,8 @@ def _ordered_pair(value, where):
 def _identifier(name, where):
     name = str(name)
     if not _NAME.match(name) or name.lower() in RESERVED or name in RESERVED:
-        raise ValueError('%s name %r: must be an identifier (letters, digits, _) and not a rule keyword, hedge '
-                         'or Function builtin' % (where, name))
+        raise ValueError('%s name %r: must be an identifier (letters, digits, _) and not a rule keyword or '
+                         'hedge' % (where, name))
     return name
 
 
