@@ -27,6 +27,8 @@ def to_fis(definition):
     if len(engine.blocks) > 1:
         raise ValueError('FIS has one rule block, %s has %d' % (engine.name, len(engine.blocks)))
     block = engine.blocks[0] if engine.blocks else None
+    if block is not None and block.activation.name != 'General':
+        raise ValueError('FIS has no activation method: %s has %s' % (engine.name, block.activation.text))
     outputs = engine.outputs
     kinds = {(o.aggregation, o.defuzzifier[0]) for o in outputs}
     if len(kinds) != 1:
