@@ -34,14 +34,16 @@ from tutorial_controller.fuzzy.defuzzifiers import (INTEGRAL_DEFUZZIFIERS, ClipC
                                                     activation_degree, weighted)
 from tutorial_controller.fuzzy.hedges import HEDGES
 from tutorial_controller.fuzzy.norms import SNORMS, TNORMS
-from tutorial_controller.fuzzy.numeric import MACHEPS, NAN, c_div, c_exp, c_sqrt, is_ge
+from tutorial_controller.fuzzy.numeric import MACHEPS, NAN, c_div, c_exp, is_ge
 from tutorial_controller.fuzzy.rules import Proposition, and_chain, propositions
 from tutorial_controller.fuzzy.unparse import unparse
 
 # The names generated code may use besides its own: a term EXPRESSION's functions and constants (Python's,
 # and numpy's for the IEEE twins), and the runtime helpers of a program.
+# Python's sqrt raises below 0 where C gives NaN: the evaluation then runs again on the IEEE twins (as
+# for log), which is rarer and cheaper than a Python-level sqrt in every evaluation.
 PYTHON_NAMES = {'EPS': MACHEPS, 'nan': math.nan, 'inf': math.inf, 'PI': 4.0 * math.atan(1.0), 'exp': c_exp,
-                'pow': math.pow, 'sqrt': c_sqrt, 'cos': math.cos, 'log': math.log}
+                'pow': math.pow, 'sqrt': math.sqrt, 'cos': math.cos, 'log': math.log}
 IEEE_NAMES = dict(PYTHON_NAMES, exp=np.exp, pow=np.power, sqrt=np.sqrt, cos=np.cos, log=np.log)
 _RUNTIME = {'NAN': NAN, 'c_div': c_div, 'is_ge': is_ge, 'isfinite': math.isfinite, 'weighted': weighted,
             'activation': activation_degree, 'heap_order': heap_order}
@@ -101,6 +103,13 @@ class _Fold(ast.NodeTransformer):
                 return ast.Constant(_OPERATORS[type(node.op)](node.left.value, node.right.value))
             except ArithmeticError:
                 return node
+        # x * 1.0, 1.0 * x, x / 1.0 and x - 0.0 are x for every float x (-0.0, inf and NaN too): left out
+        if isinstance(node.op, ast.Mult) and _is(node.left, 1.0):
+            return node.right
+        if isinstance(node.op, (ast.Mult, ast.Div)) and _is(node.right, 1.0):
+            return node.left
+        if isinstance(node.op, ast.Sub) and _is(node.right, 0.0):
+            return node.left
         return node
 
     def visit_Compare(self, node):
@@ -129,6 +138,12 @@ class _Fold(ast.NodeTransformer):
         if isinstance(node.test, ast.Constant):
             return node.body if node.test.value else node.orelse
         return node
+
+
+def _is(node, value):
+    """Whether ``node`` is the float constant ``value`` (+0.0 for 0.0, not -0.0)."""
+    return isinstance(node, ast.Constant) and type(node.value) is float and node.value == value \
+        and math.copysign(1.0, node.value) == math.copysign(1.0, value)
 
 
 def folded(expression):
@@ -189,9 +204,9 @@ class EngineProgram(object):
     def _generate(self, clip):
         engine = self.engine
         outputs = engine.outputs
-        self.emit('def process(inputs, values, previous):', -1)
-        self.emit('values = list(values)')
-        self.emit('previous = list(previous)')
+        self.emit('def process(inputs, values, previous):', -1)   # values: the outputs' last, never written
+        if any(v.lock_previous for v in outputs):   # only lock-previous reads the previous values
+            self.emit('previous = list(previous)')
         for index, variable in enumerate(engine.inputs):
             self.emit('x%d = inputs[%d]' % (index, index))
         self._emit_inputs()
@@ -205,6 +220,7 @@ class EngineProgram(object):
             self.emit('state = ([%s], named)' % ', '.join('x%d' % i for i in range(len(engine.inputs))))
         else:
             self.emit('state = ([%s], None)' % ', '.join('x%d' % i for i in range(len(engine.inputs))))
+        state_line = len(self.lines) - 1
         read = set()      # outputs whose activation a rule reads: they keep the list of activations
         reordered = set()  # outputs concluded by a block that fires its rules out of their order
         used = set()
@@ -246,7 +262,10 @@ class EngineProgram(object):
         for index, output in enumerate(outputs):
             if output.enabled:
                 self._defuzzify(index, output)
-        self.emit('return values, previous')
+        self.emit('return [%s], previous' % ', '.join('r%d' % i if v.enabled else 'values[%d]' % i
+                                                      for i, v in enumerate(outputs)))
+        if not any(re.search(r'\bstate\b', line) for line in self.lines[state_line + 1:]):
+            del self.lines[state_line]   # nothing reads the engine's state
 
     def _emit_inputs(self):
         """x0, x1, ...: the inputs' values, bounded with lock-range (Op::bound)."""
@@ -453,9 +472,10 @@ class EngineProgram(object):
 
     def _defuzzify(self, index, output):
         kind = self.kinds[index]
-        self.emit('v = values[%d]' % index)
-        self.emit('if v - v == 0.0:')   # finite: the previous value
-        self.emit('previous[%d] = v' % index, 1)
+        if output.lock_previous:
+            self.emit('v = values[%d]' % index)
+            self.emit('if v - v == 0.0:')   # finite: the previous value
+            self.emit('previous[%d] = v' % index, 1)
         if kind == 'clip':
             centroid = ClipCentroid(output)   # Triangles and Trapezoids: never raising, the same in both flavours
             self.emit('if F%d:' % index)
@@ -497,7 +517,7 @@ class EngineProgram(object):
         if output.lock_range:   # Op::bound
             self.emit('r = %r if r > %r else (%r if r < %r else r)' % (output.high, output.high, output.low,
                                                                        output.low))
-        self.emit('values[%d] = r' % index)
+        self.emit('r%d = r' % index)
         if self.reads_names:
             self.emit('named[%r] = r' % output.name)
 

@@ -46,8 +46,8 @@ class SShape(Term):
     arity = 2
     monotonic = True
     PARAMETERS = ('a', 'b')   # start, end
-    EXPRESSION = ('nan if x != x else (h * 0.0 if %s else (h * (2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
-                  '(h * (1.0 - 2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 1.0)))') % (
+    EXPRESSION = ('nan if x != x else (h * 0.0 if %s else (h * (2.0 * (((x - a) / (b - a)) * ((x - a) / (b - a)))) if %s else '
+                  '(h * (1.0 - 2.0 * (((x - b) / (b - a)) * ((x - b) / (b - a)))) if %s else h * 1.0)))') % (
         at_most('x', 'a'), at_most('x', '0.5 * (a + b)'), less('x', 'b'))
     # Of two candidates, the one whose membership is nearer w (a NaN candidate loses): fuzzylite's formulas.
     LETS = (('A', 'a + sqrt(0.5 * w * (b - a) * (b - a))'), ('B', 'b + sqrt(-0.5 * (w - 1.0) * (b - a) * (b - a))'))
@@ -58,8 +58,8 @@ class ZShape(Term):
     arity = 2
     monotonic = True
     PARAMETERS = ('a', 'b')
-    EXPRESSION = ('nan if x != x else (h * 1.0 if %s else (h * (1.0 - 2.0 * pow((x - a) / (b - a), 2.0)) if %s else '
-                  '(h * (2.0 * pow((x - b) / (b - a), 2.0)) if %s else h * 0.0)))') % (
+    EXPRESSION = ('nan if x != x else (h * 1.0 if %s else (h * (1.0 - 2.0 * (((x - a) / (b - a)) * ((x - a) / (b - a)))) if %s else '
+                  '(h * (2.0 * (((x - b) / (b - a)) * ((x - b) / (b - a)))) if %s else h * 0.0)))') % (
         at_most('x', 'a'), at_most('x', '0.5 * (a + b)'), less('x', 'b'))
     LETS = (('A', 'a + sqrt(-0.5 * (w - 1.0) * (b - a) * (b - a))'), ('B', 'b + sqrt(0.5 * w * (b - a) * (b - a))'))
     TSUKAMOTO = 'A if abs(w - MU(A)) < abs(w - MU(B)) else B'

@@ -32,9 +32,9 @@ class GaussianProduct(Term):
 class PiShape(Term):
     arity = 4
     PARAMETERS = ('a', 'b', 'c', 'd')   # bottom left, top left, top right, bottom right
-    EXPRESSION = ('nan if x != x else h * (0.0 if %s else (2.0 * pow((x - a) / (b - a), 2.0) if %s else '
-                  '(1.0 - 2.0 * pow((x - b) / (b - a), 2.0) if %s else 1.0))) * (1.0 if %s else '
-                  '(1.0 - 2.0 * pow((x - c) / (d - c), 2.0) if %s else (2.0 * pow((x - d) / (d - c), 2.0) if %s '
+    EXPRESSION = ('nan if x != x else h * (0.0 if %s else (2.0 * (((x - a) / (b - a)) * ((x - a) / (b - a))) if %s else '
+                  '(1.0 - 2.0 * (((x - b) / (b - a)) * ((x - b) / (b - a))) if %s else 1.0))) * (1.0 if %s else '
+                  '(1.0 - 2.0 * (((x - c) / (d - c)) * ((x - c) / (d - c))) if %s else (2.0 * (((x - d) / (d - c)) * ((x - d) / (d - c))) if %s '
                   'else 0.0)))') % (at_most('x', 'a'), at_most('x', '0.5 * (a + b)'), less('x', 'b'), at_most('x', 'c'),
                                     at_most('x', '0.5 * (c + d)'), less('x', 'd'))
 
