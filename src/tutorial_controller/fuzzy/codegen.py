@@ -235,6 +235,7 @@ class EngineProgram(object):
                     if block.activation.name in ('Highest', 'Lowest'):
                         reordered.update(p.index for p in rule.conclusions)
         self._emit_memberships(used)
+        self.hedged = {p.index for b in engine.blocks for r in b.rules for p in r.conclusions if p.hedges}
         self.kinds, self.later = {}, {}
         for index, output in enumerate(outputs):
             if not output.enabled:
@@ -248,7 +249,8 @@ class EngineProgram(object):
                     t.kind == 'Function' for t in output.terms.values()):
                 self.kinds[index] = 'sum'   # summed as the rules fire
                 self.emit('S%d = W%d = 0.0' % (index, index))
-                self.emit('N%d = False' % index)
+                if index in self.hedged:   # else W > 0 says a rule fired: every degree added is >= 1e-6
+                    self.emit('N%d = False' % index)
             elif kind not in INTEGRAL_DEFUZZIFIERS and index not in read and index not in reordered and not self.ieee:
                 self.kinds[index] = 'later'   # a Function reads the values at defuzzification: summed then
                 self.later[index] = []
@@ -433,13 +435,14 @@ class EngineProgram(object):
             self.lines.insert(self._rules_start, '    %s = None' % name)   # at the function's top level
             self.emit('%s = d' % name)
         else:
-            self.emit('S%d += d * %s' % (index, self._weighted_value(term, output, extra=0)))
+            self.emit('S%d += d * %s' % (index, self._weighted_value(term, output)))
             self.emit('W%d += d' % index)
-            self.emit('N%d = True' % index)
+            if index in self.hedged:
+                self.emit('N%d = True' % index)
 
-    def _weighted_value(self, term, output, d='d', extra=0):
-        """z of an activated term at degree ``d`` (Automatic is Tsukamoto in fuzzylite 6.0); statements it
-        needs first are emitted ``extra`` levels deeper than the current depth."""
+    def _weighted_value(self, term, output, d='d'):
+        """z of an activated term at degree ``d`` (Automatic is Tsukamoto in fuzzylite 6.0), the statements
+        it needs emitted first."""
         tsukamoto = output.defuzzifier[1] != 'TakagiSugeno'
         if term.kind == 'Function':
             return '(%s)' % term.inline_value(d, 'named', self.constant)
@@ -457,7 +460,7 @@ class EngineProgram(object):
             inline = None if self.ieee else term.inline_tsukamoto('d', output.low, output.high, self.temporary())
             if inline is not None:
                 for statement in inline[0]:
-                    self.emit(statement, extra)
+                    self.emit(statement)
                 return inline[1]
             return '%s(d, %r, %r, state)' % (self.constant(self.term(term).tsukamoto), output.low, output.high)
         inline = None if self.ieee else term.inline('d')
@@ -495,7 +498,7 @@ class EngineProgram(object):
             else:
                 self.emit('r = S / W if W != 0.0 else c_div(S, W)', 1)
         elif kind == 'sum':
-            self.emit('if N%d:' % index)
+            self.emit(('if N%d:' if index in self.hedged else 'if W%d != 0.0:') % index)
             if output.defuzzifier[0] == 'WeightedSum':
                 self.emit('r = S%d' % index, 1)
             else:

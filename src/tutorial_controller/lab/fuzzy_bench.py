@@ -8,6 +8,10 @@
   (Debian's fuzzylite 6.0, C++) per evaluation on the same engines and points, rounds alternating between
   the two in one run, the fastest run of each side; the ratios to fuzzylite, and the largest difference
   from fuzzylite's outputs there.
+* ``fuzzy_code_generation``: what generating the engine's code buys (``fuzzy.codegen``): the general
+  engine's generated function against the same engine walked term by term, norm by norm and rule by rule
+  (``_interpreter``, here only: the model's own term methods, norms, hedges and defuzzifiers), per
+  evaluation on the engines of ``fuzzy_against_fuzzylite``, alternating, and the largest difference.
 * ``fuzzy_eight_per_tick``: eight controllers per control tick (AIR-2 runs eight), stock vs compiled:
   the time of one tick and whether 100 Hz fits.
 * ``fuzzy_memory``: RSS growth over many compiled evaluations, and per rebuild of a scikit-fuzzy
@@ -143,6 +147,101 @@ def fuzzy_against_fuzzylite(count=1000, rounds=5, runs=5):
     return dict(results, points=count, rounds=rounds, runs_per_round=runs)
 
 
+def _interpreter(definition):
+    """``evaluate(*inputs)`` walking ``definition``'s engine as fuzzylite's objects do, without generated
+    code: for the rule blocks with General activation and the outputs without lock-previous that the
+    benched engines have (the measure of what code generation buys, not an evaluator of the package)."""
+    from tutorial_controller.fuzzy.codegen import clip_outputs
+    from tutorial_controller.fuzzy.defuzzifiers import (INTEGRAL_DEFUZZIFIERS, ClipCentroid, SampledOutput,
+                                                        activation_degree, weighted)
+    from tutorial_controller.fuzzy.hedges import HEDGES
+    from tutorial_controller.fuzzy.norms import SNORMS, TNORMS
+    from tutorial_controller.fuzzy.numeric import MACHEPS, bound
+    from tutorial_controller.fuzzy.rules import Proposition
+    engine = definition.engine
+    clip = {i: ClipCentroid(engine.outputs[i]) for i in clip_outputs(engine)}
+    sampled = {i: SampledOutput(o, list(o.terms.values())) for i, o in enumerate(engine.outputs)
+               if o.defuzzifier[0] in INTEGRAL_DEFUZZIFIERS and i not in clip}
+
+    def degree(node, block, x, state, fired):
+        if isinstance(node, Proposition):
+            variable = (engine.outputs if node.output else engine.inputs)[node.index]
+            if node.term is None:
+                value = 1.0
+            elif node.output:
+                value = activation_degree(fired[node.index], variable.terms[node.term], SNORMS.get(variable.aggregation))
+            else:
+                value = variable.terms[node.term].value(x[node.index], state)
+            for hedge in reversed(node.hedges):
+                value = HEDGES[hedge](value) if hedge != 'any' else value
+            return value
+        norm = TNORMS[block.conjunction] if node[0] == 'and' else SNORMS[block.disjunction]
+        return norm(degree(node[1], block, x, state, fired), degree(node[2], block, x, state, fired))
+
+    def evaluate(*inputs):
+        x = [bound(float(v), i.low, i.high) if i.lock_range else float(v) for v, i in zip(inputs, engine.inputs)]
+        named = dict(zip((v.name for v in engine.inputs), x))
+        named.update((v.name, float('nan')) for v in engine.outputs)
+        state = (x, named)
+        fired = [[] for _ in engine.outputs]
+        for block in engine.blocks:
+            for rule in block.rules:
+                d = rule.weight * degree(rule.antecedent, block, x, state, fired)
+                if d >= MACHEPS:
+                    for proposition in rule.conclusions:
+                        for hedge in reversed(proposition.hedges):
+                            d = HEDGES[hedge](d)
+                        output = engine.outputs[proposition.index]
+                        fired[proposition.index].append((output.terms[proposition.term], d, block.implication))
+        values = []
+        for index, output in enumerate(engine.outputs):
+            activated = fired[index]
+            if not activated:
+                value = output.default
+            elif index in clip:
+                levels = [0.0] * len(output.terms)
+                for term, d, _ in activated:
+                    position = output.term_names.index(term.name)
+                    levels[position] = max(levels[position], d)
+                value = clip[index].defuzzify(levels)
+            elif index in sampled:
+                value = sampled[index].defuzzify(activated, state)
+            else:
+                value = weighted(output.defuzzifier[0], output.defuzzifier[1], output, activated, state)
+            values.append(bound(value, output.low, output.high) if output.lock_range else value)
+            named[output.name] = values[-1]
+        return values[0] if len(values) == 1 else tuple(values)
+    return evaluate
+
+
+def fuzzy_code_generation(count=1000, rounds=5):
+    """The general engine's generated code against the same engine walked object by object, us per
+    evaluation, alternating rounds over the same points (the fastest round of each), and the ratio."""
+    results = {}
+    for name in AGAINST_FUZZYLITE:
+        definition = load_definition(_engine_path(name))
+        rng = random.Random(12)
+        points = [tuple(rng.uniform(v.low, v.high) for v in definition.inputs) for _ in range(count)]
+        generated, walked = GeneralController(definition), _interpreter(definition)
+        worst = 0.0
+        for point in points:
+            for a, b in zip(*(v if isinstance(v, tuple) else (v,) for v in (generated.evaluate(*point),
+                                                                             walked(*point)))):
+                worst = max(worst, 0.0 if a == b or (a != a and b != b) else abs(a - b))
+        sides = {'generated': [], 'walked': []}
+        for _ in range(rounds):
+            for side, evaluate in (('generated', generated.evaluate), ('walked', walked)):
+                start = time.perf_counter()
+                for point in points:
+                    evaluate(*point)
+                sides[side].append((time.perf_counter() - start) / count * 1e6)
+        figures = {side + '_us': round(min(times), 2) for side, times in sides.items()}
+        figures['walked_over_generated'] = round(figures['walked_us'] / figures['generated_us'], 1)
+        figures['max_abs_difference'] = float('%.3g' % worst)
+        results[name] = figures
+    return dict(results, points=count, rounds=rounds)
+
+
 def fuzzy_eight_per_tick(ticks=50, definition=None):
     """Eight fuzzy controllers per control tick (one simulation each): stock scikit-fuzzy vs compiled."""
     import warnings
@@ -227,10 +326,10 @@ def fuzzy_server_soak_10min():
 
 
 # (name, function) pairs for bench.BENCHES; each function's first docstring line is its description.
-BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_against_fuzzylite, fuzzy_eight_per_tick, fuzzy_memory,
-                                     fuzzy_goal_switch_latency, fuzzy_server_loop_100hz,
-                                     fuzzy_server_soak_10min)]
-IN_PROCESS = BENCHES[:4]   # need no ROS master: `python -m tutorial_controller.lab.fuzzy_bench` runs these
+BENCHES = [(f.__name__, f) for f in (fuzzy_inference, fuzzy_against_fuzzylite, fuzzy_code_generation,
+                                     fuzzy_eight_per_tick, fuzzy_memory, fuzzy_goal_switch_latency,
+                                     fuzzy_server_loop_100hz, fuzzy_server_soak_10min)]
+IN_PROCESS = BENCHES[:5]   # need no ROS master: `python -m tutorial_controller.lab.fuzzy_bench` runs these
 
 
 if __name__ == '__main__':
