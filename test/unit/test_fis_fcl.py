@@ -8,7 +8,7 @@ import os
 import pytest
 
 from fll_points import points, same
-from tutorial_controller.fuzzy import compile_definition, load_definition
+from tutorial_controller.fuzzy import compile_definition, load_definition, to_fll
 from tutorial_controller.fuzzy.formats.fis_reader import read_fis
 from tutorial_controller.fuzzy.formats.fis_writer import fis_losses, to_fis
 from tutorial_controller.lab.fuzzylite_cli import run_fuzzylite_file
@@ -165,3 +165,32 @@ def test_export_command_writes_fis_and_verifies(tmp_path, capsys):
     error = capsys.readouterr().err
     assert 'not in FIS: output out: resolution 200' in error and 'evaluation of the FIS on 1681 points' in error
     assert load_definition(str(target)).output.defuzzifier == ('Centroid', 100)
+
+
+@pytest.mark.parametrize('mode', ['zero', 'clamp'])
+@pytest.mark.parametrize('name', ['servo', 'air2_steering', 'air2_wheel_speed'])
+def test_the_yaml_writer_gives_back_the_same_definition(name, mode):
+    import yaml
+    from tutorial_controller.fuzzy.formats.yaml_reader import definition_from_dict
+    from tutorial_controller.fuzzy.formats.yaml_writer import to_yaml
+    definition = load_definition(os.path.join(CONFIG, name + '.yaml')).with_out_of_range(mode)
+    assert definition_from_dict(yaml.safe_load(to_yaml(definition))).digest == definition.digest
+
+
+def test_the_yaml_and_fcl_writers_refuse_what_their_format_cannot_express():
+    from tutorial_controller.fuzzy.formats.fcl_writer import to_fcl
+    from tutorial_controller.fuzzy.formats.yaml_writer import to_yaml
+    tipper = load_definition('/usr/share/doc/fuzzylite/examples/hybrid/tipper.fll')
+    with pytest.raises(ValueError, match='YAML cannot express'):
+        to_yaml(tipper)
+    with pytest.raises(ValueError, match='FCL has no lock-range for inputs'):
+        to_fcl(tipper)
+
+
+def test_the_fcl_writer_round_trips_an_example():
+    from tutorial_controller.fuzzy.formats.fcl_reader import read_fcl
+    from tutorial_controller.fuzzy.formats.fcl_writer import fcl_losses, to_fcl
+    definition = load_definition('/usr/share/doc/fuzzylite/examples/mamdani/SimpleDimmer.fll')
+    again = read_fcl(to_fcl(definition))   # FCL has no resolution: fuzzylite's 100, and the writer says so
+    assert to_fll(again) == to_fll(definition).replace('Centroid 200', 'Centroid 100')
+    assert fcl_losses(definition) == ['output Dimmer: resolution 200 (FCL has none; fuzzylite reads 100)']

@@ -3,7 +3,7 @@
 * ``fuzzy_inference``: per-call time of scikit-fuzzy's stock ``ControlSystemSimulation.compute()``
   (cache on and off) against the package's compiled evaluation, side by side on the same inputs, with the
   ratio; and the largest difference between the two on those inputs. Also the compiled fast path against
-  the general FLL engine (``fuzzy.engine``) on the same servo controller, timed alternately call by call.
+  the general FLL engine (``fuzzy.general_controller``) on the same servo controller, timed alternately call by call.
 * ``fuzzy_against_fuzzylite``: the package's general engine and its fast path against ``fuzzylite benchmark``
   (Debian's fuzzylite 6.0, C++) per evaluation on the same engines and points, rounds alternating between
   the two in one run, the fastest run of each side; the ratios to fuzzylite, and the largest difference

@@ -48,7 +48,7 @@ def to_fcl(definition):
     for block in engine.blocks:
         if block.activation.name != 'General':
             raise ValueError('FCL has no activation method: rule block %r has %s' % (block.name, block.activation.text))
-        lines += ['RULEBLOCK %s' % (block.name or 'rules'), '  ENABLED : %s;' % ('TRUE' if block.enabled else 'FALSE'),
+        lines += [('RULEBLOCK %s' % block.name).strip(), '  ENABLED : %s;' % ('TRUE' if block.enabled else 'FALSE'),
                   '  AND : %s;' % _norm(block.conjunction, _TO_TNORM), '  OR : %s;' % _norm(block.disjunction, _TO_SNORM),
                   '  ACT : %s;' % _norm(block.implication, _TO_TNORM)]
         lines += ['  RULE %d : %s;' % (number, rule.text) for number, rule in enumerate(block.rules, 1)]
