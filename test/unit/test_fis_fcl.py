@@ -193,4 +193,4 @@ def test_the_fcl_writer_round_trips_an_example():
     definition = load_definition('/usr/share/doc/fuzzylite/examples/mamdani/SimpleDimmer.fll')
     again = read_fcl(to_fcl(definition))   # FCL has no resolution: fuzzylite's 100, and the writer says so
     assert to_fll(again) == to_fll(definition).replace('Centroid 200', 'Centroid 100')
-    assert fcl_losses(definition) == ['output Dimmer: resolution 200 (FCL has none; fuzzylite reads 100)']
+    assert fcl_losses(definition) == ['output Power: resolution 200 (FCL has none; fuzzylite reads 100)']
