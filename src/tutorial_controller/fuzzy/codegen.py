@@ -359,7 +359,8 @@ class EngineProgram(object):
 
     def _emit_degree(self, rule, block):
         """d = weight * antecedent."""
-        self.emit('d = %r * %s' % (rule.weight, self._antecedent(rule.antecedent, block)))
+        antecedent = self._antecedent(rule.antecedent, block)
+        self.emit('d = %s' % antecedent if rule.weight == 1.0 else 'd = %r * %s' % (rule.weight, antecedent))
 
     def _emit_fired(self, rule, block, test, after=None):
         """When ``test`` holds (fuzzylite's Rule::trigger: isGt(d, 0), that is d >= 1e-6, and the

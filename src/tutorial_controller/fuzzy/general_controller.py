@@ -50,7 +50,13 @@ class GeneralController(object):
         self.previous = [NAN] * self.output_count
 
     def evaluate(self, *inputs):
-        values = self._run(inputs)
+        if len(inputs) != self.input_count:
+            raise TypeError('%s takes %d inputs, got %d' % (self.engine.name, self.input_count, len(inputs)))
+        try:   # _run's body written out: evaluate is the controllers' per-step call
+            self.values, self.previous = self._process(tuple(map(float, inputs)), self.values, self.previous)
+        except ARITHMETIC_ERRORS:
+            self._rerun(inputs)
+        values = self.values
         return values[0] if self.output_count == 1 else tuple(values)
 
     def process(self, inputs):
@@ -64,10 +70,14 @@ class GeneralController(object):
         try:
             self.values, self.previous = self._process(tuple(map(float, inputs)), self.values, self.previous)
         except ARITHMETIC_ERRORS:
-            with IEEE():
-                program = self.programs.get(True)
-                if program is None:
-                    program = self.programs[True] = EngineProgram(self.engine, ieee=True)
-                values, previous = program.process([np.float64(v) for v in inputs], self.values, self.previous)
-            self.values, self.previous = [float(v) for v in values], [float(v) for v in previous]
+            self._rerun(inputs)
         return self.values
+
+    def _rerun(self, inputs):
+        """The evaluation that raised, again on the IEEE twins (C's NaN and inf where Python raised)."""
+        with IEEE():
+            program = self.programs.get(True)
+            if program is None:
+                program = self.programs[True] = EngineProgram(self.engine, ieee=True)
+            values, previous = program.process([np.float64(v) for v in inputs], self.values, self.previous)
+        self.values, self.previous = [float(v) for v in values], [float(v) for v in previous]
