@@ -280,8 +280,8 @@ class EngineProgram(object):
         """m<input>_<term>: the memberships the rules read (``used``: (input, term name) pairs); an input's
         NaN test is made once, not in every inlined term."""
         for index, variable in enumerate(self.engine.inputs):
-            terms = [('m%d_%d' % (index, position), term) for position, (name, term) in enumerate(variable.terms.items())
-                     if (index, name) in used]
+            terms = [('m%d_%d' % (index, position), term)
+                     for position, (name, term) in enumerate(variable.terms.items()) if (index, name) in used]
             if not terms:
                 continue
             x = 'x%d' % index

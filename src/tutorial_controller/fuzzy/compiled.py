@@ -1,17 +1,19 @@
 """The fast path: an optimiser of the engine model for the controllers the YAML format describes.
 
-``compile_definition(definition)`` gives a ``CompiledController`` when the engine fits (below), else an
-``general_controller.GeneralController``. A compiled controller returns, bit for bit, what the general engine returns
-at every point: it is the general engine's translation of the engine into Python
+``compile_definition(definition)`` gives a ``CompiledController`` when the engine fits (below), else a
+``general_controller.GeneralController``. A compiled controller returns, bit for bit, what the general
+engine returns at every point: it is the general engine's translation of the engine into Python
 (``codegen.FastPathProgram``, a variant of ``codegen.EngineProgram``: the same membership expressions,
-rule degrees, firing test (degree >= 1e-6) and ``defuzzifiers.ClipCentroid``), without the outputs' memory (nothing it fits needs it) and with each rule
-behind the tests its inputs' memberships must pass for it to fire, so only the rules the inputs activate
-are computed. A NaN input goes to the general engine.
+rule degrees, firing test (degree >= 1e-6) and ``defuzzifiers.ClipCentroid``), without the outputs'
+memory (nothing it fits needs it) and with each rule behind the tests its inputs' memberships must pass
+for it to fire, so only the rules the inputs activate are computed. A NaN input goes to the general
+engine.
 
 It fits an engine of one enabled rule block (conjunction Minimum or AlgebraicProduct, implication
-Minimum, activation General) whose rules are all "if in1 is A and in2 is B ... then out is C" in input order, weight 1, no
-hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output that ``ClipCentroid`` takes
-(Centroid, Maximum, Triangles and Trapezoids of height 1) without lock-previous or lock-range.
+Minimum, activation General) whose rules are all "if in1 is A and in2 is B ... then out is C" in input
+order, weight 1, no hedges; enabled inputs with Triangle and Trapezoid terms; one enabled output that
+``ClipCentroid`` takes (Centroid, Maximum, Triangles and Trapezoids of height 1) without lock-previous
+or lock-range.
 
 Compiled controllers are immutable and cached by the definition's digest; ``evaluate`` keeps no state,
 so one is safe to share between threads.

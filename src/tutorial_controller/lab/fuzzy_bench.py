@@ -169,7 +169,8 @@ def _interpreter(definition):
             if node.term is None:
                 value = 1.0
             elif node.output:
-                value = activation_degree(fired[node.index], variable.terms[node.term], SNORMS.get(variable.aggregation))
+                value = activation_degree(fired[node.index], variable.terms[node.term],
+                                          SNORMS.get(variable.aggregation))
             else:
                 value = variable.terms[node.term].value(x[node.index], state)
             for hedge in reversed(node.hedges):

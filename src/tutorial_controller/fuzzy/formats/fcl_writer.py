@@ -49,7 +49,8 @@ def to_fcl(definition):
         if block.activation.name != 'General':
             raise ValueError('FCL has no activation method: rule block %r has %s' % (block.name, block.activation.text))
         lines += [('RULEBLOCK %s' % block.name).strip(), '  ENABLED : %s;' % ('TRUE' if block.enabled else 'FALSE'),
-                  '  AND : %s;' % _norm(block.conjunction, _TO_TNORM), '  OR : %s;' % _norm(block.disjunction, _TO_SNORM),
+                  '  AND : %s;' % _norm(block.conjunction, _TO_TNORM),
+                  '  OR : %s;' % _norm(block.disjunction, _TO_SNORM),
                   '  ACT : %s;' % _norm(block.implication, _TO_TNORM)]
         lines += ['  RULE %d : %s;' % (number, rule.text) for number, rule in enumerate(block.rules, 1)]
         lines += ['END_RULEBLOCK', '']

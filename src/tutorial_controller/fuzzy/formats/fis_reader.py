@@ -7,8 +7,9 @@ drastic_product einstein_product hamacher_product nilpotent_minimum; max probor 
 normalized_sum drastic_sum einstein_sum hamacher_sum nilpotent_maximum sum; centroid bisector lom mom som
 wtaver wtsum; the integral ones at fuzzylite's default resolution, 100). Membership functions map to the
 term library (trimf trapmf gaussmf gauss2mf gbellmf sigmf dsigmf psigmf smf zmf pimf constant linear
-function, and fuzzylite's rampmf rectmf concavemf cosinemf spikemf discretemf), MATLAB's parameter order
-turned into fuzzylite's; a parameter past the shape's is its height (binarymf: Binary). Rules are index rows ("1 2, 3 (1) : 1"):
+function, and fuzzylite's binarymf rampmf rectmf concavemf cosinemf spikemf discretemf), MATLAB's parameter order
+turned into fuzzylite's; a parameter past the shape's is its height (binarymf is Binary). Rules are
+index rows ("1 2, 3 (1) : 1"):
 0 leaves a variable out, a negative index is ``not``, the fractions .01 .05 .2 .3 .4 .99 are seldom,
 somewhat, very, extremely, very very and any (a row without input codes, which fuzzylite's own FIS
 export writes for a chained rule, is skipped, as fuzzylite skips it, and named in ``definition.notes``);
@@ -30,8 +31,8 @@ SNORMS = {'max': 'Maximum', 'probor': 'AlgebraicSum', 'bounded_sum': 'BoundedSum
           'nilpotent_maximum': 'NilpotentMaximum', 'sum': 'UnboundedSum'}
 DEFUZZIFIERS = {'centroid': 'Centroid', 'bisector': 'Bisector', 'lom': 'LargestOfMaximum', 'mom': 'MeanOfMaximum',
                 'som': 'SmallestOfMaximum', 'wtaver': 'WeightedAverage', 'wtsum': 'WeightedSum'}
-CLASSES = {'binarymf': 'Binary', 'concavemf': 'Concave', 'constant': 'Constant', 'cosinemf': 'Cosine', 'discretemf': 'Discrete',
-           'function': 'Function', 'gbellmf': 'Bell', 'gaussmf': 'Gaussian', 'gauss2mf': 'GaussianProduct',
+CLASSES = {'binarymf': 'Binary', 'concavemf': 'Concave', 'constant': 'Constant', 'cosinemf': 'Cosine',
+           'discretemf': 'Discrete', 'function': 'Function', 'gbellmf': 'Bell', 'gaussmf': 'Gaussian', 'gauss2mf': 'GaussianProduct',
            'linear': 'Linear', 'pimf': 'PiShape', 'rampmf': 'Ramp', 'rectmf': 'Rectangle', 'smf': 'SShape',
            'sigmf': 'Sigmoid', 'dsigmf': 'SigmoidDifference', 'psigmf': 'SigmoidProduct', 'spikemf': 'Spike',
            'trapmf': 'Trapezoid', 'trimf': 'Triangle', 'zmf': 'ZShape'}

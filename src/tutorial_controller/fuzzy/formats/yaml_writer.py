@@ -17,9 +17,9 @@ _SHAPE = {kind: shape for shape, (kind, _) in SHAPES.items()}
 
 
 def _number(value):
-    value = float(value)   # integers as YAML writes them by hand; -0.0 keeps its sign (the digest's repr)
-    if value.is_integer() and abs(value) < 1e15 and math.copysign(1.0, value) > 0 or value != 0.0 and value.is_integer():
-        return repr(int(value)) if abs(value) < 1e15 else repr(value)
+    value = float(value)   # integers as YAML is written by hand; -0.0 keeps its sign (the digest's repr)
+    if value.is_integer() and abs(value) < 1e15 and (value != 0.0 or math.copysign(1.0, value) > 0):
+        return repr(int(value))
     return repr(value)
 
 

@@ -45,6 +45,11 @@ def equal(x, a):
     return '(%s == %s or abs(%s - %s) < EPS)' % (x, a, x, a)
 
 
+def square(e):
+    """e squared as a product: what C's pow(e, 2) computes (compilers fold it so), without a call."""
+    return '((%s) * (%s))' % (e, e)
+
+
 class Term(object):
     """Base: ``name``, ``kind`` (the FLL class name), ``params`` (FLL numbers, height excluded)."""
 

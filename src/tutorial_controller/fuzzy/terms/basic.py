@@ -11,7 +11,8 @@ class Triangle(Term):
     PARAMETERS = ('a', 'b', 'c')
     EXPRESSION = ('nan if x != x else (h * 0.0 if %s or %s else (h * 1.0 if %s else ('
                   '(h * 1.0 if a == -inf else h * (x - a) / (b - a)) if x < b else '
-                  '(h * 1.0 if c == inf else h * (c - x) / (c - b)))))') % (less('x', 'a'), greater('x', 'c'), equal('x', 'b'))
+                  '(h * 1.0 if c == inf else h * (c - x) / (c - b)))))') % (less('x', 'a'), greater('x', 'c'),
+                                                                               equal('x', 'b'))
 
     def setup(self, a, b, c):
         self.a, self.b, self.c = a, b, c

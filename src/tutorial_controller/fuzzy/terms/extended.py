@@ -1,6 +1,6 @@
 """fuzzylite's extended terms: the smooth bells and humps (Bell, Cosine, Gaussian, GaussianProduct, PiShape,
 SigmoidDifference, SigmoidProduct, Spike) (pure, no rospy)."""
-from tutorial_controller.fuzzy.terms.base import Term, at_most, greater, less
+from tutorial_controller.fuzzy.terms.base import Term, at_most, greater, less, square
 
 
 class Bell(Term):
@@ -32,11 +32,13 @@ class GaussianProduct(Term):
 class PiShape(Term):
     arity = 4
     PARAMETERS = ('a', 'b', 'c', 'd')   # bottom left, top left, top right, bottom right
-    EXPRESSION = ('nan if x != x else h * (0.0 if %s else (2.0 * (((x - a) / (b - a)) * ((x - a) / (b - a))) if %s else '
-                  '(1.0 - 2.0 * (((x - b) / (b - a)) * ((x - b) / (b - a))) if %s else 1.0))) * (1.0 if %s else '
-                  '(1.0 - 2.0 * (((x - c) / (d - c)) * ((x - c) / (d - c))) if %s else (2.0 * (((x - d) / (d - c)) * ((x - d) / (d - c))) if %s '
-                  'else 0.0)))') % (at_most('x', 'a'), at_most('x', '0.5 * (a + b)'), less('x', 'b'), at_most('x', 'c'),
-                                    at_most('x', '0.5 * (c + d)'), less('x', 'd'))
+    EXPRESSION = ('nan if x != x else h * (0.0 if %s else (2.0 * %s if %s else '
+                  '(1.0 - 2.0 * %s if %s else 1.0))) * (1.0 if %s else '
+                  '(1.0 - 2.0 * %s if %s else (2.0 * %s if %s '
+                  'else 0.0)))') % (at_most('x', 'a'), square('(x - a) / (b - a)'), at_most('x', '0.5 * (a + b)'),
+                                    square('(x - b) / (b - a)'), less('x', 'b'), at_most('x', 'c'),
+                                    square('(x - c) / (d - c)'), at_most('x', '0.5 * (c + d)'),
+                                    square('(x - d) / (d - c)'), less('x', 'd'))
 
 
 class SigmoidDifference(Term):
