@@ -235,7 +235,10 @@ class EngineProgram(object):
                     if block.activation.name in ('Highest', 'Lowest'):
                         reordered.update(p.index for p in rule.conclusions)
         self._emit_memberships(used)
-        self.hedged = {p.index for b in engine.blocks for r in b.rules for p in r.conclusions if p.hedges}
+        # the outputs a rule may add to at a degree below 1e-6: a conclusion's hedges modify the degree in
+        # place, for it and the rule's later conclusions (fuzzylite's Consequent::modify)
+        self.hedged = {p.index for b in engine.blocks for r in b.rules if any(q.hedges for q in r.conclusions)
+                       for p in r.conclusions}
         self.kinds, self.later = {}, {}
         for index, output in enumerate(outputs):
             if not output.enabled:
