@@ -123,6 +123,15 @@ def ordered_pair(value):
     return None
 
 
+def boolean(value):
+    return None if isinstance(value, bool) else 'must be true or false'
+
+
+# Every node that uses its middleware's private internals (``ros1.tuning``, ``ros2.tuning``) has this switch.
+TUNING_PARAM = Param('transport_tuning', True, bool, boolean,
+                     "the middleware's private internals where this node uses them; false: public API only")
+
+
 def priority_param(whose):
     """The ``~realtime_priority`` spec of a node (servers and simulators): ``whose`` threads, for its doc."""
     return Param('realtime_priority', 0, int, within(0, PRIORITY_MAX),

@@ -42,6 +42,7 @@ from tutorial_controller.control.control_loop import ControlLoop
 from tutorial_controller.control.lifecycle import GoalLifecycle, Outcome, describe
 from tutorial_controller.control.log_lines import LogLines
 from tutorial_controller.control.transport import Transport
+from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, spin_in_background, start, use_realtime,
                                            use_sim_time, wait_until_stopped)
 
@@ -128,7 +129,7 @@ class Ros2ControlServer(object):
         self._stopping = False
         self._server = ActionServer(node, action_type, action_name, self._execute,
                                     goal_callback=self._on_goal_request, handle_accepted_callback=self._on_accepted,
-                                    cancel_callback=self._on_cancel)
+                                    cancel_callback=self._on_cancel, **qos.action_server_qos())
         self._thread = threading.Thread(target=self.loop.run, args=(lambda: not self._stopping,),
                                         name='%s_loop' % action_name, daemon=True)
 

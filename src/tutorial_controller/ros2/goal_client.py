@@ -7,10 +7,19 @@ client node's whole ``main()``: ``goal_from(msg)`` gives (goal, None) or (None, 
 become a goal), ``feedback_text(feedback)`` the feedback line. As actionlib's SimpleActionClient does, the
 client follows its newest goal only: a goal replaced by a newer one says nothing more.
 
+It keeps up with its topic, or skips to the newest set-point: the topic's reader keeps the newest message
+only, and one goal request is in flight at a time; a message that comes while one is unanswered waits (only
+the newest), and goes out when the answer comes, preempting at the server the goal just answered. So after
+a burst the server runs the burst's last set-point within a request's round trip, never a backlog of stale
+ones. The action's services keep every request and answer (``qos.action_client_qos``), and before its
+first goal the client waits until the server has answered it once (``wait_for_answers``): the server's
+side of DDS matches the client after the client's side does, and an answer written before then is lost.
+
 What differs from ROS 1: a ROS 2 result carries no status text, so "Finished in state [...]" names the
 state only (the server's log line gives the reason); the active line comes when the server accepts the goal
 (it is taken within one control period); ``~feedback_log_period`` runs on the node's clock (wall time
-unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more.
+unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more
+(with the newest set-point).
 
 ``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer.
 
@@ -20,17 +29,21 @@ unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAI
 import functools
 import threading
 import time
+import uuid
 
 from action_msgs.msg import GoalStatus
 from rclpy.action import ActionClient
+from rclpy.action.client import ClientGoalHandle
 from rclpy.clock import Clock, ClockType
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from unique_identifier_msgs.msg import UUID
 
 from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
 from tutorial_controller.control.log_lines import LineWriter
 from tutorial_controller.params import ParamError
 from tutorial_controller.ros2.node import (bad_parameter, exit_now, finish, running, spin_in_background, start,
                                            wait_until_stopped)
+from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.params import declare
 
 
@@ -39,6 +52,21 @@ SERVER_WAIT_S = 5.0   # wall s between the "still waiting" lines
 # has matched the client's writer is lost (the client's server_is_ready sees its own side of the match only).
 # Sent again it is a new goal, which replaces the first at the server if that one comes after all.
 ANSWER_WAIT_S = 2.0
+HANDSHAKE_WAIT_S = 0.25   # wall s for each handshake's answer
+HANDSHAKE_TRIES = 40
+
+
+def wait_for_answers(client, tries=HANDSHAKE_TRIES, answer_wait=HANDSHAKE_WAIT_S):
+    """True once the server has answered ``client`` (its answers reach it), after at most ``tries`` asks:
+    a result request for a goal id nobody sent, which the server answers (STATUS_UNKNOWN) without touching
+    its goals. The node of ``client`` must be spinning on another thread."""
+    for _ in range(tries):
+        probe = ClientGoalHandle(client, UUID(uuid=list(uuid.uuid4().bytes)), None)
+        answered = threading.Event()
+        probe.get_result_async().add_done_callback(lambda _: answered.set())
+        if answered.wait(answer_wait):
+            return True
+    return False
 
 
 def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, tries=2):
@@ -58,8 +86,8 @@ def state_names():
 
 
 class Ros2TopicGoalClient(object):
-    def __init__(self, node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth=100):
-        self.node, self._topic, self._msg_class, self._depth = node, topic, msg_class, depth
+    def __init__(self, node, action_name, action_type, topic, msg_class, goal_from, feedback_text):
+        self.node, self._topic, self._msg_class = node, topic, msg_class
         self._action_name = action_name
         self._goal_from, self._feedback_text = goal_from, feedback_text
         self._logger = node.get_logger()
@@ -70,9 +98,10 @@ class Ros2TopicGoalClient(object):
         self._lines = ClientLines(self.writer, self._info, self._error, settings['feedback_log_period'],
                                   clock=lambda: clock.now().nanoseconds / 1e9)
         self._states = state_names()
-        self._client = ActionClient(node, action_type, action_name)
-        self._newest = None   # the send-goal future of the newest goal
-        self._unanswered = None   # (goal, wall ns sent) of the newest goal until its answer, if not yet resent
+        self._client = ActionClient(node, action_type, action_name, **qos.action_client_qos())
+        self._newest = None       # the send-goal future of the newest goal sent
+        self._in_flight = None    # (future, goal, wall ns sent) of the one request not answered yet
+        self._waiting = None      # the newest goal that came while a request was in flight
         self._subscription = None
         self._answer_timer = node.create_timer(ANSWER_WAIT_S / 4, self._check_answer,
                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -85,15 +114,16 @@ class Ros2TopicGoalClient(object):
         self._logger.error(text)
 
     def connect(self, running):
-        """Waits for the server (saying so, as the chapter's client does), then takes the topic."""
+        """Waits for the server (saying so, as the chapter's client does) and its first answer, then takes
+        the topic."""
         self._logger.info('%s Waiting For Server...' % self.node.get_name())
-        while not self._client.wait_for_server(timeout_sec=SERVER_WAIT_S):
+        while not (self._client.wait_for_server(timeout_sec=SERVER_WAIT_S) and wait_for_answers(self._client)):
             if not running():
                 return False
             self._logger.info('%s still waiting for action server %s' % (self.node.get_name(), self._action_name))
         self._logger.info('%s Got a Server...' % self.node.get_name())
         self._subscription = self.node.create_subscription(
-            self._msg_class, self._topic, self._on_message, QoSProfile(depth=self._depth, reliability=ReliabilityPolicy.RELIABLE))
+            self._msg_class, self._topic, self._on_message, QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
         return True
 
     # --- the executor's thread: send, and hand the lines over ----------------------------------------
@@ -102,31 +132,39 @@ class Ros2TopicGoalClient(object):
         if problem:
             self._lines.refused(self.node.get_name(), problem)
             return
-        self._send(goal)
-        self._unanswered = (goal, time.monotonic_ns())
+        if self._in_flight is None:
+            self._send(goal)
+        else:
+            self._waiting = goal
 
     def _send(self, goal):
         mine = []   # the goal's own send future, for its feedback callback
         sent = self._client.send_goal_async(goal, feedback_callback=functools.partial(self._on_feedback, mine))
         mine.append(sent)
         self._newest = sent
+        self._in_flight = (sent, goal, time.monotonic_ns())
         sent.add_done_callback(functools.partial(self._on_response, sent))
 
     def _check_answer(self):
-        if self._unanswered is None or self._newest.done():
+        if self._in_flight is None:
             return
-        goal, sent_ns = self._unanswered
+        sent, goal, sent_ns = self._in_flight
         if time.monotonic_ns() - sent_ns >= ANSWER_WAIT_S * 1e9:
-            self._unanswered = None
             self._logger.warning('%s: no answer to the goal in %g s; sending it once more'
                                  % (self.node.get_name(), ANSWER_WAIT_S))
-            self._send(goal)
+            newer, self._waiting = self._waiting, None
+            self._send(goal if newer is None else newer)
 
     def _on_response(self, sent, future):
-        handle = future.result()
+        if self._in_flight is not None and self._in_flight[0] is sent:
+            self._in_flight = None
         if sent is not self._newest:
             return
-        self._unanswered = None
+        if self._waiting is not None:   # a newer set-point came meanwhile: it preempts this goal
+            newer, self._waiting = self._waiting, None
+            self._send(newer)
+            return
+        handle = future.result()
         if not handle.accepted:
             self._lines.done('REJECTED', "the server's log says why", 0)
             return
@@ -145,10 +183,10 @@ class Ros2TopicGoalClient(object):
                          response.result.ok)
 
 
-def run_client(node_name, action_name, action_type, topic, msg_class, goal_from, feedback_text, argv=None, depth=100):
+def run_client(node_name, action_name, action_type, topic, msg_class, goal_from, feedback_text, argv=None):
     node = start(node_name, argv)
     try:
-        client = Ros2TopicGoalClient(node, action_name, action_type, topic, msg_class, goal_from, feedback_text, depth)
+        client = Ros2TopicGoalClient(node, action_name, action_type, topic, msg_class, goal_from, feedback_text)
     except ParamError as error:
         bad_parameter(node, error)
     spin_in_background(node)

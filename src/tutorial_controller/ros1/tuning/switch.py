@@ -14,12 +14,8 @@ import os
 
 import rospy
 
-from tutorial_controller.params import Param
+from tutorial_controller.params import TUNING_PARAM  # noqa: F401 (the switch's spec, as every tuned node reads it)
 from tutorial_controller.ros1.tuning.internals import ACTIONLIB_CHECKED, ROSPY_CHECKED
-
-
-def _boolean(value):
-    return None if isinstance(value, bool) else 'must be true or false'
 
 
 FEATURES_OFF_ENV = 'TUTORIAL_CONTROLLER_TUNING_OFF'
@@ -36,8 +32,6 @@ FEATURES = {
     'raw-reads': 'raw reads of a topic (AnyMsg bytes)',
     'client-feedback': 'an action client without feedback',
 }
-TUNING_PARAM = Param('transport_tuning', True, bool, _boolean,
-                     "rospy/actionlib transport tuning (private internals); false: public API only")
 
 
 class Tuning(object):

@@ -24,7 +24,7 @@ def main(argv=None):
         if problem:
             return None, problem
         return MotionControl.Goal(x_dot=twist.linear.x, y_dot=twist.linear.y, theta_dot=twist.angular.z), None
-    run_client('air2_client', ACTION_NAME, MotionControl, 'cmd_vel', Twist, goal_from, feedback_text, argv, depth=10)
+    run_client('air2_client', ACTION_NAME, MotionControl, 'cmd_vel', Twist, goal_from, feedback_text, argv)
 
 
 if __name__ == '__main__':

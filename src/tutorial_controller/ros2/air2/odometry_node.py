@@ -15,7 +15,6 @@ are handled in the executor's thread as they come (a reading queue of 1000, as o
 """
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from tutorial_controller.air2 import messages
@@ -41,8 +40,7 @@ class Ros2Air2Odometry(object):
                                       lambda text: gap() and logger.warning(text))
         self.tf_pub, self.tf_message = tf_publisher(node, '/tf') if cfg['publish_tf'] else (None, None)
         self.odom_pub = node.create_publisher(Odometry, 'odom', qos.readings())
-        self.sub = node.create_subscription(JointState, 'joint_states', self._on_joint_states,
-                                            QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+        self.sub = node.create_subscription(JointState, 'joint_states', self._on_joint_states, qos.sensor_in(1000))
 
     def _on_joint_states(self, msg):
         velocity = self.odometry.update(nanoseconds(msg.header.stamp), msg.name, msg.position, msg.velocity)

@@ -7,6 +7,7 @@ topics and goal rules as the rospy node (``ros1.air2.server``), on the rclpy ada
 
 :ROS Parameters:
     ``~rate`` (float, 100.0), ``~liveness_timeout`` (float, 2.0), ``~realtime_priority`` (int, 0),
+    ``~transport_tuning`` (bool, true): /clock through rclpy's internals (``ros2.tuning``); false: public API only.
     ``~feedback_rate`` (float, 20.0), ``~sensor_timeout`` (float, 0.5), ``~linear_threshold`` (float, 0.002),
     ``~angular_threshold`` (float, 0.005), ``~max_linear_speed`` (float, 0.1), ``~max_angular_speed`` (float,
     0.2), ``~max_wheel_speed`` (float, 4.0), ``~wheel_radius`` (float, 0.05), ``~half_span`` (float, 0.18),
@@ -24,7 +25,6 @@ topics and goal rules as the rospy node (``ros1.air2.server``), on the rclpy ada
 """
 import yaml
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64
 from tutorial_controller_interfaces.action import MotionControl
@@ -72,7 +72,7 @@ def _gains_problem(text):
     return None
 
 
-NODE_PARAMS = SERVER_PARAMS + [GAINS_TEXT if spec.name == 'gains' else spec for spec in AIR2_SETTINGS]
+NODE_PARAMS = SERVER_PARAMS + [P.TUNING_PARAM] + [GAINS_TEXT if spec.name == 'gains' else spec for spec in AIR2_SETTINGS]
 
 
 class Ros2Air2Server(object):
@@ -83,7 +83,7 @@ class Ros2Air2Server(object):
         except (ValueError, OSError) as error:
             raise P.ParamError(str(error))
         names = [node.resolve_topic_name(key) for key in SENSORS]
-        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time)
+        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time, settings['transport_tuning'])
         goal_control = Air2Control(control, settings, self._waiter.time_s, names)
         self._inputs = Air2Inputs(goal_control.readings, settings)
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
@@ -92,11 +92,10 @@ class Ros2Air2Server(object):
         self.server = Ros2ControlServer(node, ACTION_NAME, MotionControl, goal_control, self._send, settings,
                                         self._waiter, '%.0f Hz, 3 motion controllers x 8 fuzzy controllers'
                                         % settings['rate'])
-        imu_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)   # ROS 1's queue of 10: the filter
         self._subscriptions = [
-            node.create_subscription(Odometry, 'odom', self._on_odometry, qos.commands()),
-            node.create_subscription(Imu, 'imu', self._on_imu, imu_qos),
-            node.create_subscription(JointState, 'joint_states', self._on_joint_states, qos.commands())]
+            node.create_subscription(Odometry, 'odom', self._on_odometry, qos.sensor_in()),
+            node.create_subscription(Imu, 'imu', self._on_imu, qos.sensor_in(10)),   # ROS 1's queue of 10: the filter
+            node.create_subscription(JointState, 'joint_states', self._on_joint_states, qos.sensor_in())]
 
     def start(self):
         self.server.start()

@@ -16,6 +16,8 @@ parameter is read once, as on ROS 1.
     ``~liveness_timeout`` (float, 2.0): wall s; a goal is ABORTED when ROS time or the encoder makes no
     progress for that long.
     ``~realtime_priority`` (int, 0): 1-99 puts every thread of the server on SCHED_RR at that priority.
+    ``~transport_tuning`` (bool, true): the control thread takes /clock through rclpy's internals
+    (``ros2.tuning``); false: public API only, the same behaviour at more CPU.
     ``~joint_name`` (str, 'servo_joint'), ``~position_limits`` ([float, float], [-pi, pi]),
     ``~sensor_timeout`` (float, 0.5), ``~goal_tolerance`` (float, 0.0), ``~settle_time`` (float, 0.5): as
     ``ros1.servo.server``'s.
@@ -27,7 +29,8 @@ parameter is read once, as on ROS 1.
     ``~gain`` (float, the definition's), ``~output_min`` / ``~output_max`` (float, the definition's): as
     ``ros1.servo.fuzzy_node``'s.
 
-:Subscribed topics: ``/sensor/encoder/servo`` (sensor_msgs/JointState).
+:Subscribed topics: ``/sensor/encoder/servo`` (sensor_msgs/JointState; best effort, so a reliable or a
+    best-effort writer serves it).
 :Published topics: ``/motor/servo`` (std_msgs/Float64), ``/control/error`` (geometry_msgs/Vector3: x
     setpoint, y feedback, z error, every step).
 """
@@ -40,6 +43,7 @@ from tutorial_controller_interfaces.action import FuzzyControl, Tutorial
 
 from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.joint_state import JointStateReader, read_joint
+from tutorial_controller.params import TUNING_PARAM
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.clock_feed import step_waiter
 from tutorial_controller.ros2.control_server import Ros2ControlServer, run_server
@@ -52,7 +56,7 @@ from tutorial_controller.sim.throttle import WallThrottle
 
 WARN_PERIOD_S = 5.0   # wall s between repeated warnings about bad encoder messages
 
-SERVO_PARAMS = SERVER_PARAMS + SERVO_SETTINGS
+SERVO_PARAMS = SERVER_PARAMS + [TUNING_PARAM] + SERVO_SETTINGS
 NODES = {'pid': 'TutorialServer', 'fuzzy': 'FuzzyServer'}
 
 
@@ -64,14 +68,14 @@ class Ros2ServoServer(object):
         self._joint_name = settings['joint_name']
         self._joint_reader = JointStateReader([self._joint_name])
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
-        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time)
+        self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time, settings['transport_tuning'])
         self.controller = ServoControl(law, settings, clock=self._waiter.time_s)
         self._command_pub = node.create_publisher(Float64, COMMAND_TOPIC, qos.sent_commands())
         self._error_pub = node.create_publisher(Vector3, ERROR_TOPIC, qos.readings())
         self.server = Ros2ControlServer(node, action_name, action_type, self.controller, self._send, settings,
                                         self._waiter, '%.0f Hz, %s commands' % (settings['rate'],
                                                                                 settings['command_mode']))
-        self._encoder = node.create_subscription(JointState, ENCODER_TOPIC, self._on_joint_state, qos.commands())
+        self._encoder = node.create_subscription(JointState, ENCODER_TOPIC, self._on_joint_state, qos.sensor_in())
 
     def start(self):
         self.server.start()
