@@ -30,6 +30,24 @@ class FloodRecorder(object):
         self.last_send_s = 0.0   # wall s the last send took, from reading the stamp to the goal's leaving
         rospy.Subscriber(action + '/result', TutorialActionResult, self._on_result, queue_size=100000)
         rospy.Subscriber(action + '/feedback', TutorialActionFeedback, self._on_feedback, queue_size=100000)
+        from rosgraph_msgs.msg import Clock
+        self._clock = []     # (wall arrival s: time.monotonic, /clock s) of each /clock message
+        rospy.Subscriber('/clock', Clock, self._on_clock, queue_size=100000)
+
+    def _on_clock(self, msg):
+        self._clock.append((time.monotonic(), msg.clock.to_sec()))
+        if len(self._clock) > 20000:
+            del self._clock[:10000]
+
+    def ros_time_at(self, wall, window=2.0):
+        """The ROS time at wall time ``wall`` (time.monotonic) as the simulator's /clock dates it: the
+        /clock message of the last ``window`` s that reached this node soonest after the simulator sent it
+        (the least of wall arrival - clock) gives the offset. Each arrival comes after its sending, so the
+        estimate is never later than the true ROS time (at rtf 1): a take-over measured from it is never
+        shorter than the true one. rospy.get_rostime() is the newest /clock this node's subscriber thread
+        has taken, which a starved test process takes late."""
+        samples = [(w, c) for w, c in list(self._clock) if wall - window <= w <= wall]
+        return wall - min(w - c for w, c in samples) if samples else rospy.get_rostime().to_sec()
 
     def _on_result(self, msg):
         with self.lock:
@@ -50,6 +68,7 @@ class FloodRecorder(object):
         msg.goal.position = position
         self.goal_pub.publish(msg)
         self.last_send_s = time.monotonic() - start
+        self.last_send_wall = start
         return stamp.to_sec()
 
     def run_flood(self, clients, timeout, flood_round=1):

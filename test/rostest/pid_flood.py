@@ -80,6 +80,11 @@ class GoalFlood(unittest.TestCase):
         # from the goal's leaving this node (rtf 1: wall s are ROS s), not from its stamp, when this node
         # was slow to send it
         takeover = recorder.first_feedback(after) - after_stamp - recorder.last_send_s
+        sent_at = recorder.ros_time_at(recorder.last_send_wall + recorder.last_send_s)
+        print('flood %d take-over: stamp %.4f, ROS time at its send by /clock %.4f (the test\'s clock %.1f ms '
+              'behind), first step %.4f: %.1f ms after the send'
+              % (flood_round, after_stamp, sent_at, 1000 * (sent_at - after_stamp - recorder.last_send_s),
+                 recorder.first_feedback(after), 1000 * (recorder.first_feedback(after) - sent_at)))
         self.assertTrue(wait_until(lambda: not recorder.unfinished(CLIENTS, sent, flood_round), 30),
                         'goals without a terminal state: %r' % recorder.unfinished(CLIENTS, sent, flood_round)[:5])
         share, max_gap, steps = recorder.step_figures(span)
