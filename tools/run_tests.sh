@@ -17,8 +17,8 @@ jobs=${TEST_JOBS:-3}
 PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid_time_jump pid_liveness
        pid_encoder_timeout pid_convergence fuzzy_preempt servo_sim_watchdog air2_control_preempt
        air2_control_bad_input air2_control_time_jump)
-# the ROS 2 test that runs with the machine to itself (job ros2_alone, below)
-ALONE=test_step_response.py
+# the ROS 2 tests of the second ROS 2 job (ros2_more), beside the first (ros2): the longest ones
+ROS2_MORE=(test_step_response.py test_goal_storm.py test_fuzzy_server.py test_air2_server.py)
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
 run_unit=1; run_ros=1; run_ros2=1; only=()
@@ -44,8 +44,14 @@ pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second c
   local name=$1 start=$(date +%s) dir=unit env=env.sh
   [ "$name" = install ] && dir=install_space
   local select=()
-  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh && select=(--ignore "$root/test/ros2/$ALONE")
-  [ "$name" = ros2_alone ] && dir=ros2/$ALONE && env=ros2_env.sh
+  if [ "$name" = ros2 ]; then
+    dir=ros2 env=ros2_env.sh
+    for f in "${ROS2_MORE[@]}"; do select+=(--ignore "$root/test/ros2/$f"); done
+  fi
+  if [ "$name" = ros2_more ]; then
+    dir=ros2/${ROS2_MORE[0]} env=ros2_env.sh
+    for f in "${ROS2_MORE[@]:1}"; do select+=("$root/test/ros2/$f"); done
+  fi
   if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
     bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   else
@@ -82,7 +88,7 @@ rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tu
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit py38)
-[ $run_ros2 -eq 1 ] && names+=(ros2)
+[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_more)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
@@ -95,12 +101,9 @@ if [ $run_ros -eq 1 ]; then
 fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
-# The ROS 2 step comparison with the machine to itself, after every other job: rclpy takes each message in
-# Python, and a ROS 2 server starved by two other jobs' processes skips steps, which bends its trajectory.
-[ $run_ros2 -eq 1 ] && names+=(ros2_alone)
 for name in "${names[@]}"; do
   if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ "$name" != ros2 ] \
-      && [ "$name" != ros2_alone ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
+      && [ "$name" != ros2_more ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -115,7 +118,7 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
   [ "$name" = ros2 ] && what="ROS 2 tests (pytest, rclpy on Fast DDS)"
-  [ "$name" = ros2_alone ] && what="ROS 2 step comparison with ROS 1, alone ($ALONE)"
+  [ "$name" = ros2_more ] && what="ROS 2 tests, the longest (${ROS2_MORE[*]})"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -130,8 +133,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  [ "$name" = ros2_alone ] && while [ ${#running[@]} -gt 0 ]; do wait_one; done
-  case "$name" in unit|install|py38|ros2|ros2_alone) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|py38|ros2|ros2_more) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -145,7 +147,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install|py38|ros2|ros2_alone) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|py38|ros2|ros2_more) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/${1%@plain}.test" \
          "$(results_base "$1")/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'

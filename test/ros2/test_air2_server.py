@@ -6,6 +6,8 @@ one runs from a stop, its wheels at 0 until it drives; a cancel ends the goal CA
 commanded to 0 after its last step; non-finite goals and goals beyond the limits are REJECTED with their
 reason while the running goal drives on; the cmd_vel client sends no goal for a Twist off the tangent plane
 (linear.z) or not finite, and forwards the good one."""
+import time
+
 from action_msgs.msg import GoalStatusArray
 from geometry_msgs.msg import Twist
 from sensor_msgs.msg import JointState
@@ -16,6 +18,7 @@ from tutorial_controller.air2.kinematics import WHEEL_COMMAND, WHEELS
 NS = '/air2'
 ACTION = NS + '/air2_control'
 STATUS = {2: 'EXECUTING', 4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
+WARM_UP_S = 60.0   # wall s of warm-up goals until the server has every reading
 NAN, INF = float('nan'), float('inf')
 
 
@@ -43,7 +46,8 @@ class Air2Rig(object):
     def _warm_up(self):
         """A stop goal until the server steps it (its first feedback), then canceled: the tests begin with a
         server that has its readings (a goal before the first reading of every sensor aborts)."""
-        for _ in range(30):
+        deadline = time.monotonic() + WARM_UP_S
+        while time.monotonic() < deadline:
             handle = self.send(0.0, 0.0, 0.0)
             assert handle.accepted
             ended = handle.get_result_async()
@@ -52,7 +56,8 @@ class Air2Rig(object):
                 self.cancel(handle)
                 assert self.result(handle) == 'CANCELED'
                 return
-        raise AssertionError('the server had no readings for 30 warm-up goals')
+            time.sleep(0.2)   # its sensors' subscriptions may match the writers seconds after the probe's did
+        raise AssertionError('the server had no readings for %g s of warm-up goals' % WARM_UP_S)
 
     def send(self, x_dot, y_dot, theta_dot):
         from tutorial_controller.ros2.goal_client import send_goal

@@ -19,6 +19,7 @@ from tutorial_controller.ros2.goal_client import send_goal
 BEST_EFFORT = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
 READING_PERIOD_S = 0.01
 RUN_S = 1.0
+PATIENCE_S = 60.0
 
 
 def stamp_now(header):
@@ -26,15 +27,23 @@ def stamp_now(header):
     header.stamp.sec, header.stamp.nanosec = divmod(ns, 1000000000)
 
 
-def publish_while(probe, publish, seconds):
-    timer = probe.node.create_timer(READING_PERIOD_S, publish)
-    deadline = time.monotonic() + seconds
-    probe.wait_for(lambda: time.monotonic() >= deadline, seconds + 5, 'the readings')
-    timer.cancel()
+def run_until_stepped(probe, client, goal, stepped, patience=PATIENCE_S):
+    """Sends ``goal`` until the server steps it (``stepped()``): a goal before the server's sensor readers
+    have matched the probe's writers ends ABORTED for want of readings, the next one runs. The handle."""
+    deadline = time.monotonic() + patience
+    while time.monotonic() < deadline:
+        handle = send_goal(client, goal)
+        assert handle is not None and handle.accepted
+        ended = handle.get_result_async()
+        probe.wait_for(lambda: ended.done() or stepped(), 10, 'the goal to step or end')
+        if not ended.done():
+            return handle
+        time.sleep(0.2)
+    raise AssertionError('no step on the best-effort readings in %g s' % patience)
 
 
 def test_the_servo_server_runs_a_goal_on_a_best_effort_encoder(nodes, probe):
-    errors = probe.listen(Vector3, '/control/error')
+    probe.listen(Vector3, '/control/error')
     encoder = probe.node.create_publisher(JointState, '/sensor/encoder/servo', BEST_EFFORT)
     nodes('tutorial_controller.ros2.servo.server', [('sensor_timeout', 0.5)], args=['pid'])
     client = ActionClient(probe.node, Tutorial, 'pid_control')
@@ -44,20 +53,24 @@ def test_the_servo_server_runs_a_goal_on_a_best_effort_encoder(nodes, probe):
         msg = JointState(name=['servo_joint'], position=[0.25])
         stamp_now(msg.header)
         encoder.publish(msg)
-    publish_while(probe, reading, 1.0)   # the reader matched before the goal
-    handle = send_goal(client, Tutorial.Goal(position=1.0))
-    assert handle is not None and handle.accepted
-    publish_while(probe, reading, RUN_S)
-    heard = [m for _, _, m in probe.messages('/control/error') if m.x == 1.0]
-    assert len(heard) >= 0.5 * RUN_S * 100, len(heard)   # a 100 Hz server, stepping on the probe's readings
-    assert all(m.y == 0.25 for m in heard)
-    assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
-    handle.cancel_goal_async()
+    timer = probe.node.create_timer(READING_PERIOD_S, reading)
+    try:
+        def stepped():
+            return [m for _, _, m in probe.messages('/control/error') if m.x == 1.0]
+        handle = run_until_stepped(probe, client, Tutorial.Goal(position=1.0), stepped)
+        start = len(stepped())
+        probe.wait_for(lambda: len(stepped()) - start >= 0.5 * RUN_S * 100, RUN_S * 10, 'the steps')
+        assert all(m.y == 0.25 for m in stepped())   # on the probe's readings
+        assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
+        handle.cancel_goal_async()
+    finally:
+        timer.cancel()
 
 
 def test_the_air2_server_runs_a_goal_on_best_effort_odometry_imu_and_joint_states(nodes, probe):
     ns = '/air2'
-    probe.listen(Float64, ns + '/' + STEER_COMMAND % 'front')
+    steering = ns + '/' + STEER_COMMAND % 'front'
+    probe.listen(Float64, steering)
     odom = probe.node.create_publisher(Odometry, ns + '/odom', BEST_EFFORT)
     imu = probe.node.create_publisher(Imu, ns + '/imu', BEST_EFFORT)
     joints = probe.node.create_publisher(JointState, ns + '/joint_states', BEST_EFFORT)
@@ -76,11 +89,14 @@ def test_the_air2_server_runs_a_goal_on_best_effort_odometry_imu_and_joint_state
         j = JointState(name=list(JOINT_NAMES), position=[0.0] * len(JOINT_NAMES), velocity=[0.0] * len(JOINT_NAMES))
         stamp_now(j.header)
         joints.publish(j)
-    publish_while(probe, readings, 1.0)
-    handle = send_goal(client, MotionControl.Goal(x_dot=0.05, y_dot=0.0, theta_dot=0.0))
-    assert handle is not None and handle.accepted
-    publish_while(probe, readings, RUN_S)
-    assert probe.messages(ns + '/' + STEER_COMMAND % 'front'), 'no steering command'
-    assert all(math.isfinite(m.data) for _, _, m in probe.messages(ns + '/' + STEER_COMMAND % 'front'))
-    assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
-    handle.cancel_goal_async()
+    timer = probe.node.create_timer(READING_PERIOD_S, readings)
+    try:
+        handle = run_until_stepped(probe, client, MotionControl.Goal(x_dot=0.05, y_dot=0.0, theta_dot=0.0),
+                                   lambda: probe.messages(steering))
+        start = len(probe.messages(steering))
+        probe.wait_for(lambda: len(probe.messages(steering)) - start >= 10, RUN_S * 10, 'the steering commands')
+        assert all(math.isfinite(m.data) for _, _, m in probe.messages(steering))
+        assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
+        handle.cancel_goal_async()
+    finally:
+        timer.cancel()

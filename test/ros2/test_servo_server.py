@@ -137,10 +137,7 @@ def _set(probe, node_name, name, value):
 
 
 def test_the_gains_change_live_without_a_bump(nodes, probe):
-    # Half real time on a 200 Hz /clock (every 100 Hz step kept): rclpy takes /clock and the encoder one
-    # message at a time, and faster than that a slow machine hands the server its readings in bursts, a
-    # jump between two steps that would look like a gain change's (docs/benchmarks.md, ROS 2 against ROS 1).
-    rig = ServoRig(nodes, probe, rtf=0.5, sim=[('clock_rate', 200.0)])
+    rig = ServoRig(nodes, probe)   # the product's defaults: real time, a 1 kHz /clock
     first = len(rig.heard(rig.commands))   # the goal's first command: the warm-up's are all in
     rig.send(1.0)
     probe.wait_for(lambda: rig.settled_near(1.0, 0.85), 30, 'mid-rise')

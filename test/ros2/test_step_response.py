@@ -5,7 +5,7 @@ dating): within ``step_compare.MATCH_RMS`` (0.02 rad) RMS per step.
 
 The ROS 2 run starts its nodes through the ROS 2 launcher (``ros2.launch tutorial``, the same node set as
 tutorial.launch); the ROS 1 run is tutorial.launch on a master of its own (``lab.step_trace``, under the
-ROS 1 venv). One after the other: the comparison is on sim time, and each run has the machine to itself."""
+ROS 1 venv). One after the other, on the product's defaults."""
 import json
 import os
 import subprocess
@@ -14,11 +14,8 @@ import sys
 from conftest import ros1_command
 from tutorial_controller.lab import step_compare
 
-# Every control step must come (a step skipped on a busy machine bends that run's trajectory: on a slow
-# machine under the suite one step's RMS reached 0.022 rad at 1 kHz). rclpy takes /clock one message at a
-# time (docs/benchmarks.md); 200 Hz keeps every 100 Hz step, on both sides. At half real time a goal in
-# transit costs the least sim time.
-RTF, HOLD_S, CLOCK_RATE = 0.5, 5.0, 200
+# The product's defaults: real time, a 1 kHz /clock, on both sides.
+RTF, HOLD_S, CLOCK_RATE = 1.0, 5.0, 1000
 
 
 def test_pid_steps_match_the_ros1_port(logs):

@@ -18,6 +18,7 @@ from tutorial_controller.lab.processes import Running, start_launch, wait_until
 from tutorial_controller.resources import package_file
 
 SWITCHES, IDLE_S, GOAL_S = 40, 20.0, 60.0
+RATE_HZ = 100.0   # the servers' default control rate
 
 
 def ros1_side(switches=SWITCHES, idle_s=IDLE_S, goal_s=GOAL_S):
@@ -47,7 +48,10 @@ def ros1_side(switches=SWITCHES, idle_s=IDLE_S, goal_s=GOAL_S):
         feedback.close()
         cmd_pos.unregister()
     periods = [b - a for a, b in zip(stamps, stamps[1:])]
-    return {'switch_latency': summary_ms(latencies), 'server_step_period_goal_held': summary_ms(periods),
+    span_periods = int(round((stamps[-1] - stamps[0]) * RATE_HZ)) + 1 if len(stamps) > 1 else None
+    kept = round(100.0 * min(len(stamps), span_periods) / span_periods, 2) if span_periods else None
+    return {'server_steps_kept_percent_goal_held': kept,
+            'switch_latency': summary_ms(latencies), 'server_step_period_goal_held': summary_ms(periods),
             'server_steps_per_s_goal_held': round(len(stamps) / goal_s, 1),
             'server_cpu_percent_no_goal': round(100 * idle_cpu, 2), 'server_cpu_percent_goal_held': round(100 * goal_cpu, 2),
             'server_rss_mb_start': round(rss0 / 2 ** 20, 3), 'server_rss_mb_end': round(rss1 / 2 ** 20, 3),
@@ -80,4 +84,7 @@ def run():
         'cpu_no_goal': ratio(ros1['server_cpu_percent_no_goal'], ros2_figures['server_cpu_percent_no_goal']),
         'cpu_goal_held': ratio(ros1['server_cpu_percent_goal_held'], ros2_figures['server_cpu_percent_goal_held']),
         'rss_end': ratio(ros1['server_rss_mb_end'], ros2_figures['server_rss_mb_end'])}
-    return {'ros1': ros1, 'ros2': ros2_figures, 'ratio_ros2_to_ros1': ratios}
+    targets = {   # ROS 2 at or under the chapter's C++ original, measured against the same ROS 1 port
+        'cpu_no_goal_at_most': 2.4, 'cpu_goal_held_at_most': 1.7, 'switch_latency_median_at_most': 2.0}
+    return {'ros1': ros1, 'ros2': ros2_figures, 'ratio_ros2_to_ros1': ratios, 'ratio_targets': targets,
+            'load_average_1min_at_end': round(os.getloadavg()[0], 2)}

@@ -32,9 +32,30 @@ def proc_rss_mb(pid):
     return None
 
 
+RATE_HZ = 100.0   # the server's default control rate
+
+
+def steps_kept_percent(step_walls, readings, period_ns):
+    """% of the control periods of ROS time between the first and the last step that had a step: the steps'
+    wall send times put on ROS time by the encoder readings sent nearest before each (ROS time runs at real
+    time between two readings, 10 ms apart)."""
+    if len(step_walls) < 2 or not readings:
+        return None
+    import bisect
+    walls = [w for w, _ in readings]
+
+    def ros_of(wall):
+        k = max(0, bisect.bisect_right(walls, wall) - 1)
+        return readings[k][1] + (wall - walls[k])
+    span = ros_of(step_walls[-1]) - ros_of(step_walls[0])
+    periods = int(round(span / period_ns)) + 1
+    return round(100.0 * min(len(step_walls), periods) / periods, 2)
+
+
 def run(switches, idle_s, goal_s, log_dir=None):
     import rclpy
     from geometry_msgs.msg import Vector3
+    from sensor_msgs.msg import JointState
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from std_msgs.msg import Float64
     from tutorial_controller.ros2 import launch as ros2_launch, qos
@@ -49,6 +70,13 @@ def run(switches, idle_s, goal_s, log_dir=None):
             errors.append((time.perf_counter(), info['source_timestamp'], m.x))
     node.create_subscription(Vector3, '/control/error', on_error, QoSProfile(depth=10000,
                                                                             reliability=ReliabilityPolicy.RELIABLE))
+    encoder = []   # (wall ns the simulator sent it, its ROS ns): the ROS time of the server's steps
+
+    def on_encoder(m, info):
+        with lock:
+            encoder.append((info['source_timestamp'], m.header.stamp.sec * 1000000000 + m.header.stamp.nanosec))
+    node.create_subscription(JointState, '/sensor/encoder/servo', on_encoder,
+                             QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
     cmd_pos = node.create_publisher(Float64, '/cmd_pos', qos.commands())
     spinner = Spinner(node)
     values = ros2_launch.arguments('tutorial', ['real_time_factor:=1', 'output:=log'])
@@ -82,13 +110,15 @@ def run(switches, idle_s, goal_s, log_dir=None):
         rss1 = proc_rss_mb(server)
         with lock:
             stamps = sorted(source for _, source, _ in errors if source >= since)
+            readings = list(encoder)
     finally:
         launch.stop()
         spinner.stop(timeout=2.0)
         node.destroy_node()
         rclpy.try_shutdown()
     periods = [(b - a) * 1e-9 for a, b in zip(stamps, stamps[1:])]
-    return {'switch_latency': summary_ms(latencies), 'server_step_period_goal_held': summary_ms(periods),
+    return {'server_steps_kept_percent_goal_held': steps_kept_percent(stamps, readings, 1e9 / RATE_HZ),
+            'switch_latency': summary_ms(latencies), 'server_step_period_goal_held': summary_ms(periods),
             'server_steps_per_s_goal_held': round(len(stamps) / goal_s, 1),
             'server_cpu_percent_no_goal': round(100 * idle_cpu, 2), 'server_cpu_percent_goal_held': round(100 * goal_cpu, 2),
             'server_rss_mb_start': round(rss0, 3), 'server_rss_mb_end': round(rss1, 3),

@@ -7,8 +7,8 @@ client node's whole ``main()``: ``goal_from(msg)`` gives (goal, None) or (None, 
 become a goal), ``feedback_text(feedback)`` the feedback line. As actionlib's SimpleActionClient does, the
 client follows its newest goal only: a goal replaced by a newer one says nothing more.
 
-It keeps up with its topic, or skips to the newest set-point: the topic's reader keeps the newest message
-only, and one goal request is in flight at a time; a message that comes while one is unanswered waits (only
+It keeps up with its topic, or skips to the newest set-point: every message is looked at (a refused one is
+said), and one goal request is in flight at a time; a goal that comes while one is unanswered waits (only
 the newest), and goes out when the answer comes, preempting at the server the goal just answered. So after
 a burst the server runs the burst's last set-point within a request's round trip, never a backlog of stale
 ones. The action's services keep every request and answer (``qos.action_client_qos``), and before its
@@ -52,6 +52,9 @@ SERVER_WAIT_S = 5.0   # wall s between the "still waiting" lines
 # has matched the client's writer is lost (the client's server_is_ready sees its own side of the match only).
 # Sent again it is a new goal, which replaces the first at the server if that one comes after all.
 ANSWER_WAIT_S = 2.0
+# Messages of the topic kept unread: every one is looked at (a refused one is said), a burst costs no goal
+# request each (one is in flight at a time, the newest waits).
+TOPIC_DEPTH = 100
 HANDSHAKE_WAIT_S = 0.25   # wall s for each handshake's answer
 HANDSHAKE_TRIES = 40
 
@@ -123,7 +126,7 @@ class Ros2TopicGoalClient(object):
             self._logger.info('%s still waiting for action server %s' % (self.node.get_name(), self._action_name))
         self._logger.info('%s Got a Server...' % self.node.get_name())
         self._subscription = self.node.create_subscription(
-            self._msg_class, self._topic, self._on_message, QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+            self._msg_class, self._topic, self._on_message, QoSProfile(depth=TOPIC_DEPTH, reliability=ReliabilityPolicy.RELIABLE))
         return True
 
     # --- the executor's thread: send, and hand the lines over ----------------------------------------
