@@ -248,6 +248,46 @@ MUTANTS = [
            'if last is None or now - last >= self.period:',
            ['test/unit/test_control_timing.py'], 'after a simulator restart the feedback line waits for the old '
            'ROS time to come again'),
+    # --- ROS 2 (test/ros2/ under tools/ros2_env.sh) ---------------------------------------------------
+    Mutant('ros2-bad-goal-accepted', SRC + 'ros2/control_server.py',
+           "        if problem:\n            self._lines.line('rejected', True,",
+           "        if False:\n            self._lines.line('rejected', True,",
+           ['test/ros2/test_servo_server.py'], 'the rclpy goal callback accepts a goal its controller refuses'),
+    Mutant('ros2-action-services-shallow', SRC + 'ros2/control_server.py',
+           "cancel_callback=self._on_cancel, **qos.action_server_qos())",
+           "cancel_callback=self._on_cancel)",
+           ['test/ros2/test_goal_storm.py'], "the action server's services at rclpy's default depth: a goal storm "
+           'loses requests and answers'),
+    Mutant('ros2-preempted-canceled', SRC + 'ros2/control_server.py',
+           "            elif outcome is Outcome.CANCELED and handle.is_cancel_requested:\n                handle.canceled()\n"
+           "            else:",
+           "            elif outcome is Outcome.CANCELED and handle.is_cancel_requested:\n                handle.canceled()\n"
+           "            elif outcome is Outcome.PREEMPTED:\n                handle.succeed()\n            else:",
+           ['test/ros2/test_fuzzy_server.py'], 'a goal preempted by a newer one ends SUCCEEDED, not ABORTED'),
+    Mutant('ros2-clock-jump-missed', SRC + 'control/pulled_waiter.py',
+           "                if self._jumps.observe(now):\n                    self._jump = now\n",
+           "                self._jumps.observe(now)\n",
+           ['test/unit/test_pulled_waiter.py', 'test/ros2/test_servo_restart.py'],
+           'the pulled /clock waiter misses a jump back: a simulator restart does not end the goal'),
+    Mutant('ros2-clock-wake-lost', SRC + 'ros2/clock_feed.py',
+           "    def trigger(self):\n        self._guard.trigger()\n",
+           "    def trigger(self):\n        pass\n",
+           ['test/ros2/test_servo_server.py'], "a wake-up (a goal, a cancel) does not interrupt the control thread's "
+           '/clock wait on the tuned path'),
+    Mutant('ros2-client-stale-setpoint', SRC + 'ros2/goal_client.py',
+           "        if self._waiting is not None:   # a newer set-point came meanwhile: it preempts this goal\n",
+           "        if False:\n",
+           ['test/ros2/test_goal_storm.py'], "the chapter's client drops the set-point that came while a request "
+           'was in flight: the burst ends on an older one'),
+    Mutant('ros2-param-change-unchecked', SRC + 'ros2/params.py',
+           "            spec.convert(_plain(parameter.value))\n",
+           "            pass\n",
+           ['test/ros2/test_servo_server.py'], "a live parameter change is not judged by its spec (kp = -1 taken)"),
+    Mutant('ros2-sensor-reader-reliable', SRC + 'ros2/qos.py',
+           "    return QoSProfile(depth=depth, reliability=ReliabilityPolicy.BEST_EFFORT)",
+           "    return QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)",
+           ['test/ros2/test_sensor_qos.py'], "the servers' sensor readers reliable: a best-effort (sensor-data) "
+           'publisher never connects'),
 ]
 
 
@@ -292,6 +332,13 @@ def run_tests(tests, env, log_dir, label):
         log = os.path.join(log_dir, '%s.%s.log' % (label, os.path.basename(test)))
         if test.endswith('.test'):
             rc = run(['bash', os.path.join(SCRATCH, 'tools', 'run_tests.sh'), test], env=env, log=log)
+        elif test.startswith('test/ros2/'):   # the checkout's ROS 2 venv and interfaces (no sources in them)
+            ros2_env = dict(env, ROS2_VENV=os.environ.get('ROS2_VENV', os.path.join(ROOT, '.venv-ros2')),
+                            ROS2_WS=os.environ.get('ROS2_WS', os.path.join(ROOT, '.ws-ros2')))
+            rc = run([os.path.join(SCRATCH, 'tools', 'ros2_env.sh'), 'python', '-m', 'pytest', '-x', '-q',
+                      '-p', 'no:cacheprovider', os.path.join(SCRATCH, test)], env=ros2_env, cwd=SCRATCH, log=log)
+            if rc == 5:
+                sys.exit('mutants: %s collected no tests (log: %s)' % (test, log))
         else:
             rc = run([os.path.join(SCRATCH, 'tools', 'env.sh'), 'python', '-m', 'pytest', '-x', '-q',
                       '-p', 'no:cacheprovider', os.path.join(SCRATCH, test)], env=env, cwd=SCRATCH, log=log)
