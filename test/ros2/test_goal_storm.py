@@ -62,9 +62,9 @@ def storm(rig, cmd_pos):
     finally:
         timer.cancel()
     reports = []
-    for process in clients:
-        out, _ = process.communicate(timeout=PATIENCE_S * 3)
-        assert process.returncode == 0, out
+    for process in clients:   # read through the pipe's buffer, which 'sent' was read from
+        assert process.wait(timeout=PATIENCE_S * 3) == 0
+        out = process.stdout.read()
         reports.append(json.loads(out.strip().splitlines()[-1]))
     return reports, state['k']
 
