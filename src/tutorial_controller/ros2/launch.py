@@ -13,10 +13,15 @@ after ``STOP_S``)::
 
 ``output:=screen`` (the default) leaves the nodes' output on this terminal; ``output:=log`` writes each to
 ``$ROS_LOG_DIR/launch/<node>-<time>.log`` (``~/.ros/log`` by default). The launch files' arguments that need
-a package with no wheel on PyPI (``rviz``, ``record``, ``dashboard``) or rospy (``transport_tuning``, the
+a package with no wheel on PyPI (``rviz``, ``dashboard``) or rospy (``transport_tuning``, the
 respawns) are refused with a line saying so. The AIR-2 nodes get config/air2.yaml and
 config/air2_control.yaml as parameters, as the launch files load them. The launcher exits when every node
 has ended, with the first non-zero exit status of a node (0 after a stop).
+
+``record:=true`` records the launch file's ``rosbag record`` topics by their ROS 2 names
+(``record.topics``) with the node ``recorder`` (``ros2.recorder``) into the rosbag2 folder ``bag:=`` (MCAP
+storage; a ``.bag`` ending of the ROS 1 default is dropped: ``~/.ros/tutorial_pid``); an existing folder is
+refused before anything starts, as ``ros2 bag record`` refuses it.
 """
 import collections
 import os
@@ -30,6 +35,7 @@ import time
 import yaml
 from xml.etree import ElementTree
 
+from tutorial_controller.record.topics import ros2_topics
 from tutorial_controller.resources import package_file
 
 
@@ -37,8 +43,7 @@ STOP_S = 5.0   # wall s a node has to end after SIGINT
 Node = collections.namedtuple('Node', 'name module args params namespace remaps')
 Node.__new__.__defaults__ = ({},)
 # arguments of the ROS 1 launch files that need what ROS 2 on PyPI does not have
-ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'record': 'rosbag has no wheel on PyPI',
-             'bag': 'rosbag has no wheel on PyPI', 'dashboard': 'the dashboard is a rospy node',
+ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'dashboard': 'the dashboard is a rospy node',
              'port': 'the dashboard is a rospy node', 'bind': 'the dashboard is a rospy node',
              'token': 'the dashboard is a rospy node', 'transport_tuning': 'the tuning is rospy\'s',
              'server_respawn': 'no respawn on ROS 2 here', 'sim_respawn': 'no respawn on ROS 2 here'}
@@ -84,11 +89,30 @@ def _servo(kind, launch_file, a):
         server.update(definition=os.path.abspath(a['definition']) if a['definition'] else '',
                       out_of_range=a['out_of_range'])
     name = {'pid': 'Tutorial', 'fuzzy': 'Fuzzy'}[kind]
-    nodes = [Node('servo_sim', 'tutorial_controller.ros2.servo.sim_node', [], sim, None),
+    nodes = _recorder(launch_file, a) + [Node('servo_sim', 'tutorial_controller.ros2.servo.sim_node', [], sim, None),
              Node(name + 'Server', 'tutorial_controller.ros2.servo.server', [kind], server, None)]
     if a['client'] == 'true':
         nodes.append(Node(name + 'Client', 'tutorial_controller.ros2.servo.client', [kind], {}, None))
     return nodes
+
+
+def bag_folder(value):
+    """The rosbag2 folder of a ``bag:=`` value (a ROS 1 bag's ``.bag`` ending dropped), absolute; LaunchError
+    when it is there already."""
+    folder = os.path.abspath(os.path.expanduser(value[:-len('.bag')] if value.endswith('.bag') else value))
+    if os.path.exists(folder):
+        raise LaunchError('bag %s exists: remove it or give another bag:=' % folder)
+    return folder
+
+
+def _recorder(launch_file, a):
+    """The recorder node first (so that it hears the others from their start) when ``record:=true``."""
+    record, bag = a['record'] == 'true', a['bag']
+    if not record:
+        return []
+    params = {'bag': bag_folder(bag), 'topics': ' '.join(ros2_topics(launch_file)),
+              'use_sim_time': a['use_sim_time']}
+    return [Node('recorder', 'tutorial_controller.ros2.recorder', [], params, None)]
 
 
 def _flat_yaml(*names):
@@ -239,13 +263,14 @@ def main(argv=None):
         return 0
     try:
         values = arguments(scenario, words)
+        nodes = SCENARIOS[scenario][2](values)
     except LaunchError as error:
         print('launch: %s' % error, file=sys.stderr)
         return 2
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    launch = Launch(SCENARIOS[scenario][2](values), values['output'])
+    launch = Launch(nodes, values['output'])
     print('launch: %s: %s' % (scenario, ', '.join('%s (pid %d)' % (name, p.pid) for name, p in launch.processes)),
           file=sys.stderr)
     while not stop.wait(0.2) and launch.running():
