@@ -15,7 +15,6 @@ counts go into the bag's metadata, the bag is closed, and one line says what was
 :ROS Parameters:
     ``use_sim_time`` (bool, false): ROS 2's own switch; true stamps the messages with /clock's time.
 """
-import importlib
 import sys
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -26,6 +25,7 @@ from tutorial_controller.record.definitions import message_definition, typestore
 from tutorial_controller.record.settings import PARAMS
 from tutorial_controller.ros2.node import (STOP, bad_parameter, exit_now, finish, spin_in_background, start,
                                            wait_until_stopped)
+from tutorial_controller.ros2.message_types import message_class, type_hash_text
 from tutorial_controller.ros2.params import declare
 
 if __doc__:   # absent under python -OO
@@ -34,22 +34,6 @@ if __doc__:   # absent under python -OO
 LOOK_PERIOD_S = 0.5     # wall s between two looks at the graph for topics not subscribed yet
 STOP_DEADLINE_S = 4.0   # wall s from the stop signal to the exit, at the latest (the queue written first; within the launcher's STOP_S)
 HISTORY = 1000          # messages a reader keeps while its executor is busy
-
-
-def message_class(typename):
-    """The Python class of ``pkg/msg/Name`` or ``pkg/action/<Action>_<Part>``."""
-    package, kind, name = typename.split('/')
-    module = importlib.import_module('%s.%s' % (package, kind))
-    if kind == 'action':
-        action, _, part = name.rpartition('_')
-        return getattr(getattr(module, action).Impl, part)
-    return getattr(module, name)
-
-
-def type_hash_text(info):
-    value = getattr(info, 'topic_type_hash', None)
-    text = str(value) if value is not None else ''
-    return text if text.startswith('RIHS01_') else ''
 
 
 class Recorder(object):
