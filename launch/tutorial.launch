@@ -25,6 +25,10 @@
   <arg name="port" default="8080" doc="dashboard: TCP port (0: any free one; the node sets ~url)"/>
   <arg name="bind" default="127.0.0.1" doc="dashboard: address to listen on (wider than loopback: the page needs a token)"/>
   <arg name="token" default="" doc="dashboard: the token its page needs (at least 8 characters); empty: none on loopback, a random one printed to the log when bound wider"/>
+  <arg name="foxglove" default="false" doc="start the Foxglove WebSocket server (node foxglove_bridge) for Foxglove on ws://localhost:foxglove_port"/>
+  <arg name="foxglove_port" default="8765" doc="foxglove: TCP port (0: any free one; the node logs it)"/>
+  <arg name="foxglove_bind" default="127.0.0.1" doc="foxglove: address to listen on (wider than loopback needs allow_remote: the protocol has no authentication)"/>
+  <arg name="allow_remote" default="false" doc="foxglove: listen on a foxglove_bind wider than loopback anyway"/>
 
   <include file="$(find tutorial_controller)/launch/servo_sim.launch">
     <arg name="transport_tuning" value="$(arg transport_tuning)"/>
@@ -60,5 +64,12 @@
     <param name="port" value="$(arg port)"/>
     <param name="bind" value="$(arg bind)"/>
     <param name="token" type="str" value="$(arg token)"/>
+  </node>
+
+  <node if="$(arg foxglove)" pkg="tutorial_controller" type="foxglove_bridge" name="foxglove_bridge" output="$(arg output)">
+    <param name="controller" value="pid"/>
+    <param name="port" value="$(arg foxglove_port)"/>
+    <param name="bind" value="$(arg foxglove_bind)"/>
+    <param name="allow_remote" value="$(arg allow_remote)"/>
   </node>
 </launch>

@@ -36,6 +36,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.ros1.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
     'tutorial_controller.ros1.dashboard.node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.foxglove_bridge': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
 MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')

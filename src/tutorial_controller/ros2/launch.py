@@ -21,7 +21,9 @@ has ended, with the first non-zero exit status of a node (0 after a stop).
 ``record:=true`` records the launch file's ``rosbag record`` topics by their ROS 2 names
 (``record.topics``) with the node ``recorder`` (``ros2.recorder``) into the rosbag2 folder ``bag:=`` (MCAP
 storage; a ``.bag`` ending of the ROS 1 default is dropped: ``~/.ros/tutorial_pid``); an existing folder is
-refused before anything starts, as ``ros2 bag record`` refuses it.
+refused before anything starts, as ``ros2 bag record`` refuses it. ``foxglove:=true`` adds the Foxglove
+WebSocket server (``ros2.foxglove_bridge``) on ``foxglove_bind:=``/``foxglove_port:=``
+(127.0.0.1:8765; wider only with ``allow_remote:=true``).
 """
 import collections
 import os
@@ -93,7 +95,7 @@ def _servo(kind, launch_file, a):
              Node(name + 'Server', 'tutorial_controller.ros2.servo.server', [kind], server, None)]
     if a['client'] == 'true':
         nodes.append(Node(name + 'Client', 'tutorial_controller.ros2.servo.client', [kind], {}, None))
-    return nodes
+    return nodes + _foxglove(kind, a, None)
 
 
 def bag_folder(value):
@@ -113,6 +115,15 @@ def _recorder(launch_file, a):
     params = {'bag': bag_folder(bag), 'topics': ' '.join(ros2_topics(launch_file)),
               'use_sim_time': a['use_sim_time']}
     return [Node('recorder', 'tutorial_controller.ros2.recorder', [], params, None)]
+
+
+def _foxglove(controller, a, namespace):
+    """The Foxglove bridge (``ros2.foxglove_bridge``) when ``foxglove:=true``."""
+    params = {'controller': controller, 'port': a['foxglove_port'], 'bind': a['foxglove_bind'],
+              'allow_remote': a['allow_remote'], 'use_sim_time': a['use_sim_time']}
+    if a['foxglove'] != 'true':
+        return []
+    return [Node('foxglove_bridge', 'tutorial_controller.ros2.foxglove_bridge', [], params, namespace)]
 
 
 def _flat_yaml(*names):
@@ -140,7 +151,7 @@ def _air2(a):
              Node('air2_server', 'tutorial_controller.ros2.air2.server', [], server, ns, {'imu': a['imu_topic']})]
     if a['client'] == 'true':
         nodes.append(Node('air2_client', 'tutorial_controller.ros2.air2.client', [], {}, ns))
-    return nodes
+    return nodes + _foxglove('air2', a, ns)
 
 
 class LaunchError(ValueError):
