@@ -49,6 +49,11 @@ def listening(topic, publisher_topic):
 
 def sends_to_me(node, topic):
     """True once ``node`` holds a live outbound connection on ``topic`` to this node (its getBusInfo)."""
+    return sends_to(node, topic, rospy.get_name())
+
+
+def sends_to(node, topic, destination):
+    """True once ``node`` holds a live outbound connection on ``topic`` to the node ``destination``."""
     import xmlrpc.client
     import rosgraph
     me = rospy.get_name()
@@ -57,7 +62,7 @@ def sends_to_me(node, topic):
         code, _, connections = xmlrpc.client.ServerProxy(uri).getBusInfo(me)
     except Exception:
         return False
-    return code == 1 and any(c[1] == me and c[2] == 'o' and c[4] == topic and c[5] for c in connections)
+    return code == 1 and any(c[1] == destination and c[2] == 'o' and c[4] == topic and c[5] for c in connections)
 
 
 def publishers_send_to_me(topic):

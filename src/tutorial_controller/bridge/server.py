@@ -75,9 +75,6 @@ class FoxgloveServer(object):
         self._channels[topic] = foxglove.Channel(topic, schema=schema, message_encoding=message_encoding,
                                                  context=self.context)
 
-    def has_channel(self, topic):
-        return topic in self._channels
-
     def log(self, topic, data, stamp_ns):
         self._channels[topic].log(bytes(data), log_time=int(stamp_ns))
 

@@ -4,9 +4,11 @@
     roslaunch tutorial_controller tutorial.launch foxglove:=true
     rosrun tutorial_controller foxglove_bridge _controller:=air2 __ns:=air2
 
-The channels are ``bridge.channels``' topics, each advertised at its first message with the
-``ros1msg`` schema its publisher sent (the connection header's definition) and its ROS 1 serialized
-messages passed on as they came (``rospy.AnyMsg``: nothing is decoded on the way). A client may publish only
+The channels are ``bridge.channels``' topics, each advertised as the bridge subscribes, with the ``ros1msg``
+schema of its type known in advance (``channels.ros1_types``: the generated class's full definition), so
+that a client sees a goal's topics before the first goal; its ROS 1 serialized messages are passed on as
+they came (``rospy.AnyMsg``: nothing is decoded on the way), stamped with ROS time (the simulator's /clock
+under ``use_sim_time``). A client may publish only
 ``/cmd_pos`` (servo) or ``cmd_vel`` (AIR-2), ``json`` or ``ros1``, and only values the server's own
 limits take (its params, ``bridge.client_publish``); anything else gets an error status. The PID's
 ``kp``, ``ki``, ``kd`` are Foxglove parameters: judged by their specs, then set through the server's
@@ -15,6 +17,7 @@ dynamic_reconfigure, whose answer is given back. Bound wider than loopback it re
 
 :ROS Parameters:
 """
+import roslib.message
 import rospy
 from geometry_msgs.msg import Twist
 from std_msgs.msg import Float64
@@ -76,8 +79,16 @@ class Ros1FoxgloveBridge(object):
         self.foxglove = FoxgloveServer('tutorial_controller %s (ROS 1)' % self.controller, settings['bind'],
                                        settings['port'], self.topics, self._publish, 'ros1',
                                        {'ros1': self._decode}, gains, rospy.logwarn)
-        self.subscribers = [rospy.Subscriber(topic, rospy.AnyMsg, self._forward(rospy.resolve_name(topic)),
-                                             queue_size=10) for topic in channels.watched(self.controller, 1)]
+        self.subscribers = [self._watch(topic, typename) for topic, typename in channels.ros1_types(self.controller)]
+
+    def _watch(self, topic, typename):
+        """The channel of ``topic`` (advertised now, from its type) and the subscriber that feeds it."""
+        msg_class = roslib.message.get_message_class(typename)
+        if msg_class is None:
+            raise RuntimeError('%s: no ROS 1 message type %s on this machine' % (topic, typename))
+        name = rospy.resolve_name(topic)
+        self.foxglove.channel(name, msg_class._type, 'ros1msg', msg_class._full_text, 'ros1')
+        return rospy.Subscriber(topic, rospy.AnyMsg, self._forward(name), queue_size=10)
 
     def _decode(self, data):
         try:
@@ -97,9 +108,6 @@ class Ros1FoxgloveBridge(object):
         server = self.foxglove
 
         def on_message(msg):
-            if not server.has_channel(topic):
-                header = msg._connection_header
-                server.channel(topic, header['type'], 'ros1msg', header['message_definition'], 'ros1')
             server.log(topic, msg._buff, rospy.get_rostime().to_nsec())
         return on_message
 
