@@ -1,7 +1,8 @@
 """The dashboard's web server (tornado on 127.0.0.1, no master): the token refuses the page, its files and
 its WebSocket, and admits them with it (as argument, or as the cookie the admitted page sets); a page gets
 its side's opening messages and frames; requests are the side's table, rate-limited where it says so, a
-blocking one off the loop. The side is a real ``side.RobotPage`` on the pure models, its handlers recording."""
+blocking one off the loop; the WebSocket refuses a page of another origin. The server is the one both
+flavours' nodes run (``dashboard.server``). The side is a real ``side.RobotPage`` on the pure models, its handlers recording."""
 import ast
 import asyncio
 import json
@@ -12,7 +13,8 @@ import pytest
 import tornado.httpclient
 import tornado.websocket
 
-from tutorial_controller.ros1.dashboard import node
+from tutorial_controller.dashboard import server as web_server
+from tutorial_controller.dashboard.access import same_origin
 from tutorial_controller.dashboard.access import Access
 from tutorial_controller.dashboard.frames import FrameBuffer
 from tutorial_controller.dashboard.model import GoalLog
@@ -67,7 +69,7 @@ class Server(object):
 
     def __init__(self, access):
         self.side = RecordingSide()
-        self.dashboard = node.Dashboard(self.side, access, '127.0.0.1', 0)
+        self.dashboard = web_server.Dashboard(self.side, access, '127.0.0.1', 0)
         self.port = self.dashboard.listen()
         self.http = tornado.httpclient.AsyncHTTPClient()
 
@@ -224,10 +226,10 @@ def test_bound_wider_the_token_admits_the_page_whose_cookie_admits_its_files():
 
 def test_the_web_server_knows_sides_only_through_their_interface():
     """No isinstance and no controller names in the web server: what differs is behind ``side.RobotPage``."""
-    tree = ast.parse(open(os.path.splitext(node.__file__)[0] + '.py').read())
+    tree = ast.parse(open(os.path.splitext(web_server.__file__)[0] + '.py').read())
     server = [n for n in tree.body if getattr(n, 'name', None) in ('Dashboard', '_handlers')]
     assert len(server) == 2
-    names = set(node.SIDES)
+    names = set(web_server.CONTROLLERS)
     for part in server:
         for sub in ast.walk(part):
             assert not (isinstance(sub, ast.Name) and sub.id == 'isinstance'), 'isinstance in %s' % part.name
@@ -236,7 +238,32 @@ def test_the_web_server_knows_sides_only_through_their_interface():
 
 
 def test_every_controller_has_a_side():
-    spec = next(p for p in node.PARAMS if p.name == 'controller')
-    assert sorted(node.SIDES) == ['air2', 'fuzzy', 'pid']
+    from tutorial_controller.ros1.dashboard import node
+    spec = next(p for p in web_server.PARAMS if p.name == 'controller')
+    assert sorted(node.SIDES) == sorted(web_server.CONTROLLERS) == ['air2', 'fuzzy', 'pid']
     assert all(spec.check(name) is None for name in node.SIDES) and spec.check('pi') is not None
     assert all(callable(build) and server for build, server in node.SIDES.values())
+    assert node.PARAMS[:len(web_server.PARAMS)] == web_server.PARAMS
+
+
+def test_same_origin_is_the_host_the_socket_was_sent_to():
+    assert same_origin('http://localhost:8080', 'localhost:8080')
+    assert same_origin('http://LocalHost:8080', 'localhost:8080')
+    assert same_origin('https://robot.lan:8080', 'robot.lan:8080')
+    assert not same_origin('http://evil.example', 'localhost:8080')
+    assert not same_origin('http://localhost:8081', 'localhost:8080')   # another server on this machine
+    assert not same_origin('http://localhost:8080.evil.example', 'localhost:8080')
+    assert not same_origin('null', 'localhost:8080')                   # a sandboxed or file: page
+    assert not same_origin('http://localhost:8080', None)
+
+
+def test_the_socket_refuses_a_page_of_another_origin_and_takes_its_own():
+    async def test(server):
+        host = '127.0.0.1:%d' % server.port
+        for origin in ('http://evil.example', 'http://127.0.0.1:%d' % (server.port + 1), 'null'):
+            assert (await server.refused_socket(Origin=origin)) == 403, origin
+        assert server.side.held.calls == []
+        socket = await server.connect(Origin='http://' + host)
+        assert [m['type'] for m in await server.messages_until(socket, 'goals')] == ['hello', 'history', 'goals']
+        socket.close()
+    serve(LOOPBACK, test)

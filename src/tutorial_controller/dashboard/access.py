@@ -9,7 +9,7 @@ scripts and styles load), and is compared in constant time.
 """
 import hmac
 import secrets
-from urllib.parse import quote
+from urllib.parse import quote, urlsplit
 
 TOKEN_BYTES = 24     # random bytes of a generated token (32 URL-safe characters)
 TOKEN_MIN_CHARS = 8  # a given ~token shorter than this is refused: it would be guessed
@@ -82,3 +82,13 @@ def page_url(bind, port, hostname, token=None):
         host = '[%s]' % bind if ':' in bind else bind
     url = 'http://%s:%d/' % (host, port)
     return url + '?token=' + quote(token, safe='') if token else url
+
+
+def same_origin(origin, host):
+    """Whether a WebSocket's ``Origin`` header names the ``Host`` it was sent to (scheme aside), as a page
+    this dashboard served sends it; a page of another site sends its own. A client with no Origin (not a
+    browser: tornado asks only when one came) is judged by the token alone."""
+    if not host:
+        return False
+    netloc = urlsplit(origin).netloc.lower()
+    return bool(netloc) and netloc == host.lower()
