@@ -38,6 +38,7 @@ Dash.on('hello', (m) => {
   document.getElementById('title').textContent = `Servo: ${m.controller === 'pid' ? 'PID' : 'fuzzy'} controller, action ${m.action}`;
   document.getElementById('limits').textContent = `position limits [${Dash.fmt(m.limits[0], 3)}, ${Dash.fmt(m.limits[1], 3)}] rad`;
   document.getElementById('gains').hidden = !m.gains;
+  if (m.gains_via) document.getElementById('gains-via').textContent = m.gains_via;
   windowS = m.window;
   const select = document.getElementById('window');
   if (![...select.options].some((o) => Number(o.text) === windowS)) select.add(new Option(String(windowS)));

@@ -4,12 +4,13 @@ needed): the plot receives points; a goal sent from the page goes ACTIVE and the
 second goal preempts the first; kp changed on the page is what the server reports (and ``dynparam get``
 says); text, NaN, out-of-limits and a flood of clicks get a message and send nothing the server would
 reject; two tabs at once; a simulator restart shows the abort reason and the page keeps working; a
-dashboard that goes away shows as disconnected. Every check is judged by what the server published (its
+dashboard that goes away shows as disconnected; its WebSocket refuses a page of another origin. Every check is judged by what the server published (its
 goal, result and /control/error topics), the page by conditions waited for with generous timeouts."""
 import subprocess
 import threading
 import time
 import unittest
+from urllib.parse import urlsplit
 
 import rosnode
 import rospy
@@ -18,7 +19,7 @@ import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Vector3
 
-from dashboard_support import GOAL_STATE, Browser, dashboard_url, screenshot, wait_for
+from dashboard_support import GOAL_STATE, Browser, dashboard_url, screenshot, socket_outcome, wait_for
 from rostest_support import wait_until
 from servo_test_support import LogWatch, ServoProbe
 from tutorial_controller.msg import TutorialActionGoal, TutorialActionResult
@@ -76,6 +77,13 @@ class ServoPage(unittest.TestCase):
     def send(self, text):
         self.page.fill('#setpoint', text)
         self.page.click('#send')
+
+    def test_0_the_socket_refuses_a_page_of_another_origin(self):
+        port = urlsplit(self.url).port
+        socket = 'ws://127.0.0.1:%d/ws' % port
+        self.assertEqual(socket_outcome(socket, 'http://evil.example'), 403)
+        self.assertEqual(socket_outcome(socket, 'http://127.0.0.1:%d' % (port + 1)), 403)
+        self.assertEqual(socket_outcome(socket, 'http://127.0.0.1:%d' % port), 'open')
 
     def test_1_goal_active_plot_points_position_reached(self):
         self.assertNotIn('token', self.url, 'on loopback the page needs no token')

@@ -2,9 +2,14 @@
 Playwright's own download), headless, with a fresh profile; the dashboard's address from its ~url param;
 page conditions waited for with the test's own (wall-clock) patience, generous for a loaded machine.
 """
+import asyncio
+import json
 import os
+import threading
 
 import rospy
+import tornado.httpclient
+import tornado.websocket
 
 from rostest_support import wait_until
 from tutorial_controller.lab.dashboard_bench import HeadlessChromium
@@ -57,3 +62,23 @@ def wait_for(page, script, arg=None, timeout_ms=PATIENCE_MS):
 GOAL_STATE = '''([target, state, text]) => [...document.querySelectorAll('#goals tr')].some((row) =>
     row.cells[0].textContent === target && row.cells[1].textContent === state &&
     row.cells[2].textContent.includes(text))'''
+
+
+def socket_outcome(url, origin):
+    """'open' (the hello came) or the HTTP status that refused a WebSocket to ``url`` sent with ``origin``
+    as its Origin header (what a browser sends for a page of that origin)."""
+    async def attempt():
+        request = tornado.httpclient.HTTPRequest(url, headers={'Origin': origin})
+        try:
+            ws = await tornado.websocket.websocket_connect(request)
+        except tornado.httpclient.HTTPClientError as error:
+            return error.code
+        hello = json.loads(await ws.read_message())
+        ws.close()
+        return 'open' if hello['type'] == 'hello' else hello
+    # on a thread of its own: Playwright's sync API holds an event loop on this one
+    outcome = []
+    thread = threading.Thread(target=lambda: outcome.append(asyncio.run(asyncio.wait_for(attempt(), 30))))
+    thread.start()
+    thread.join(40)
+    return outcome[0] if outcome else 'no answer'

@@ -132,6 +132,7 @@ ROS2_NODES = {   # module -> {label of its block's section (None: the whole bloc
     'tutorial_controller.ros2.air2.client': {None: ros2_client_specs},
     'tutorial_controller.ros2.recorder': {None: lambda ns: ns['PARAMS']},
     'tutorial_controller.ros2.foxglove_bridge': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.dashboard.node': {None: lambda ns: ns['PARAMS']},
 }
 
 

@@ -10,6 +10,10 @@ from tutorial_controller.air2.unrolled import unroll
 from tutorial_controller.dashboard.step_metrics import step_metrics
 
 TERMINAL = ('PREEMPTED', 'SUCCEEDED', 'ABORTED', 'REJECTED', 'RECALLED', 'LOST')
+# a ROS 2 goal status (action_msgs/GoalStatus) by the name the page shows for its ROS 1 counterpart:
+# ACCEPTED is PENDING, EXECUTING ACTIVE, CANCELING PREEMPTING, CANCELED PREEMPTED
+ROS2_STATE_NAMES = {0: 'UNKNOWN', 1: 'PENDING', 2: 'ACTIVE', 3: 'PREEMPTING', 4: 'SUCCEEDED', 5: 'PREEMPTED',
+                    6: 'ABORTED'}
 
 
 class GoalLog(object):

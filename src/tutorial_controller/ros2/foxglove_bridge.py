@@ -23,8 +23,6 @@ import sys
 import threading
 
 from geometry_msgs.msg import Twist
-from rclpy.parameter import Parameter, parameter_value_to_python
-from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from std_msgs.msg import Float64
@@ -41,41 +39,15 @@ from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.message_types import fields, message_class
 from tutorial_controller.ros2.node import bad_parameter, exit_now, finish, spin_in_background, start, wait_until_stopped
 from tutorial_controller.ros2.params import declare
+from tutorial_controller.ros2.server_parameters import ServerParameters
 from tutorial_controller.servo.pid_params import GAINS
 
 if __doc__:   # absent under python -OO
     __doc__ += documented(PARAMS)
 
 LOOK_PERIOD_S = 0.5       # wall s between two looks at the graph for topics not advertised yet
-SERVER_ANSWER_S = 5.0     # wall s a parameter request to the server may take
 SERVO_LIMITS = ('position_limits',)
 AIR2_LIMITS = ('linear_threshold', 'angular_threshold', 'max_linear_speed', 'max_angular_speed')
-
-
-class ServerParameters(object):
-    """The controller's parameters through its parameter services (blocking calls: off the executor)."""
-
-    def __init__(self, node, server):
-        self.server = server
-        self.client = AsyncParameterClient(node, server)
-
-    def _wait(self, future):
-        done = threading.Event()
-        future.add_done_callback(lambda _: done.set())
-        if not done.wait(SERVER_ANSWER_S):
-            raise InputError('the server %s did not answer within %g s' % (self.server, SERVER_ANSWER_S))
-        return future.result()
-
-    def get(self, names):
-        if not self.client.services_are_ready():
-            raise InputError('the server %s is not up (no parameter services)' % self.server)
-        values = self._wait(self.client.get_parameters(list(names))).values
-        return {name: parameter_value_to_python(value) for name, value in zip(names, values)}
-
-    def set(self, name, value):
-        """None when the server took it, else its reason."""
-        results = self._wait(self.client.set_parameters([Parameter(name, value=float(value))])).results
-        return None if results[0].successful else '%s refused by %s: %s' % (name, self.server, results[0].reason)
 
 
 class Gains(object):

@@ -13,8 +13,8 @@ after ``STOP_S``)::
 
 ``output:=screen`` (the default) leaves the nodes' output on this terminal; ``output:=log`` writes each to
 ``$ROS_LOG_DIR/launch/<node>-<time>.log`` (``~/.ros/log`` by default). The launch files' arguments that need
-a package with no wheel on PyPI (``rviz``, ``dashboard``) or rospy (``transport_tuning``, the
-respawns) are refused with a line saying so. The AIR-2 nodes get config/air2.yaml and
+a package with no wheel on PyPI (``rviz``) or rospy (``transport_tuning``, the respawns) are refused
+with a line saying so. The AIR-2 nodes get config/air2.yaml and
 config/air2_control.yaml as parameters, as the launch files load them. The launcher exits when every node
 has ended, with the first non-zero exit status of a node (0 after a stop).
 
@@ -23,7 +23,8 @@ has ended, with the first non-zero exit status of a node (0 after a stop).
 storage; a ``.bag`` ending of the ROS 1 default is dropped: ``~/.ros/tutorial_pid``); an existing folder is
 refused before anything starts, as ``ros2 bag record`` refuses it. ``foxglove:=true`` adds the Foxglove
 WebSocket server (``ros2.foxglove_bridge``) on ``foxglove_bind:=``/``foxglove_port:=``
-(127.0.0.1:8765; wider only with ``allow_remote:=true``).
+(127.0.0.1:8765; wider only with ``allow_remote:=true``). ``dashboard:=true`` adds the browser dashboard
+(``ros2.dashboard.node``) on ``bind:=``/``port:=`` (127.0.0.1:8080; wider needs the token, ``token:=``).
 """
 import collections
 import os
@@ -45,9 +46,7 @@ STOP_S = 5.0   # wall s a node has to end after SIGINT
 Node = collections.namedtuple('Node', 'name module args params namespace remaps')
 Node.__new__.__defaults__ = ({},)
 # arguments of the ROS 1 launch files that need what ROS 2 on PyPI does not have
-ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'dashboard': 'the dashboard is a rospy node',
-             'port': 'the dashboard is a rospy node', 'bind': 'the dashboard is a rospy node',
-             'token': 'the dashboard is a rospy node', 'transport_tuning': 'the tuning is rospy\'s',
+ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'transport_tuning': 'the tuning is rospy\'s',
              'server_respawn': 'no respawn on ROS 2 here', 'sim_respawn': 'no respawn on ROS 2 here'}
 
 PACKAGE_DIR = re.compile(r'\$\(find tutorial_controller\)')
@@ -95,7 +94,7 @@ def _servo(kind, launch_file, a):
              Node(name + 'Server', 'tutorial_controller.ros2.servo.server', [kind], server, None)]
     if a['client'] == 'true':
         nodes.append(Node(name + 'Client', 'tutorial_controller.ros2.servo.client', [kind], {}, None))
-    return nodes + _foxglove(kind, a, None)
+    return nodes + _foxglove(kind, a, None) + _dashboard(kind, a, None)
 
 
 def bag_folder(value):
@@ -126,6 +125,15 @@ def _foxglove(controller, a, namespace):
     return [Node('foxglove_bridge', 'tutorial_controller.ros2.foxglove_bridge', [], params, namespace)]
 
 
+def _dashboard(controller, a, namespace):
+    """The browser dashboard (``ros2.dashboard.node``) when ``dashboard:=true``."""
+    params = {'controller': controller, 'port': a['port'], 'bind': a['bind'], 'token': a['token'],
+              'use_sim_time': a['use_sim_time']}
+    if a['dashboard'] != 'true':
+        return []
+    return [Node('dashboard', 'tutorial_controller.ros2.dashboard.node', [], params, namespace)]
+
+
 def _flat_yaml(*names):
     """The scalar and list entries of config files (a mapping, such as the AIR-2 gains, stays the node's
     default, which is the same file's)."""
@@ -151,7 +159,7 @@ def _air2(a):
              Node('air2_server', 'tutorial_controller.ros2.air2.server', [], server, ns, {'imu': a['imu_topic']})]
     if a['client'] == 'true':
         nodes.append(Node('air2_client', 'tutorial_controller.ros2.air2.client', [], {}, ns))
-    return nodes + _foxglove('air2', a, ns)
+    return nodes + _foxglove('air2', a, ns) + _dashboard('air2', a, ns)
 
 
 class LaunchError(ValueError):
