@@ -7,6 +7,14 @@ file headless on sim time, sends its setpoints on ``/cmd_pos``, records ``/contr
 ``output/demo/`` of the checkout, printing a table of rise time, overshoot, settling time and
 steady-state error per step. Exit status 0 only when every step converged (``converged``).
 
+``--record DIR`` records each live run into ``DIR/<label>.bag`` as well (the launch file's ``record:=true``);
+``--bag BAG label`` makes the same figures from a recorded run instead of a live one (a ROS 1 bag, or a
+rosbag2 folder of the ROS 2 launcher's ``record:=true``; ``lab.bag_runs``), ``/control/error`` timed by its
+receipt in ROS time as the live recorder times it::
+
+    tools/env.sh python -m tutorial_controller.lab.demo --record /tmp/runs pid
+    tools/env.sh python -m tutorial_controller.lab.demo --bag /tmp/runs/pid.bag --out /tmp/from_bag pid
+
 Other experiments plug in by appending to ``EXPERIMENTS`` (label, launch file, setpoints, hold s).
 """
 import argparse
@@ -68,13 +76,14 @@ def plot(samples, title, path):
     plt.close(fig)
 
 
-def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_time_factor=1.0):
-    """Runs one experiment (see the module docstring) in an initialised RosSession; returns its report."""
+def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_time_factor=1.0, bag=None):
+    """Runs one experiment (see the module docstring) in an initialised RosSession, recording the bag
+    ``bag`` too when given; returns its report."""
     import rospy
     from std_msgs.msg import Float64
-    from tutorial_controller.dashboard.step_metrics import format_table, split_steps, step_metrics
     rtf = real_time_factor if real_time_factor > 0 else 50.0   # for the driver's patience only
-    launch = start_launch(launch_file, real_time_factor='%g' % real_time_factor)
+    record = {'record': 'true', 'bag': os.path.abspath(bag)} if bag else {}
+    launch = start_launch(launch_file, real_time_factor='%g' % real_time_factor, **record)
     recorder = ErrorRecorder()
     encoder = EncoderWatch()
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
@@ -100,21 +109,41 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
     samples = recorder.take()
     if not samples:
         raise RuntimeError('%s: nothing recorded on /control/error' % launch_file)
+    return report(samples, launch_file, setpoints, hold_s, label, out_dir, real_time_factor,
+                  bag=os.path.abspath(bag) if bag else None)
+
+
+def report(samples, launch_file, setpoints, hold_s, label, out_dir, real_time_factor, bag=None, source='live'):
+    """The figures of one run from its /control/error samples (live or from a bag): the per-step metrics,
+    ``<label>.png`` and ``<label>_metrics.json`` in ``out_dir``; the report printed and returned."""
+    from tutorial_controller.dashboard.step_metrics import format_table, split_steps, step_metrics
     steps = [step_metrics(times, positions, start, setpoint, SETTLING_BAND, SETTLING_MIN_BAND)
              for setpoint, times, positions, start in split_steps([s[:3] for s in samples])]
     os.makedirs(out_dir, exist_ok=True)
     png = os.path.join(out_dir, '%s.png' % label)
     plot(samples, '%s: %s, setpoints %s rad' % (label, launch_file, list(setpoints)), png)
-    report = {'label': label, 'launch_file': launch_file, 'setpoints': list(setpoints), 'hold_s': hold_s,
-              'real_time_factor': real_time_factor, 'png': png, 'steps': steps,
-              'converged': len(steps) == len(setpoints) and all(converged(m) for m in steps)}
+    figures = {'label': label, 'launch_file': launch_file, 'setpoints': list(setpoints), 'hold_s': hold_s,
+               'real_time_factor': real_time_factor, 'png': png, 'steps': steps, 'source': source,
+               'bag': bag, 'samples': len(samples),
+               'converged': len(steps) == len(setpoints) and all(converged(m) for m in steps)}
     with open(os.path.join(out_dir, '%s_metrics.json' % label), 'w') as out:
-        json.dump(report, out, indent=2)
-    print('\n== %s (%s), settling band %g %% of the step (>= %g rad)' % (
-        label, launch_file, SETTLING_BAND * 100, SETTLING_MIN_BAND))
+        json.dump(figures, out, indent=2)
+    print('\n== %s (%s, %s), settling band %g %% of the step (>= %g rad)' % (
+        label, launch_file, source, SETTLING_BAND * 100, SETTLING_MIN_BAND))
     print(format_table(steps))
-    print('plot: %s\n%s' % (png, 'converged' if report['converged'] else 'DID NOT CONVERGE'))
-    return report
+    print('plot: %s\n%s' % (png, 'converged' if figures['converged'] else 'DID NOT CONVERGE'))
+    return figures
+
+
+def from_bag(bag, label, out_dir):
+    """The figures of experiment ``label`` from its recorded bag (``lab.bag_runs``), no ROS running."""
+    from tutorial_controller.lab import bag_runs
+    _, launch_file, setpoints, hold_s = next(e for e in EXPERIMENTS if e[0] == label)
+    samples = bag_runs.error_samples(bag)
+    if not samples:
+        raise RuntimeError('%s: no /control/error in the bag' % bag)
+    return report(samples, launch_file, setpoints, hold_s, label, out_dir, None, bag=os.path.abspath(bag),
+                  source='bag %s' % os.path.basename(os.path.normpath(bag)))
 
 
 def main(argv=None):
@@ -123,15 +152,29 @@ def main(argv=None):
     parser.add_argument('labels', nargs='*', help='experiments to run (default: all)')
     parser.add_argument('--rtf', type=float, default=1.0, help='simulator real-time factor (0: flat out)')
     parser.add_argument('--out', default=output_dir('demo'))
+    parser.add_argument('--hold', type=float, default=None, help='simulated s per set-point (default: the experiment\'s)')
+    parser.add_argument('--record', metavar='DIR', help='record each live run into DIR/<label>.bag too')
+    parser.add_argument('--bag', help='the figures of a recorded run (ROS 1 bag or rosbag2 folder) of one label')
     args = parser.parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     chosen = [e for e in EXPERIMENTS if not args.labels or e[0] in args.labels]
     if not chosen:
         parser.error('no experiment named %s; known: %s' % (args.labels, [e[0] for e in EXPERIMENTS]))
+    if args.bag:
+        if len(chosen) != 1:
+            parser.error('--bag: name the one experiment the bag recorded')
+        try:
+            sys.exit(0 if from_bag(args.bag, chosen[0][0], args.out)['converged'] else 1)
+        except (RuntimeError, OSError) as error:
+            sys.exit('demo: %s' % error)
+    if args.record:
+        os.makedirs(args.record, exist_ok=True)
     master = RosSession('demo')
     ok = True
     try:
         for label, launch_file, setpoints, hold_s in chosen:
-            ok = run_servo_experiment(launch_file, setpoints, hold_s, label, args.out, args.rtf)['converged'] and ok
+            bag = os.path.join(args.record, label + '.bag') if args.record else None
+            ok = run_servo_experiment(launch_file, setpoints, args.hold or hold_s, label, args.out, args.rtf,
+                                      bag)['converged'] and ok
     except RuntimeError as error:
         print('demo: %s' % error, file=sys.stderr)
         ok = False

@@ -8,6 +8,11 @@ A field is a topic followed by the path of a numeric field in its message (``/ai
 an index selects an array element: ``/sensor/encoder/servo/position/0``). With a display it opens a window
 that scrolls over the last ``--window`` seconds (matplotlib's TkAgg: Debian's python3-tk, ``make viz-setup``);
 with ``--png`` it records ``--duration`` seconds of ROS time, writes the plot and exits, no display needed.
+With ``--bag`` it plots a recorded run instead (a ROS 1 bag or a rosbag2 folder, ``lab.bag_runs``; no ROS
+running): the fields' samples timed by the bag (their receipt in ROS time, as live), from ``--start`` (ROS
+time s; default: the first of them) over ``--duration`` s (default: to the end)::
+
+    rosrun tutorial_controller live_plot --bag ~/.ros/tutorial_pid.bag --png error.png /control/error/x /control/error/y
 """
 import argparse
 import collections
@@ -107,12 +112,56 @@ def draw(axes, series_list, start=None, end=None):
     axes.legend(loc='upper left')
 
 
-def record_png(fields, path, duration):
-    """Records ``duration`` s of ROS time from the first tick of the clock, stops listening, writes the
-    plot to ``path``; returns the samples per field in that span, and the span (start, end) in ROS time s."""
+class BagFields(object):
+    """The fields of ``specs`` from a recorded bag, one Series each, as ``TopicFields`` fills them live."""
+
+    def __init__(self, bag, specs):
+        from tutorial_controller.lab import bag_runs
+        self.series, by_topic = [], collections.OrderedDict()
+        for spec in specs:
+            topic, path = split_field(spec, bag_runs.topics(bag))
+            series = Series(spec)
+            self.series.append(series)
+            by_topic.setdefault(topic, []).append((path, series))
+        self.problems = []
+        for topic, t, msg in bag_runs.messages(bag, list(by_topic)):
+            for path, series in by_topic[topic]:
+                try:
+                    series.add(t, field_value(msg, path))
+                except ValueError as error:
+                    self.problems.append('%s: %s' % (series.label, error))
+
+    def close(self):
+        pass
+
+
+def write_png(fields, path, start, end):
+    """The plot of ``fields``' samples in [start, end] (ROS time s) to ``path``; the samples per field in it."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+    figure, axes = plt.subplots(figsize=(10, 5))
+    draw(axes, fields.series, start, end)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+    return [len([t for t, _ in s.snapshot() if start is not None and start <= t <= end]) for s in fields.series]
+
+
+def bag_png(fields, path, start=None, duration=None):
+    """``write_png`` over ``duration`` s from ``start`` (defaults: the first sample, the last); returns the
+    counts and the span, as ``record_png``."""
+    times = [t for s in fields.series for t, _ in s.snapshot()]
+    if not times:
+        return [0 for _ in fields.series], None, None
+    start = min(times) if start is None else start
+    end = max(times) if duration is None else start + duration
+    return write_png(fields, path, start, end), start, end
+
+
+def record_png(fields, path, duration):
+    """Records ``duration`` s of ROS time from the first tick of the clock, stops listening, writes the
+    plot to ``path``; returns the samples per field in that span, and the span (start, end) in ROS time s."""
     import rospy
     start, rate = None, rospy.Rate(20.0)
     while not rospy.is_shutdown():
@@ -124,12 +173,7 @@ def record_png(fields, path, duration):
         rate.sleep()
     fields.close()
     end = start + duration if start is not None else None
-    figure, axes = plt.subplots(figsize=(10, 5))
-    draw(axes, fields.series, start, end)
-    figure.tight_layout()
-    figure.savefig(path, dpi=100)
-    counts = [len([t for t, _ in s.snapshot() if start is not None and start <= t <= end]) for s in fields.series]
-    return counts, start, end
+    return write_png(fields, path, start, end), start, end
 
 
 def show_window(fields, window):
@@ -156,16 +200,36 @@ def show_window(fields, window):
     return animation
 
 
+def report(png, fields, counts, start, end):
+    span = ' over ROS time %.3f to %.3f s' % (start, end) if start is not None else ''
+    print('live_plot: %s written (%s samples%s)' % (
+        png, ', '.join('%s %d' % (s.label, n) for s, n in zip(fields.series, counts)), span))
+
+
 def main(argv=None):
     import rospy
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('fields', nargs='+', help='topic/field/path, e.g. /control/error/x')
     parser.add_argument('--window', type=float, default=WINDOW_S, help='seconds shown (window mode)')
     parser.add_argument('--png', help='record, write this PNG and exit (no display)')
-    parser.add_argument('--duration', type=float, default=10.0, help='seconds of ROS time recorded with --png')
+    parser.add_argument('--duration', type=float, default=None,
+                        help='seconds of ROS time recorded with --png (10; from a bag: to its end)')
+    parser.add_argument('--bag', help='plot a recorded run (ROS 1 bag or rosbag2 folder) instead; needs --png')
+    parser.add_argument('--start', type=float, default=None, help='with --bag: ROS time s to start from')
     args = parser.parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
-    if not args.window > 0 or not args.duration > 0:
+    if not args.window > 0 or not (args.duration is None or args.duration > 0):
         parser.error('--window and --duration must be > 0')
+    if args.bag:
+        if not args.png:
+            parser.error('--bag needs --png')
+        try:
+            fields = BagFields(args.bag, args.fields)
+        except (ValueError, OSError) as error:
+            parser.error(str(error))
+        counts, start, end = bag_png(fields, args.png, args.start, args.duration)
+        report(args.png, fields, counts, start, end)
+        return
+    args.duration = 10.0 if args.duration is None else args.duration
     rospy.init_node('live_plot', anonymous=True)
     try:
         fields = TopicFields(args.fields, window=None if args.png else args.window)
@@ -173,9 +237,7 @@ def main(argv=None):
         parser.error(str(error))
     if args.png:
         counts, start, end = record_png(fields, args.png, args.duration)
-        span = ' over ROS time %.3f to %.3f s' % (start, end) if start is not None else ''
-        print('live_plot: %s written (%s samples%s)' % (
-            args.png, ', '.join('%s %d' % (s.label, n) for s, n in zip(fields.series, counts)), span))
+        report(args.png, fields, counts, start, end)
     else:
         show_window(fields, args.window)
         fields.close()

@@ -9,6 +9,8 @@ goal is read off its first /control/error with the new set-point: DDS gives the 
 send, and the simulator's encoder readings, each with its sim-time stamp and its own send time, tell the
 sim time then (interpolated between the two readings sent around it: the simulator sends each as its loop
 reaches it; /clock, a thousand messages a simulated second, is more than this recorder could take).
+``--record BAG`` records the run into the rosbag2 folder BAG as well (the launcher's ``record:=true``);
+``lab.step_trace --bag BAG`` makes a trace from it.
 """
 import argparse
 import bisect
@@ -31,7 +33,7 @@ def sim_time_at(sent, sent_ns):
     return t0 + (t1 - t0) * (sent_ns - w0) / (w1 - w0) if w1 > w0 else t1
 
 
-def record(scenario, setpoints, hold_s, rtf, log_dir=None, clock_rate=None):
+def record(scenario, setpoints, hold_s, rtf, log_dir=None, clock_rate=None, bag=None):
     import rclpy
     from geometry_msgs.msg import Vector3
     from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -59,7 +61,8 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None, clock_rate=None):
     cmd_pos = node.create_publisher(Float64, '/cmd_pos', qos.commands())
     spinner = Spinner(node)
     values = ros2_launch.arguments(scenario, ['real_time_factor:=%g' % rtf, 'output:=log']
-                                   + (['clock_rate:=%g' % clock_rate] if clock_rate else []))
+                                   + (['clock_rate:=%g' % clock_rate] if clock_rate else [])
+                                   + (['record:=true', 'bag:=%s' % bag] if bag else []))
     launch = ros2_launch.Launch(ros2_launch.SCENARIOS[scenario][2](values), 'log', log_dir)
     patience = hold_s / rtf * 5 + 60
 
@@ -70,6 +73,11 @@ def record(scenario, setpoints, hold_s, rtf, log_dir=None, clock_rate=None):
     try:
         if not wait_until(lambda: cmd_pos.get_subscription_count() > 0 and node.count_publishers('/control/error'), 90):
             raise RuntimeError('%s: no client on /cmd_pos' % scenario)
+        # the recorder subscribes a topic once the graph shows its publisher: the steps start once it
+        # listens to both topics a trace is made of (besides this node, and the server on the encoder)
+        if bag and not wait_until(lambda: node.count_subscribers('/control/error') >= 2 and
+                                  node.count_subscribers('/sensor/encoder/servo') >= 3, 90):
+            raise RuntimeError('%s: the recorder never subscribed' % scenario)
         def running(setpoint):
             with lock:
                 return any(x == setpoint for _, x, _, _ in errors)
@@ -100,8 +108,9 @@ def main(argv=None):
     parser.add_argument('--out', required=True)
     parser.add_argument('--log-dir', default=None, help="where the nodes' logs go")
     parser.add_argument('--clock-rate', type=float, default=None, help='/clock messages per simulated s')
+    parser.add_argument('--record', metavar='BAG', help='record the run into this rosbag2 folder too')
     args = parser.parse_args(argv if argv is not None else sys.argv[1:])
-    trace = record(args.scenario, PID_SETPOINTS, args.hold, args.rtf, args.log_dir, args.clock_rate)
+    trace = record(args.scenario, PID_SETPOINTS, args.hold, args.rtf, args.log_dir, args.clock_rate, args.record)
     with open(args.out, 'w') as out:
         json.dump(trace, out)
     print('ros2_step_trace: %d readings, %d goal starts -> %s' % (len(trace['encoder']), len(trace['starts']),

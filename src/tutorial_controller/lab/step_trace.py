@@ -5,9 +5,15 @@
 A private master, the launch file headless on sim time, its client on ``/cmd_pos``: each set-point is sent
 when the simulator's time reaches ``step_compare.setpoint_times``; recorded are the encoder's readings, the
 server's first control step of each goal (the stamp of its first action feedback) and /control/error.
+``--record BAG`` records the run into the ROS 1 bag BAG as well (the launch file's ``record:=true``);
+``--bag BAG`` makes the trace from a recorded run instead, a ROS 1 bag or a rosbag2 folder
+(``lab.bag_runs.step_trace``; no ROS running)::
+
+    tools/env.sh python -m tutorial_controller.lab.step_trace tutorial.launch --bag /tmp/pid.bag --hold 6 --out pid_bag.json
 """
 import argparse
 import json
+import os
 import sys
 import threading
 
@@ -19,7 +25,7 @@ ACTIONS = {'tutorial.launch': ('pid_control', 'TutorialActionFeedback'),
            'fuzzycontrol.launch': ('fuzzy_control', 'FuzzyControlActionFeedback')}
 
 
-def record(launch_file, setpoints, hold_s, rtf, clock_rate=None):
+def record(launch_file, setpoints, hold_s, rtf, clock_rate=None, bag=None):
     import rospy
     from geometry_msgs.msg import Vector3
     from sensor_msgs.msg import JointState
@@ -50,7 +56,8 @@ def record(launch_file, setpoints, hold_s, rtf, clock_rate=None):
             rospy.Subscriber('/%s/goal' % action, getattr(action_msgs, feedback_kind.replace('Feedback', 'Goal')),
                              on_goal, queue_size=1000)]
     launch = start_launch(launch_file, real_time_factor='%g' % rtf,
-                          **({'clock_rate': '%g' % clock_rate} if clock_rate else {}))
+                          **dict({'clock_rate': '%g' % clock_rate} if clock_rate else {},
+                                 **({'record': 'true', 'bag': os.path.abspath(bag)} if bag else {})))
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     patience = hold_s / rtf * 5 + 60
 
@@ -84,13 +91,19 @@ def main(argv=None):
     parser.add_argument('--hold', type=float, default=6.0)
     parser.add_argument('--out', required=True)
     parser.add_argument('--clock-rate', type=float, default=None, help='/clock messages per simulated s')
+    parser.add_argument('--record', metavar='BAG', help='record the run into this ROS 1 bag too')
+    parser.add_argument('--bag', help='the trace of a recorded run (ROS 1 bag or rosbag2 folder) instead')
     args = parser.parse_args(argv if argv is not None else sys.argv[1:])
-    ros = RosSession('step_trace')
-    try:
-        trace = record(args.launch_file, PID_SETPOINTS, args.hold, args.rtf, args.clock_rate)
-    finally:
-        rospy.signal_shutdown('step trace done')
-        ros.stop()
+    if args.bag:
+        from tutorial_controller.lab.bag_runs import step_trace
+        trace = step_trace(args.bag, PID_SETPOINTS, args.hold, args.launch_file)
+    else:
+        ros = RosSession('step_trace')
+        try:
+            trace = record(args.launch_file, PID_SETPOINTS, args.hold, args.rtf, args.clock_rate, args.record)
+        finally:
+            rospy.signal_shutdown('step trace done')
+            ros.stop()
     with open(args.out, 'w') as out:
         json.dump(trace, out)
     print('step_trace: %d readings, %d goal starts -> %s' % (len(trace['encoder']), len(trace['starts']), args.out))
