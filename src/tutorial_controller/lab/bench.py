@@ -59,6 +59,14 @@ def ros2_against_ros1():
     return ros1_ros2_bench.run()
 
 
+def record_watch_cost():
+    """What recording and watching cost the PID server on ROS 1 and ROS 2 at once: its step periods and CPU
+    with nothing more, with the recorder, with the Foxglove bridge and a client, with the dashboard and a
+    page; the added node's CPU beside the server's; ratios to each flavour's baseline and ROS 2 to ROS 1."""
+    from tutorial_controller.lab import record_watch_bench
+    return record_watch_bench.run()
+
+
 BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
     ('server_cpu_against_floor', server_cpu_against_floor),
     ('tuning_features', tuning_features),
@@ -66,6 +74,7 @@ BENCHES = servo_bench.BENCHES + fuzzy_bench.BENCHES + [
     ('air2_control_tick', air2_control_tick),
     ('air2_launch_real_time_factor', air2_launch_real_time_factor),
     ('ros2_against_ros1', ros2_against_ros1),
+    ('record_watch_cost', record_watch_cost),
 ] + dashboard_bench.BENCHES
 
 
