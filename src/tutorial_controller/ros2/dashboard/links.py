@@ -33,9 +33,9 @@ def goal_key(uuid):
 
 
 class HeldSubscriptions(object):
-    """``robot_page.Subscription``s created on ``start`` and destroyed on ``stop`` (a ``msg_class`` with a
-    ``qos`` attribute of its own is not used: the profile is the spec's ``queue_size`` deep, reliable,
-    unless the spec is one of ``profiles``: topic -> QoSProfile)."""
+    """``robot_page.Subscription``s created on ``start`` and destroyed on ``stop``, each reliable and its
+    ``queue_size`` deep unless ``profiles`` (topic -> QoSProfile) gives its topic one of its own (an
+    action's status: the profile its server publishes it with)."""
 
     def __init__(self, node, specs, profiles=None):
         self.node, self._specs, self._subs = node, list(specs), []
