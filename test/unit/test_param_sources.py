@@ -36,6 +36,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.ros1.servo.sim_node': lambda m: m.PARAMS,
     'tutorial_controller.lab.air2_experiment': lambda m: m.PARAMS,
     'tutorial_controller.ros1.dashboard.node': lambda m: m.PARAMS,
+    'tutorial_controller.ros1.foxglove_bridge': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
 MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
@@ -129,6 +130,9 @@ ROS2_NODES = {   # module -> {label of its block's section (None: the whole bloc
     'tutorial_controller.ros2.air2.odometry_node': {None: lambda ns: ns['PARAMS']},
     'tutorial_controller.ros2.air2.sim_node': {None: lambda ns: ns['PARAMS']},
     'tutorial_controller.ros2.air2.client': {None: ros2_client_specs},
+    'tutorial_controller.ros2.recorder': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.foxglove_bridge': {None: lambda ns: ns['PARAMS']},
+    'tutorial_controller.ros2.dashboard.node': {None: lambda ns: ns['PARAMS']},
 }
 
 

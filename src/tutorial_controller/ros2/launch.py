@@ -13,10 +13,18 @@ after ``STOP_S``)::
 
 ``output:=screen`` (the default) leaves the nodes' output on this terminal; ``output:=log`` writes each to
 ``$ROS_LOG_DIR/launch/<node>-<time>.log`` (``~/.ros/log`` by default). The launch files' arguments that need
-a package with no wheel on PyPI (``rviz``, ``record``, ``dashboard``) or rospy (``transport_tuning``, the
-respawns) are refused with a line saying so. The AIR-2 nodes get config/air2.yaml and
+a package with no wheel on PyPI (``rviz``) or rospy (``transport_tuning``, the respawns) are refused
+with a line saying so. The AIR-2 nodes get config/air2.yaml and
 config/air2_control.yaml as parameters, as the launch files load them. The launcher exits when every node
 has ended, with the first non-zero exit status of a node (0 after a stop).
+
+``record:=true`` records the launch file's ``rosbag record`` topics by their ROS 2 names
+(``record.topics``) with the node ``recorder`` (``ros2.recorder``) into the rosbag2 folder ``bag:=`` (MCAP
+storage; a ``.bag`` ending of the ROS 1 default is dropped: ``~/.ros/tutorial_pid``); an existing folder is
+refused before anything starts, as ``ros2 bag record`` refuses it. ``foxglove:=true`` adds the Foxglove
+WebSocket server (``ros2.foxglove_bridge``) on ``foxglove_bind:=``/``foxglove_port:=``
+(127.0.0.1:8765; wider only with ``allow_remote:=true``). ``dashboard:=true`` adds the browser dashboard
+(``ros2.dashboard.node``) on ``bind:=``/``port:=`` (127.0.0.1:8080; wider needs the token, ``token:=``).
 """
 import collections
 import os
@@ -30,6 +38,7 @@ import time
 import yaml
 from xml.etree import ElementTree
 
+from tutorial_controller.record.topics import ros2_topics
 from tutorial_controller.resources import package_file
 
 
@@ -37,10 +46,7 @@ STOP_S = 5.0   # wall s a node has to end after SIGINT
 Node = collections.namedtuple('Node', 'name module args params namespace remaps')
 Node.__new__.__defaults__ = ({},)
 # arguments of the ROS 1 launch files that need what ROS 2 on PyPI does not have
-ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'record': 'rosbag has no wheel on PyPI',
-             'bag': 'rosbag has no wheel on PyPI', 'dashboard': 'the dashboard is a rospy node',
-             'port': 'the dashboard is a rospy node', 'bind': 'the dashboard is a rospy node',
-             'token': 'the dashboard is a rospy node', 'transport_tuning': 'the tuning is rospy\'s',
+ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'transport_tuning': 'the tuning is rospy\'s',
              'server_respawn': 'no respawn on ROS 2 here', 'sim_respawn': 'no respawn on ROS 2 here'}
 
 PACKAGE_DIR = re.compile(r'\$\(find tutorial_controller\)')
@@ -84,11 +90,48 @@ def _servo(kind, launch_file, a):
         server.update(definition=os.path.abspath(a['definition']) if a['definition'] else '',
                       out_of_range=a['out_of_range'])
     name = {'pid': 'Tutorial', 'fuzzy': 'Fuzzy'}[kind]
-    nodes = [Node('servo_sim', 'tutorial_controller.ros2.servo.sim_node', [], sim, None),
+    nodes = _recorder(launch_file, a) + [Node('servo_sim', 'tutorial_controller.ros2.servo.sim_node', [], sim, None),
              Node(name + 'Server', 'tutorial_controller.ros2.servo.server', [kind], server, None)]
     if a['client'] == 'true':
         nodes.append(Node(name + 'Client', 'tutorial_controller.ros2.servo.client', [kind], {}, None))
-    return nodes
+    return nodes + _foxglove(kind, a, None) + _dashboard(kind, a, None)
+
+
+def bag_folder(value):
+    """The rosbag2 folder of a ``bag:=`` value (a ROS 1 bag's ``.bag`` ending dropped), absolute; LaunchError
+    when it is there already."""
+    folder = os.path.abspath(os.path.expanduser(value[:-len('.bag')] if value.endswith('.bag') else value))
+    if os.path.exists(folder):
+        raise LaunchError('bag %s exists: remove it or give another bag:=' % folder)
+    return folder
+
+
+def _recorder(launch_file, a):
+    """The recorder node first (so that it hears the others from their start) when ``record:=true``."""
+    record, bag = a['record'] == 'true', a['bag']
+    if not record:
+        return []
+    params = {'bag': bag_folder(bag), 'topics': ' '.join(ros2_topics(launch_file)),
+              'use_sim_time': a['use_sim_time']}
+    return [Node('recorder', 'tutorial_controller.ros2.recorder', [], params, None)]
+
+
+def _foxglove(controller, a, namespace):
+    """The Foxglove bridge (``ros2.foxglove_bridge``) when ``foxglove:=true``."""
+    params = {'controller': controller, 'port': a['foxglove_port'], 'bind': a['foxglove_bind'],
+              'allow_remote': a['allow_remote'], 'use_sim_time': a['use_sim_time']}
+    if a['foxglove'] != 'true':
+        return []
+    return [Node('foxglove_bridge', 'tutorial_controller.ros2.foxglove_bridge', [], params, namespace)]
+
+
+def _dashboard(controller, a, namespace):
+    """The browser dashboard (``ros2.dashboard.node``) when ``dashboard:=true``."""
+    params = {'controller': controller, 'port': a['port'], 'bind': a['bind'], 'token': a['token'],
+              'use_sim_time': a['use_sim_time']}
+    if a['dashboard'] != 'true':
+        return []
+    return [Node('dashboard', 'tutorial_controller.ros2.dashboard.node', [], params, namespace)]
 
 
 def _flat_yaml(*names):
@@ -116,7 +159,7 @@ def _air2(a):
              Node('air2_server', 'tutorial_controller.ros2.air2.server', [], server, ns, {'imu': a['imu_topic']})]
     if a['client'] == 'true':
         nodes.append(Node('air2_client', 'tutorial_controller.ros2.air2.client', [], {}, ns))
-    return nodes
+    return nodes + _foxglove('air2', a, ns) + _dashboard('air2', a, ns)
 
 
 class LaunchError(ValueError):
@@ -239,13 +282,14 @@ def main(argv=None):
         return 0
     try:
         values = arguments(scenario, words)
+        nodes = SCENARIOS[scenario][2](values)
     except LaunchError as error:
         print('launch: %s' % error, file=sys.stderr)
         return 2
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    launch = Launch(SCENARIOS[scenario][2](values), values['output'])
+    launch = Launch(nodes, values['output'])
     print('launch: %s: %s' % (scenario, ', '.join('%s (pid %d)' % (name, p.pid) for name, p in launch.processes)),
           file=sys.stderr)
     while not stop.wait(0.2) and launch.running():
