@@ -32,6 +32,7 @@ from tutorial_controller.params import ParamError, documented
 from tutorial_controller.ros1.dashboard.links import GainsLink
 from tutorial_controller.ros1.node import bad_parameter, read_private
 from tutorial_controller.ros1.servo.server import SERVO_PARAMS
+from tutorial_controller.ros1.tuning import Tuning, readers
 
 if __doc__:   # absent under python -OO
     __doc__ += documented(PARAMS)
@@ -65,6 +66,7 @@ def fields(msg):
 class Ros1FoxgloveBridge(object):
     def __init__(self, settings):
         self.controller = settings['controller']
+        self._tuning = Tuning(True)   # raw reads only (``tuning.readers``); without them nothing is forwarded
         server = rospy.resolve_name(settings['server'] or USUAL_SERVERS[self.controller])
         if self.controller == 'air2':
             switcher = Switcher(*(float(rospy.get_param(server + '/' + n, d)) for n, d in AIR2_LIMITS))
@@ -108,7 +110,9 @@ class Ros1FoxgloveBridge(object):
         server = self.foxglove
 
         def on_message(msg):
-            server.log(topic, msg._buff, rospy.get_rostime().to_nsec())
+            data = readers.raw_bytes(self._tuning, msg)   # the bytes as received: nothing deserialized
+            if data is not None:
+                server.log(topic, data, rospy.get_rostime().to_nsec())
         return on_message
 
 
