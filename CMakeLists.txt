@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.10)
 project(tutorial_controller)
 
+# The same package on ROS 2 (package.xml's build type there is ament_cmake): cmake/ros2.cmake.
+if("$ENV{ROS_VERSION}" STREQUAL "2")
+  include(cmake/ros2.cmake)
+  return()
+endif()
+
 find_package(catkin REQUIRED COMPONENTS
   actionlib_msgs
   dynamic_reconfigure

@@ -9,7 +9,7 @@ setup:
 viz-setup:
 	@bash tools/setup.sh --viz
 
-# the catkin workspace .ws, then the ROS 2 interface package (colcon, into .ws-ros2)
+# the catkin workspace .ws, then the ROS 2 package (colcon, into .ws-ros2-jazzy and .ws-ros2-kilted)
 build: setup
 	@bash tools/build.sh
 	@bash tools/build_ros2.sh
@@ -58,7 +58,7 @@ mutants: build
 	@/usr/bin/python3 tools/mutants.py
 
 clean:
-	rm -rf .ws .ws-ros2 .venv38 output
+	rm -rf .ws .ws-ros2-* .venv38 output
 
 # The multi-machine check (root: network namespaces; 2-4 min; not part of `make test`):
 # tools/multimachine.sh, report in output/multimachine/report.txt.

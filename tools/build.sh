@@ -11,7 +11,7 @@ mkdir -p "$pkg"
 find "$pkg" -maxdepth 1 -type l ! -exec test -e {} \; -delete   # links to entries that are gone
 for entry in "$root"/* "$root"/.ci; do
   name=$(basename "$entry")
-  case "$name" in .ws|.venv|.ws-ros2|.venv-ros2|output) continue ;; esac
+  case "$name" in .ws|.venv|.ws-ros2*|.venv-ros2*|output) continue ;; esac
   [ -e "$entry" ] && ln -sfn "$entry" "$pkg/$name"
 done
 cd "$ws"
