@@ -56,12 +56,13 @@ def logs(pytestconfig):
 class Node(object):
     """A node of the package as a process: ``python -m module --ros-args ...``, output to a file."""
 
-    def __init__(self, logs, module, params=(), namespace=None, args=()):
+    def __init__(self, logs, module, params=(), namespace=None, args=(), ros_args=()):
         self.module = module
         self.log_path = os.path.join(logs, '%s-%d.log' % (module.rsplit('.', 1)[-1], time.monotonic_ns()))
         args = [sys.executable, '-m', module] + list(args) + ['--ros-args']
         if namespace:
             args += ['-r', '__ns:=' + namespace]
+        args += list(ros_args)     # e.g. --params-file FILE
         for name, value in params:
             args += ['-p', '%s:=%s' % (name, value)]
         self._log = open(self.log_path, 'w')
@@ -102,8 +103,8 @@ def nodes(logs):
     """Starts nodes (``nodes(module, params, namespace)``); each must stop cleanly on SIGINT afterwards."""
     started = []
 
-    def start(module, params=(), namespace=None, args=()):
-        node = Node(logs, module, params, namespace, args)
+    def start(module, params=(), namespace=None, args=(), ros_args=()):
+        node = Node(logs, module, params, namespace, args, ros_args)
         started.append(node)
         return node
     yield start

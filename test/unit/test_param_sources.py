@@ -38,7 +38,7 @@ NODES = {   # module -> its specs
     'tutorial_controller.ros1.dashboard.node': lambda m: m.PARAMS,
 }
 TYPE_PREFIX = re.compile(r'^(float|str|int|bool|dict|list|\[float, float\])\s*(,\s*|$)')
-MENTION = re.compile(r'``~(\w+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
+MENTION = re.compile(r'``~([\w.]+)``(?:\s*\(([^()]*(?:\([^()]*\)[^()]*)*)\))?')
 
 
 def parameters_block(doc):

@@ -11,6 +11,12 @@ after ``STOP_S``)::
     tools/ros2_env.sh python -m tutorial_controller.ros2.launch air2 real_time_factor:=4 client:=false
     tools/ros2_env.sh python -m tutorial_controller.ros2.launch tutorial --help    # its arguments
 
+Every node reads the scenario's params file, ``config/ros2/<scenario>.yaml`` (``ros__parameters`` layout;
+the ROS 1 launch file's configuration, with its arguments' defaults: ``scenario_params``, and
+test_launch_files keeps the two equal), then ``params_file:=FILE`` if given (so that it need hold only what
+it changes; checked before any node starts: one line naming the file, exit 2), then the arguments given on
+the command line as ``-p`` (the last word).
+
 ``output:=screen`` (the default) leaves the nodes' output on this terminal; ``output:=log`` writes each to
 ``$ROS_LOG_DIR/launch/<node>-<time>.log`` (``~/.ros/log`` by default). The launch files' arguments that need
 a package with no wheel on PyPI (``rviz``, ``record``, ``dashboard``) or rospy (``transport_tuning``, the
@@ -31,11 +37,14 @@ import yaml
 from xml.etree import ElementTree
 
 from tutorial_controller.resources import package_file
+from tutorial_controller.ros2 import params_file
 
 
 STOP_S = 5.0   # wall s a node has to end after SIGINT
-Node = collections.namedtuple('Node', 'name module args params namespace remaps')
-Node.__new__.__defaults__ = ({},)
+Node = collections.namedtuple('Node', 'name module args params namespace remaps params_files')
+Node.__new__.__defaults__ = ({}, ())
+PARAMS_FILE_ARG = ('', "a params file (ros__parameters layout) read after the scenario's own, "
+                       "config/ros2/<scenario>.yaml")
 # arguments of the ROS 1 launch files that need what ROS 2 on PyPI does not have
 ROS1_ONLY = {'rviz': 'RViz has no wheel on PyPI', 'record': 'rosbag has no wheel on PyPI',
              'bag': 'rosbag has no wheel on PyPI', 'dashboard': 'the dashboard is a rospy node',
@@ -91,24 +100,24 @@ def _servo(kind, launch_file, a):
     return nodes
 
 
-def _flat_yaml(*names):
-    """The scalar and list entries of config files (a mapping, such as the AIR-2 gains, stays the node's
-    default, which is the same file's)."""
+def _flat_yaml(*names, mappings=False):
+    """The scalar and list entries of config files (a mapping, such as the AIR-2 gains, only with
+    ``mappings``: a ROS 2 params file nests it, ``-p`` cannot)."""
 
     values = {}
     for name in names:
         with open(package_file('config', name)) as stream:
-            values.update({k: v for k, v in yaml.safe_load(stream).items() if not isinstance(v, dict)})
+            values.update({k: v for k, v in yaml.safe_load(stream).items() if mappings or not isinstance(v, dict)})
     return values
 
 
-def _air2(a):
+def _air2(a, mappings=False):
     ns = '/' + a['ns'].strip('/')
     physical = _flat_yaml('air2.yaml')
     sim = dict(physical, use_sim_time=a['use_sim_time'], gui=a['gui'], real_time_factor=a['real_time_factor'],
                imu_gyro_noise=a['imu_gyro_noise'], seed=a['seed'], command_timeout=a['command_timeout'],
                realtime_priority=a['sim_realtime_priority'])
-    server = dict(_flat_yaml('air2.yaml', 'air2_control.yaml'), use_sim_time=a['use_sim_time'],
+    server = dict(_flat_yaml('air2.yaml', 'air2_control.yaml', mappings=mappings), use_sim_time=a['use_sim_time'],
                   goal_tolerance=a['goal_tolerance'], sensor_timeout=a['sensor_timeout'],
                   realtime_priority=a['realtime_priority'])
     nodes = [Node('air2_sim', 'tutorial_controller.ros2.air2.sim_node', [], sim, ns),
@@ -146,9 +155,52 @@ def _value(value):
     return str(value)
 
 
+def _typed(value):
+    """A launch file's text value as the YAML value ``-p`` would make of it."""
+    return yaml.safe_load(_value(value)) if isinstance(value, str) else value
+
+
+# a launch file's value that is the node's own default, written so in a params file ('' = the package's
+# config/fuzzy/servo.yaml: a path would be this machine's)
+NODE_DEFAULTS = {('FuzzyServer', 'definition'): ('', ('config', 'fuzzy', 'servo.yaml'))}
+
+
+def _as_shipped(node, name, value):
+    default, path = NODE_DEFAULTS.get((node, name), (None, None))
+    return default if path and value == package_file(*path) else _typed(value)
+
+
+def scenario_params(scenario):
+    """The scenario's configuration as a params file's document: ``/**/<node>`` -> ``ros__parameters`` ->
+    the parameters the ROS 1 launch file gives the node, with its arguments' defaults (``/**``: in any
+    namespace, so that AIR-2's ``ns:=`` keeps it)."""
+    _, spec, build = SCENARIOS[scenario]
+    defaults = {name: default for name, (default, _) in spec.items()}
+    nodes = _air2(defaults, mappings=True) if scenario == 'air2' else build(defaults)
+    return {'/**/%s' % node.name: {'ros__parameters': {k: _as_shipped(node.name, k, v)
+                                                       for k, v in sorted(node.params.items())}}
+            for node in nodes if node.params}
+
+
+def params_file_of(scenario):
+    return package_file('config', 'ros2', '%s.yaml' % scenario)
+
+
+def with_params_files(scenario, values):
+    """The scenario's nodes for ``values``: each reads the scenario's params file and ``params_file:=``'s,
+    and takes as ``-p`` only what differs from the defaults (the files hold those)."""
+    _, spec, build = SCENARIOS[scenario]
+    defaults = {name: default for name, (default, _) in spec.items()}
+    files = (params_file_of(scenario),) + ((os.path.abspath(values['params_file']),) if values['params_file'] else ())
+    by_default = {node.name: node.params for node in build(defaults)}
+    return [node._replace(params={k: v for k, v in node.params.items() if by_default.get(node.name, {}).get(k) != v},
+                          params_files=files) for node in build(values)]
+
+
 def arguments(scenario, words):
     """The scenario's arguments from ``name:=value`` words over its defaults; LaunchError on nonsense."""
     _, spec, _ = SCENARIOS[scenario]
+    spec = dict(spec, params_file=PARAMS_FILE_ARG)
     values = {name: default for name, (default, _) in spec.items()}
     for word in words:
         name, sep, value = word.partition(':=')
@@ -161,6 +213,11 @@ def arguments(scenario, words):
         values[name] = value
     if values.get('output') not in ('screen', 'log'):
         raise LaunchError('output must be screen or log, not %r' % values.get('output'))
+    if values['params_file']:
+        try:
+            params_file.load(values['params_file'])
+        except params_file.ParamsFileError as error:
+            raise LaunchError(str(error))
     return values
 
 
@@ -172,6 +229,8 @@ def command(node):
             args += ['-r', '%s:=%s' % (name, to)]
     if node.namespace:
         args += ['-r', '__ns:=' + node.namespace]
+    for path in node.params_files:
+        args += ['--params-file', path]
     for name, value in sorted(node.params.items()):
         args += ['-p', '%s:=%s' % (name, _value(value))]
     return args
@@ -224,6 +283,7 @@ def usage(scenario=None):
         lines += ['  %-13s %s' % (name, doc) for name, (doc, _, _) in sorted(SCENARIOS.items())]
         return '\n'.join(lines)
     doc, spec, _ = SCENARIOS[scenario]
+    spec = dict(spec, params_file=PARAMS_FILE_ARG)
     return '\n'.join(['%s: %s' % (scenario, doc)] + ['  %s:=%s  %s' % (name, default, text)
                                                       for name, (default, text) in spec.items()])
 
@@ -245,7 +305,7 @@ def main(argv=None):
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    launch = Launch(SCENARIOS[scenario][2](values), values['output'])
+    launch = Launch(with_params_files(scenario, values), values['output'])
     print('launch: %s: %s' % (scenario, ', '.join('%s (pid %d)' % (name, p.pid) for name, p in launch.processes)),
           file=sys.stderr)
     while not stop.wait(0.2) and launch.running():

@@ -10,6 +10,7 @@ own (the main thread keeps the simulators' loop, or waits for the stop: ``spin_u
 and builtin_interfaces/Time.
 """
 import os
+import re
 import signal
 import sys
 import threading
@@ -23,9 +24,12 @@ from rclpy.signals import SignalHandlerOptions
 from tutorial_controller.control.realtime import policy_of, use_round_robin
 from tutorial_controller.params import BAD_PARAMETER_EXIT
 from tutorial_controller.process import exit_watchdog
+from tutorial_controller.ros2 import params_file
 
 
 SHUTDOWN_DEADLINE = 1.0   # wall s from SIGINT/SIGTERM to the exit, at the latest
+RCL_LOCATION = re.compile(r', at /\S+:\d+')   # rcl's source locations in its error text
+PARAMETER_NAMED = re.compile(r'^~([\w.]+)')    # a ParamError's parameter
 
 
 class Stop(object):
@@ -54,9 +58,20 @@ STOP = Stop()
 
 def start(name, argv=None, namespace=None):
     """rclpy initialised on ``argv`` (``--ros-args`` included), without its signal handlers (``Stop``),
-    and the node."""
+    and the node. A params file (``--params-file``) that is not one (``params_file.load``), or that rcl
+    cannot read, ends the process with one line naming it and exit status 2."""
     STOP.install()
-    rclpy.init(args=argv if argv is not None else sys.argv, signal_handler_options=SignalHandlerOptions.NO)
+    argv = argv if argv is not None else sys.argv
+    files = params_file.paths(argv)
+    try:
+        for path in files:
+            params_file.load(path)
+        rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+    except Exception as error:   # rcl's RCLError has no public class; only a params file is answered here
+        if not files:
+            raise
+        print('%s: bad params file: %s' % (name, RCL_LOCATION.sub('', ' '.join(str(error).split()))), file=sys.stderr)
+        exit_now(BAD_PARAMETER_EXIT)
     return Node(name, namespace=namespace, automatically_declare_parameters_from_overrides=False)
 
 
@@ -78,9 +93,13 @@ def wait_until_stopped(node):
         pass
 
 
-def bad_parameter(node, error):
-    """Ends the node for a parameter it cannot run with (``error``: a ParamError or ValueError)."""
-    node.get_logger().fatal('bad parameter: %s' % error)
+def bad_parameter(node, error, argv=None):
+    """Ends the node for a parameter it cannot run with (``error``: a ParamError or ValueError), naming the
+    params file the value came from, if one did."""
+    named = PARAMETER_NAMED.match(str(error))
+    path = named and params_file.source(argv if argv is not None else sys.argv, node.get_fully_qualified_name(),
+                                        named.group(1))
+    node.get_logger().fatal('bad parameter: %s%s' % (error, ' (from %s)' % path if path else ''))
     finish(node)
     exit_now(BAD_PARAMETER_EXIT)
 

@@ -14,15 +14,17 @@ topics and goal rules as the rospy node (``ros1.air2.server``), on the rclpy ada
     ``~resteer_threshold`` (float, 0.05), ``~imu_time_constant`` (float, 0.5), ``~wheel_definition``,
     ``~steering_definition`` (str, the package's config/fuzzy definitions), ``~goal_tolerance`` (float, 0.0),
     ``~settle_time`` (float, 1.0): as ``ros1.air2.server``'s.
-    ``~gains`` (str, ''): the per-mode law gains as YAML text (``{linear: {wheel: 0.03, steering: 0.03}}``),
-    since a ROS 2 parameter holds no mapping; '' = the tuned gains of config/air2_control.yaml.
+    ``~gains.linear.wheel`` (float, 0.03), ``~gains.linear.steering`` (float, 0.03),
+    ``~gains.orientation.wheel`` (float, 0.004), ``~gains.orientation.steering`` (float, 0.03),
+    ``~gains.free.wheel`` (float, 0.03), ``~gains.free.steering`` (float, 0.03): the per-mode law gains, one
+    nested parameter each (ROS 1's gains mapping; a params file writes them as that mapping,
+    ``gains: {linear: {wheel: 0.03, ...}}``), each > 0; the defaults are config/air2_control.yaml's tuned gains.
     ``use_sim_time`` (bool, false): ROS 2's own switch; true runs the control on /clock.
 
 :Subscribed topics: ``odom`` (nav_msgs/Odometry), ``imu`` (sensor_msgs/Imu), ``joint_states``
     (sensor_msgs/JointState).
 :Published topics: ``<wheel>_wheel/command``, ``<wheel>_steer/command`` (std_msgs/Float64).
 """
-import yaml
 from nav_msgs.msg import Odometry
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Imu, JointState
@@ -32,8 +34,8 @@ from tutorial_controller_interfaces.action import MotionControl
 from tutorial_controller import params as P
 from tutorial_controller.air2.goal_control import SENSORS, Air2Control
 from tutorial_controller.air2.kinematics import STEER_COMMAND, WHEEL_COMMAND, WHEELS
-from tutorial_controller.air2.server_settings import (ACTION_NAME, AIR2_SETTINGS, Air2Inputs, _is_gains, build_control,
-                                                      tuned_gains)
+from tutorial_controller.air2.motion_control import MOTION_MODES
+from tutorial_controller.air2.server_settings import ACTION_NAME, AIR2_SETTINGS, Air2Inputs, build_control, tuned_gains
 from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.ros2 import qos
 from tutorial_controller.ros2.clock_feed import step_waiter
@@ -45,39 +47,29 @@ from tutorial_controller.sim.throttle import WallThrottle
 WARN_PERIOD_S = 5.0   # wall s between repeated warnings about bad sensor messages
 
 
-def _yaml_gains(text):
-    """The ``gains`` text as its mapping ('' = the tuned gains), or a ParamError."""
-
-    if not text.strip():
-        return tuned_gains()
-    try:
-        gains = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise P.ParamError('~gains: not YAML: %s' % str(error).splitlines()[0])
-    problem = _is_gains(gains)
-    if problem:
-        raise P.ParamError('~gains = %r: %s' % (text, problem))
-    return gains
+GAIN_PARTS = ('wheel', 'steering')
 
 
-GAINS_TEXT = P.Param('gains', '', str, lambda text: _gains_problem(text),
-                     'per-mode law gains as YAML text; empty: config/air2_control.yaml')
+def _tuned(mode, part):
+    return P.Lazy(lambda: float(tuned_gains()[mode][part]))
 
 
-def _gains_problem(text):
-    try:
-        _yaml_gains(text)
-    except P.ParamError as error:
-        return str(error)
-    return None
+# ROS 1's ~gains mapping as one nested ROS 2 parameter per gain (a parameter holds no mapping)
+GAIN_PARAMS = [P.Param('gains.%s.%s' % (mode, part), _tuned(mode, part), float, P.positive,
+                       'the %s law gain of the %s motion controller' % (part, mode))
+               for mode in MOTION_MODES for part in GAIN_PARTS]
+NODE_PARAMS = SERVER_PARAMS + [spec for spec in AIR2_SETTINGS if spec.name != 'gains'] + GAIN_PARAMS
 
 
-NODE_PARAMS = SERVER_PARAMS + [GAINS_TEXT if spec.name == 'gains' else spec for spec in AIR2_SETTINGS]
+def nested_gains(settings):
+    """The ``gains.<mode>.<part>`` values as the mapping the controllers take (ROS 1's ``~gains``)."""
+    return {mode: {part: settings.pop('gains.%s.%s' % (mode, part)) for part in GAIN_PARTS} for mode in MOTION_MODES}
 
 
 class Ros2Air2Server(object):
     def __init__(self, node, settings, use_sim_time):
-        settings = dict(settings, gains=_yaml_gains(settings['gains']))
+        settings = dict(settings)
+        settings['gains'] = nested_gains(settings)
         try:
             control = build_control(settings)
         except (ValueError, OSError) as error:
