@@ -33,4 +33,8 @@ foreach(dir action config launch urdf)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION share/${PROJECT_NAME}/${dir})
 endforeach()
 
+# the interfaces' libraries on LD_LIBRARY_PATH when the workspace is sourced: colcon sources this package's
+# hooks only, not those the interface project installs for itself
+ament_environment_hooks("${ament_cmake_package_templates_ENVIRONMENT_HOOK_LIBRARY_PATH}")
+
 ament_package()
