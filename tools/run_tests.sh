@@ -19,6 +19,13 @@ PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid
        air2_control_bad_input air2_control_time_jump)
 # the ROS 2 test that runs with the machine to itself (job ros2_alone, below)
 ALONE=test_step_response.py
+# the ROS 2 jobs run on ROS2_DISTRO (default jazzy); the job ros2_other runs the short server test on the
+# other distribution (a goal and its take-over, cancel, bad goals): the same code on both
+source "$root/tools/ros2_distro.sh"
+OTHER_DISTRO=$(for d in "${ROS2_DISTROS[@]}"; do [ "$d" != "$ROS2_DISTRO" ] && echo "$d"; done | head -1)
+OTHER_TESTS='takes_over or cancel or bad_goal'
+# the colcon workspace build (a second ROS 2 build: a job of its own, beside the others)
+WORKSPACE=test_colcon_workspace.py
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
 run_unit=1; run_ros=1; run_ros2=1; only=()
@@ -44,12 +51,17 @@ pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second c
   local name=$1 start=$(date +%s) dir=unit env=env.sh
   [ "$name" = install ] && dir=install_space
   local select=()
-  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh && select=(--ignore "$root/test/ros2/$ALONE")
+  local distro=$ROS2_DISTRO overrides=()
+  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh && select=(--ignore "$root/test/ros2/$ALONE"
+    --ignore "$root/test/ros2/$WORKSPACE")
   [ "$name" = ros2_alone ] && dir=ros2/$ALONE && env=ros2_env.sh
+  [ "$name" = ros2_workspace ] && dir=ros2/$WORKSPACE && env=ros2_env.sh
+  [ "$name" = ros2_other ] && dir=ros2/test_servo_server.py && env=ros2_env.sh && distro=$OTHER_DISTRO \
+    && overrides=(ROS2_VENV= ROS2_WS=) && select=(-k "$OTHER_TESTS")
   if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
     bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   else
-    TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+    env ${overrides[@]+"${overrides[@]}"} ROS2_DISTRO="$distro" TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
       ${select[@]+"${select[@]}"} --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   fi
   local rc=$? p=0 f=1
@@ -82,7 +94,7 @@ rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tu
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit py38)
-[ $run_ros2 -eq 1 ] && names+=(ros2)
+[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_workspace ros2_other)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
@@ -99,8 +111,8 @@ fi
 # Python, and a ROS 2 server starved by two other jobs' processes skips steps, which bends its trajectory.
 [ $run_ros2 -eq 1 ] && names+=(ros2_alone)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ "$name" != ros2 ] \
-      && [ "$name" != ros2_alone ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [[ "$name" != ros2* ]] \
+      && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -114,7 +126,9 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
-  [ "$name" = ros2 ] && what="ROS 2 tests (pytest, rclpy on Fast DDS)"
+  [ "$name" = ros2 ] && what="ROS 2 tests on $ROS2_DISTRO (pytest, rclpy on Fast DDS)"
+  [ "$name" = ros2_workspace ] && what="ROS 2 colcon workspace on $ROS2_DISTRO ($WORKSPACE)"
+  [ "$name" = ros2_other ] && what="ROS 2 server test on $OTHER_DISTRO (test_servo_server.py -k '$OTHER_TESTS')"
   [ "$name" = ros2_alone ] && what="ROS 2 step comparison with ROS 1, alone ($ALONE)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
@@ -131,7 +145,7 @@ for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
   [ "$name" = ros2_alone ] && while [ ${#running[@]} -gt 0 ]; do wait_one; done
-  case "$name" in unit|install|py38|ros2|ros2_alone) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|py38|ros2*) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -145,7 +159,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install|py38|ros2|ros2_alone) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|py38|ros2*) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/${1%@plain}.test" \
          "$(results_base "$1")/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'
