@@ -11,6 +11,7 @@ import pytest
 from std_msgs.msg import Float64
 
 from conftest import ROOT
+from servo_rig import ServoRig
 
 SHELL = [sys.executable, '-m', 'tutorial_controller.ros2.shell.main']
 TUTORIAL = 'tutorial_controller_interfaces/action/Tutorial'
@@ -51,15 +52,9 @@ def test_usage_error_exits_2():
 
 
 def start_servo(nodes, probe, server_params=()):
-    """The chapter's PID node set without its client: the simulator and TutorialServer."""
-    from tutorial_controller_interfaces.action import Tutorial
-    from rclpy.action import ActionClient
-    nodes('tutorial_controller.ros2.servo.sim_node', [('use_sim_time', 'true'), ('command_mode', 'velocity')])
-    server = nodes('tutorial_controller.ros2.servo.server', [('use_sim_time', 'true')] + list(server_params),
-                   args=['pid'])
-    client = ActionClient(probe.node, Tutorial, 'pid_control')
-    probe.wait_for(client.server_is_ready, 60, 'the PID server')
-    return server
+    """The chapter's PID node set without its client: the simulator and TutorialServer, warmed up (a server
+    that has its first reading: a goal before it aborts, servo_rig)."""
+    return ServoRig(nodes, probe, 'pid', server=server_params).server
 
 
 @pytest.fixture

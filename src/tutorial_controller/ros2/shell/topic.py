@@ -1,8 +1,8 @@
 """``tutorial_ros2 topic pub|echo|hz``: ``ros2 topic``'s three commands the chapter's steps need.
 
-``pub`` writes reliably, as the package's command publishers do; with ``--once`` it waits for a subscriber
-(``--wait`` s) and for the subscribers' acknowledgement before it exits, so that the one message is not lost
-to discovery; otherwise it repeats at ``--rate`` Hz (on the node's clock, ROS time) until Ctrl-C or
+``pub`` writes reliably, as the package's command publishers do, from when a subscriber has matched
+(``--wait`` s at most), so that discovery loses no message; with ``--once`` it waits for the subscribers'
+acknowledgement and exits; otherwise it repeats at ``--rate`` Hz (on the node's clock, ROS time) until Ctrl-C or
 ``--times``. ``echo`` and ``hz`` read reliably, history ``DEPTH`` (every publisher of the package is
 reliable), the type taken from the graph unless named; ``hz``'s rate is of the reception times on the
 node's clock, over the last ``--window`` messages, printed once a second.
@@ -41,12 +41,12 @@ def topic_class(node, topic, named):
 def pub(node, args, stop):
     msg = from_text(interface_class(args.type), args.values)
     publisher = node.create_publisher(type(msg), args.topic, reliable())
+    deadline = time.monotonic() + args.wait
+    while publisher.get_subscription_count() == 0 and time.monotonic() < deadline and not stop.is_set():
+        time.sleep(0.05)
+    if publisher.get_subscription_count() == 0:
+        print('no subscriber of %s within %g s: publishing anyway' % (publisher.topic_name, args.wait))
     if args.once:
-        deadline = time.monotonic() + args.wait
-        while publisher.get_subscription_count() == 0 and time.monotonic() < deadline and not stop.is_set():
-            time.sleep(0.05)
-        if publisher.get_subscription_count() == 0:
-            print('no subscriber of %s within %g s: publishing anyway' % (publisher.topic_name, args.wait))
         print('publisher: beginning loop\npublishing #1: %s\n' % to_text(msg).replace('\n', ', '))
         publisher.publish(msg)
         publisher.wait_for_all_acked()   # reliable: every matched subscriber has it
@@ -124,7 +124,7 @@ def add_commands(commands):
     p.add_argument('-1', '--once', action='store_true', help='publish one message, then exit')
     p.add_argument('-r', '--rate', type=_positive, default=1.0, help='Hz (default 1)')
     p.add_argument('-t', '--times', type=int, default=0, help='exit after this many (default: until Ctrl-C)')
-    p.add_argument('-w', '--wait', type=float, default=5.0, help='--once: s to wait for a subscriber')
+    p.add_argument('-w', '--wait', type=float, default=5.0, help='s to wait for a subscriber before the first')
     p.set_defaults(run=pub)
     e = topic.add_parser('echo', help='print each message')
     e.add_argument('topic')
