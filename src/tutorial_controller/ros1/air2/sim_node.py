@@ -100,7 +100,6 @@ class Air2Sim(object):
         self.clock_pub.publish(Clock(clock=t))
 
     def run(self):
-        rospy = rospy
         self.sim.run(lambda: not rospy.is_shutdown(), self.publish_clock, self.outputs.tank_marker,
                      self.outputs.scheduled(), lambda: rospy.get_rostime().to_nsec())
 

@@ -71,7 +71,6 @@ class ServoSim(object):
                                                   [position], [velocity]))
 
     def run(self):
-        rospy = rospy
         self.sim.run(lambda: not rospy.is_shutdown(), self.publish_clock, self.publish_encoder,
                      lambda: rospy.get_rostime().to_nsec())
 
