@@ -1,10 +1,10 @@
 """``tutorial_ros2`` (the stand-in for ``ros2 topic|action|param``) against a running servo simulator and PID
 server: each command of the chapter's steps does what its ros2cli twin does, judged on what the probe heard,
 what the server did and what the command printed; bad input gets one line and exit status 2."""
-import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -21,8 +21,27 @@ def shell(*args, timeout=60):
     return subprocess.run(SHELL + list(args), capture_output=True, text=True, timeout=timeout, cwd=ROOT)
 
 
-def started(*args):
-    return subprocess.Popen(SHELL + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
+class Started(object):
+    """A command running in the background, its output read as it comes (``wait_for``)."""
+
+    def __init__(self, *args):
+        self.process = subprocess.Popen(SHELL + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                        text=True, cwd=ROOT)
+        self.lines = []
+        self._reader = threading.Thread(target=lambda: self.lines.extend(iter(self.process.stdout.readline, '')),
+                                        daemon=True)
+        self._reader.start()
+
+    def wait_for(self, text, timeout):
+        deadline = time.monotonic() + timeout
+        while not any(text in line for line in list(self.lines)):
+            assert time.monotonic() < deadline and self.process.poll() is None, ''.join(self.lines)
+            time.sleep(0.05)
+
+    def output(self, timeout):
+        self.process.wait(timeout)
+        self._reader.join(timeout)
+        return ''.join(self.lines)
 
 
 @pytest.mark.parametrize('args, message', [
@@ -93,18 +112,19 @@ def test_goal_feedback_and_success(nodes, probe):
 def test_goal_cancel_interrupt_and_rejection(servo):
     # the chapter's goal runs until it is canceled: by `action cancel`, then by Ctrl-C
     for stop in ('cancel', 'interrupt'):
-        goal = started('action', 'send_goal', '/pid_control', TUTORIAL, '{position: 3.0}')
-        time.sleep(3.0)
-        assert goal.poll() is None
+        goal = Started('action', 'send_goal', '/pid_control', TUTORIAL, '{position: 3.0}')
+        goal.wait_for('Goal accepted with ID: ', 60)
+        time.sleep(1.0)
+        assert goal.process.poll() is None      # the goal runs on
         if stop == 'cancel':
             cancel = shell('action', 'cancel', '/pid_control')
             assert cancel.returncode == 0 and ': accepted; goals canceling: ' in cancel.stdout, cancel.stdout
         else:
-            goal.send_signal(signal.SIGINT)
-        out, _ = goal.communicate(timeout=20)
+            goal.process.send_signal(signal.SIGINT)
+        out = goal.output(20)
         assert out.rstrip().endswith('Result:\n  ok: false\n\nGoal finished with status: CANCELED'), out
         assert ('Canceling goal...' in out) == (stop == 'interrupt'), out
-        assert goal.returncode == 0, out
+        assert goal.process.returncode == 0, out
     assert 'canceled' in servo.output()
     # a goal the server refuses
     done = shell('action', 'send_goal', '/pid_control', TUTORIAL, '{position: .nan}')
