@@ -17,8 +17,8 @@ jobs=${TEST_JOBS:-3}
 PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid_time_jump pid_liveness
        pid_encoder_timeout pid_convergence fuzzy_preempt servo_sim_watchdog air2_control_preempt
        air2_control_bad_input air2_control_time_jump)
-# the ROS 2 test that runs with the machine to itself (job ros2_alone, below)
-ALONE=test_step_response.py
+# the ROS 2 tests of the second ROS 2 job (ros2_more), beside the first (ros2): the longest ones
+ROS2_MORE=(test_step_response.py test_goal_storm.py test_fuzzy_server.py test_air2_server.py)
 # the ROS 2 jobs run on ROS2_DISTRO (default jazzy); the job ros2_other runs the short server test on the
 # other distribution (a goal and its take-over, cancel, bad goals): the same code on both
 source "$root/tools/ros2_distro.sh"
@@ -52,12 +52,17 @@ pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second c
   [ "$name" = install ] && dir=install_space
   local select=()
   local distro=$ROS2_DISTRO overrides=()
-  [ "$name" = ros2 ] && dir=ros2 && env=ros2_env.sh && select=(--ignore "$root/test/ros2/$ALONE"
-    --ignore "$root/test/ros2/$WORKSPACE")
-  [ "$name" = ros2_alone ] && dir=ros2/$ALONE && env=ros2_env.sh
+  if [ "$name" = ros2 ]; then
+    dir=ros2 env=ros2_env.sh
+    for f in "${ROS2_MORE[@]}" "$WORKSPACE"; do select+=(--ignore "$root/test/ros2/$f"); done
+  fi
   [ "$name" = ros2_workspace ] && dir=ros2/$WORKSPACE && env=ros2_env.sh
   [ "$name" = ros2_other ] && dir=ros2/test_servo_server.py && env=ros2_env.sh && distro=$OTHER_DISTRO \
     && overrides=(ROS2_VENV= ROS2_WS=) && select=(-k "$OTHER_TESTS")
+  if [ "$name" = ros2_more ]; then
+    dir=ros2/${ROS2_MORE[0]} env=ros2_env.sh
+    for f in "${ROS2_MORE[@]:1}"; do select+=("$root/test/ros2/$f"); done
+  fi
   if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
     bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   else
@@ -94,7 +99,7 @@ rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tu
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit py38)
-[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_workspace ros2_other)
+[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_more ros2_workspace ros2_other)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
@@ -107,9 +112,6 @@ if [ $run_ros -eq 1 ]; then
 fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
-# The ROS 2 step comparison with the machine to itself, after every other job: rclpy takes each message in
-# Python, and a ROS 2 server starved by two other jobs' processes skips steps, which bends its trajectory.
-[ $run_ros2 -eq 1 ] && names+=(ros2_alone)
 for name in "${names[@]}"; do
   if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [[ "$name" != ros2* ]] \
       && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
@@ -127,9 +129,9 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
   [ "$name" = ros2 ] && what="ROS 2 tests on $ROS2_DISTRO (pytest, rclpy on Fast DDS)"
+  [ "$name" = ros2_more ] && what="ROS 2 tests on $ROS2_DISTRO, the longest (${ROS2_MORE[*]})"
   [ "$name" = ros2_workspace ] && what="ROS 2 colcon workspace on $ROS2_DISTRO ($WORKSPACE)"
   [ "$name" = ros2_other ] && what="ROS 2 server test on $OTHER_DISTRO (test_servo_server.py -k '$OTHER_TESTS')"
-  [ "$name" = ros2_alone ] && what="ROS 2 step comparison with ROS 1, alone ($ALONE)"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -144,7 +146,6 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  [ "$name" = ros2_alone ] && while [ ${#running[@]} -gt 0 ]; do wait_one; done
   case "$name" in unit|install|py38|ros2*) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
