@@ -19,6 +19,13 @@ PLAIN=(pid_goal_switch pid_preempt pid_bad_goal pid_stamp_order pid_shutdown pid
        air2_control_bad_input air2_control_time_jump)
 # the ROS 2 tests of the second ROS 2 job (ros2_more), beside the first (ros2): the longest ones
 ROS2_MORE=(test_step_response.py test_goal_storm.py test_fuzzy_server.py test_air2_server.py)
+# the ROS 2 jobs run on ROS2_DISTRO (default jazzy); the job ros2_other runs the short server test on the
+# other distribution (a goal and its take-over, cancel, bad goals): the same code on both
+source "$root/tools/ros2_distro.sh"
+OTHER_DISTRO=$(for d in "${ROS2_DISTROS[@]}"; do [ "$d" != "$ROS2_DISTRO" ] && echo "$d"; done | head -1)
+OTHER_TESTS='takes_over or cancel or bad_goal'
+# the colcon workspace build (a second ROS 2 build: a job of its own, beside the others)
+WORKSPACE=test_colcon_workspace.py
 mkdir -p "$out"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "TEST_JOBS must be a positive integer, not '$jobs'" >&2; exit 2; }
 run_unit=1; run_ros=1; run_ros2=1; only=()
@@ -44,10 +51,14 @@ pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second c
   local name=$1 start=$(date +%s) dir=unit env=env.sh
   [ "$name" = install ] && dir=install_space
   local select=()
+  local distro=$ROS2_DISTRO overrides=()
   if [ "$name" = ros2 ]; then
     dir=ros2 env=ros2_env.sh
-    for f in "${ROS2_MORE[@]}"; do select+=(--ignore "$root/test/ros2/$f"); done
+    for f in "${ROS2_MORE[@]}" "$WORKSPACE"; do select+=(--ignore "$root/test/ros2/$f"); done
   fi
+  [ "$name" = ros2_workspace ] && dir=ros2/$WORKSPACE && env=ros2_env.sh
+  [ "$name" = ros2_other ] && dir=ros2/test_servo_server.py && env=ros2_env.sh && distro=$OTHER_DISTRO \
+    && overrides=(ROS2_VENV= ROS2_WS=) && select=(-k "$OTHER_TESTS")
   if [ "$name" = ros2_more ]; then
     dir=ros2/${ROS2_MORE[0]} env=ros2_env.sh
     for f in "${ROS2_MORE[@]:1}"; do select+=("$root/test/ros2/$f"); done
@@ -55,7 +66,7 @@ pytest_job() {   # $1: unit (test/unit), install (test/install_space: a second c
   if [ "$name" = py38 ]; then   # its own venv of a Python 3.8 interpreter, made here if missing
     bash "$root/tools/py38.sh" --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   else
-    TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
+    env ${overrides[@]+"${overrides[@]}"} ROS2_DISTRO="$distro" TEST_OUTPUT="$out" "$root/tools/$env" python -m pytest -q -p no:cacheprovider "$root/test/$dir" \
       ${select[@]+"${select[@]}"} --junitxml="$out/$name.xml" > "$out/$name.log" 2>&1
   fi
   local rc=$? p=0 f=1
@@ -88,7 +99,7 @@ rostest_job() {   # $1: name, or name@plain (the same scenario with transport_tu
 
 names=()
 [ $run_unit -eq 1 ] && names+=(unit py38)
-[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_more)
+[ $run_ros2 -eq 1 ] && names+=(ros2 ros2_more ros2_workspace ros2_other)
 if [ $run_ros -eq 1 ]; then
   if [ ${#only[@]} -gt 0 ]; then
     for t in "${only[@]}"; do t=$(basename "$t"); names+=("${t/.test/}"); done
@@ -102,8 +113,8 @@ fi
 # the install-space build last: its burst of processes is the heaviest load beside the first, longest rostests
 [ $run_unit -eq 1 ] && names+=(install)
 for name in "${names[@]}"; do
-  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [ "$name" != ros2 ] \
-      && [ "$name" != ros2_more ] && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
+  if [ "$name" != unit ] && [ "$name" != install ] && [ "$name" != py38 ] && [[ "$name" != ros2* ]] \
+      && [ ! -f "$root/test/rostest/${name%@plain}.test" ]; then
     echo "no such rostest: test/rostest/$name.test" >&2; exit 2
   fi
 done
@@ -117,8 +128,10 @@ report() {   # one finished job: its line, and the tail of its log if it failed
   [ "$name" = unit ] && what="unit tests (pytest, no master)"
   [ "$name" = install ] && what="install-space tests (pytest, no master)"
   [ "$name" = py38 ] && what="Python 3.8 check (pytest in .venv38: compile, APIs, pure unit tests)"
-  [ "$name" = ros2 ] && what="ROS 2 tests (pytest, rclpy on Fast DDS)"
-  [ "$name" = ros2_more ] && what="ROS 2 tests, the longest (${ROS2_MORE[*]})"
+  [ "$name" = ros2 ] && what="ROS 2 tests on $ROS2_DISTRO (pytest, rclpy on Fast DDS)"
+  [ "$name" = ros2_more ] && what="ROS 2 tests on $ROS2_DISTRO, the longest (${ROS2_MORE[*]})"
+  [ "$name" = ros2_workspace ] && what="ROS 2 colcon workspace on $ROS2_DISTRO ($WORKSPACE)"
+  [ "$name" = ros2_other ] && what="ROS 2 server test on $OTHER_DISTRO (test_servo_server.py -k '$OTHER_TESTS')"
   echo "=== $what: $p passed, $f failed in $s s, CPU $c s (log: $out/$name.log)"
   if [ "$f" -ne 0 ] || [ "$p" -eq 0 ]; then tail -n 40 "$out/$name.log"; fi
 }
@@ -133,7 +146,7 @@ echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
 for name in "${names[@]}"; do
   rm -f "$out/$name.counts"
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
-  case "$name" in unit|install|py38|ros2|ros2_more) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
+  case "$name" in unit|install|py38|ros2*) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
@@ -147,7 +160,7 @@ for name in "${names[@]}"; do
 done
 why() {   # $1: a failed job's name: its failures' own texts (a CI log keeps only the suite's tail)
   case "$1" in
-    unit|install|py38|ros2|ros2_more) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
+    unit|install|py38|ros2*) [ -f "$out/$1.xml" ] && /usr/bin/python3 "$root/tools/junit_counts.py" --why "$out/$1.xml" ;;
     *) /usr/bin/python3 "$root/tools/junit_counts.py" --why --rostest "$root/test/rostest/${1%@plain}.test" \
          "$(results_base "$1")/tutorial_controller" ;;
   esac 2>&1 | head -n 60 | sed 's/^/  /'
