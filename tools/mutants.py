@@ -333,8 +333,9 @@ def run_tests(tests, env, log_dir, label):
         if test.endswith('.test'):
             rc = run(['bash', os.path.join(SCRATCH, 'tools', 'run_tests.sh'), test], env=env, log=log)
         elif test.startswith('test/ros2/'):   # the checkout's ROS 2 venv and interfaces (no sources in them)
-            ros2_env = dict(env, ROS2_VENV=os.environ.get('ROS2_VENV', os.path.join(ROOT, '.venv-ros2')),
-                            ROS2_WS=os.environ.get('ROS2_WS', os.path.join(ROOT, '.ws-ros2')))
+            distro = os.environ.get('ROS2_DISTRO', 'jazzy')
+            ros2_env = dict(env, ROS2_VENV=os.environ.get('ROS2_VENV', os.path.join(ROOT, '.venv-ros2-' + distro)),
+                            ROS2_WS=os.environ.get('ROS2_WS', os.path.join(ROOT, '.ws-ros2-' + distro)))
             rc = run([os.path.join(SCRATCH, 'tools', 'ros2_env.sh'), 'python', '-m', 'pytest', '-x', '-q',
                       '-p', 'no:cacheprovider', os.path.join(SCRATCH, test)], env=ros2_env, cwd=SCRATCH, log=log)
             if rc == 5:
