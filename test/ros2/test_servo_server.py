@@ -56,6 +56,28 @@ def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
     assert 'preempted by a new goal' in rig.server.output()
 
 
+def test_a_goal_from_idle_steps_within_one_control_period_of_its_arrival(nodes, probe):
+    """Without a goal the control thread sleeps until a wake-up: a goal's arrival wakes it, and its first
+    step follows within a period, by the server's own clocks (the goal response's acceptance stamp, the
+    server node's system clock, and the first /control/error's DDS send time); median of six goals."""
+    rig = ServoRig(nodes, probe)
+    delays = []
+    for k in range(6):
+        setpoint = 0.2 + 0.05 * k
+        handle = rig.send(setpoint)
+        probe.wait_for(lambda: rig._stepped(setpoint), 10, 'the first step of goal %d' % k)
+        accepted = handle.stamp.sec * 1000000000 + handle.stamp.nanosec
+        first = min(s for s, _, m in rig.heard(rig.errors) if m.x == setpoint)
+        delays.append((first - accepted) / 1e6)
+        rig.cancel(handle)
+        assert rig.result(handle) == ('CANCELED', False)
+        assert rig.wait_quiet()
+        time.sleep(1.2)   # idle for longer than the server's idle poll, so that only a wake-up can take the goal
+    delays.sort()
+    print('a goal from idle: its first step %s ms after it was accepted' % ['%.2f' % d for d in delays])
+    assert delays[len(delays) // 2] <= 10.0, delays
+
+
 def test_cancel_sends_the_safe_command_once(nodes, probe):
     rig = ServoRig(nodes, probe, rtf=2.0)
     handle = rig.send(1.0)
