@@ -279,10 +279,11 @@ MUTANTS = [
            "        if False:\n",
            ['test/ros2/test_goal_storm.py'], "the chapter's client drops the set-point that came while a request "
            'was in flight: the burst ends on an older one'),
-    Mutant('ros2-param-change-unchecked', SRC + 'ros2/params.py',
-           "            spec.convert(_plain(parameter.value))\n",
-           "            pass\n",
-           ['test/ros2/test_servo_server.py'], "a live parameter change is not judged by its spec (kp = -1 taken)"),
+    Mutant('ros2-param-unchecked', SRC + 'ros2/params.py',
+           "        values[spec.name] = spec.convert(_plain(value))\n",
+           "        values[spec.name] = _plain(value)\n",
+           ['test/ros2/test_bad_parameters.py'], "a node's parameters taken as given, not judged by their specs "
+           "(command_mode 'sideways' runs)"),
     Mutant('ros2-sensor-reader-reliable', SRC + 'ros2/qos.py',
            "    return QoSProfile(depth=depth, reliability=ReliabilityPolicy.BEST_EFFORT)",
            "    return QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)",
