@@ -55,6 +55,6 @@ def test_the_tests_left_out_exist():
             full = os.path.join(ROOT, 'test', 'unit', path)
             if not os.path.isfile(full):
                 stale.append(entry + ': no such file')
-            elif test and not re.search(r'^def %s\(' % re.escape(test), open(full).read(), re.M):
+            elif test and not re.search(r'^def %s\(' % re.escape(test.split('[')[0]), open(full).read(), re.M):
                 stale.append(entry + ': no such test')
     assert not stale, '\n'.join(stale)
