@@ -74,8 +74,8 @@ def test_a_step_trace_from_a_ros1_bag_is_the_live_one(tmp_path):
     # stamped data (the encoder's readings, the server's first feedback of each goal) are the same numbers
     assert b['starts'] == a['starts']
     # the lab listens before the launch starts, the launch file's recorder from its own start on
-    first = b['encoder'][0][0]
-    assert {tuple(r) for r in a['encoder'] if r[0] >= first} <= {tuple(r) for r in b['encoder']}
+    first, last = b['encoder'][0][0], b['encoder'][-1][0]   # the recorder starts after and stops before the run
+    assert {tuple(r) for r in a['encoder'] if first <= r[0] <= last} <= {tuple(r) for r in b['encoder']}
     rows = step_compare.compare(a, b)
     assert all(row['samples'] > 100 and row['rms_rad'] == 0.0 and row['shift_s'] == 0.0 for row in rows), rows
 
@@ -96,8 +96,8 @@ def test_a_ros2_run_from_its_rosbag2_folder(tmp_path):
     assert b['middleware'] == 'ROS 2' and len(a['starts']) == len(b['starts']) == len(step_compare.PID_SETPOINTS)
     # the encoder's readings are stamped: the same numbers; a step's start is the first /control/error of
     # its set-point, live dated by DDS's send time, from the bag by its receipt: within a few ms
-    first = b['encoder'][0][0]
-    assert {tuple(r) for r in a['encoder'] if r[0] >= first} <= {tuple(r) for r in b['encoder']}
+    first, last = b['encoder'][0][0], b['encoder'][-1][0]   # the recorder starts after and stops before the run
+    assert {tuple(r) for r in a['encoder'] if first <= r[0] <= last} <= {tuple(r) for r in b['encoder']}
     assert all(abs(x - y) <= TIME_TOLERANCE_S for x, y in zip(a['starts'], b['starts'])), (a['starts'], b['starts'])
     rows = step_compare.compare(a, b)
     assert all(row['samples'] > 100 and row['rms_rad'] < 0.005 for row in rows), rows

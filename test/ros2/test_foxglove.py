@@ -53,7 +53,15 @@ def test_a_foxglove_client_sees_the_servo_and_publishes_within_its_limits(probe)
         command = client.advertise('/cmd_pos', 'std_msgs/msg/Float64')
         client.publish(command, {'data': 7.0})          # outside ~position_limits [-pi, pi]
         client.wait_for(lambda: any('outside ~position_limits' in s for s in client.statuses), what='the refusal')
-        client.publish(command, {'data': 0.6})
+        # sent until a goal runs: the chapter's client takes /cmd_pos once the server has answered it, and a
+        # message the bridge writes before the client's reader has matched is not delivered
+        for _ in range(60):
+            client.publish(command, {'data': 0.6})
+            try:
+                client.wait_for(lambda: client.messages(subscription), timeout=1.0, what='a goal running')
+                break
+            except TimeoutError:
+                continue
         client.wait_for(lambda: len(client.messages(subscription)) > 20,
                         what='/control/error messages')
         decode = decoder_of(seen['/control/error'])

@@ -29,7 +29,7 @@ from tutorial_controller.bridge.server import FoxgloveServer
 from tutorial_controller.bridge.settings import PARAMS, USUAL_SERVERS, check_bind
 from tutorial_controller.dashboard.validation import InputError
 from tutorial_controller.params import ParamError, documented
-from tutorial_controller.ros1.dashboard.links import GainsLink
+from tutorial_controller.ros1.dashboard.links import GAINS, GainsLink
 from tutorial_controller.ros1.node import bad_parameter, read_private
 from tutorial_controller.ros1.servo.server import SERVO_PARAMS
 from tutorial_controller.ros1.tuning import Tuning, readers
@@ -46,14 +46,22 @@ class Gains(object):
 
     def __init__(self, server):
         self.link = GainsLink(server)
+        self._answered = (None, {})   # (the report it answered, the gains of the server's answer)
 
     def current(self):
+        """The gains the server reported, or those of its answer to the last change until it reports again
+        (its report comes by a callback of its own, maybe after the answer)."""
+        reported, answered = self._answered
+        if reported is self.link.reported:
+            return dict(self.link.reported or {}, **answered)
         return dict(self.link.reported or {})
 
     def set(self, name, value):
         if self.link.client is None:
             return 'the gains are not available yet (no dynamic_reconfigure server %s)' % self.link.server
+        reported = self.link.reported
         answer = self.link.client.update_configuration({name: value})
+        self._answered = (reported, {k: answer[k] for k in GAINS if k in answer})
         return None if answer.get(name) == value else '%s: the server runs %r, not %r' % (name, answer.get(name), value)
 
 
