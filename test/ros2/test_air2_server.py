@@ -10,6 +10,7 @@ import time
 
 from action_msgs.msg import GoalStatusArray
 from geometry_msgs.msg import Twist
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
@@ -187,7 +188,8 @@ def test_bad_goals_are_rejected_with_their_reason_and_the_running_goal_drives_on
 
 def test_the_cmd_vel_client_sends_no_goal_for_a_bad_twist(nodes, probe):
     rig = Air2Rig(nodes, probe, client=True)
-    cmd_vel = probe.publisher(Twist, NS + '/cmd_vel')
+    # a history of 10: the three Twists below go out back to back (a depth-1 writer replaces one not yet delivered)
+    cmd_vel = probe.node.create_publisher(Twist, NS + '/cmd_vel', QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
     probe.wait_for(lambda: cmd_vel.get_subscription_count() > 0, 30, 'the client on cmd_vel')
     known = rig.goal_ids()     # the warm-up's
     lifted, bad, good = Twist(), Twist(), Twist()
