@@ -73,7 +73,9 @@ def test_the_bag_holds_every_message_of_the_run(probe, tmp_path):
                                                                count['dropped']))
         assert len(messages) == count['written'] == count['received'] == spans, (topic, count)
         assert count['dropped'] == 0
-        if topic != '/sensor/encoder/servo':   # the one writer that ran before the recorder subscribed
+        # every other writer may have begun before DDS matched the recorder's reader (under load, the server's
+        # first feedback): the bag holds all from its first on, as the spans above say
+        if topic == '/cmd_pos':   # the probe's, written once the recorder reads it: from the first
             assert [p['first'] for p in count['publishers']] == [1], (topic, count)
         stamps = [stamp for stamp, _ in messages]
         assert stamps == sorted(stamps), '%s: stamps go back' % topic

@@ -22,6 +22,7 @@ import json
 import os
 import sys
 import threading
+from xmlrpc.client import ServerProxy
 
 from tutorial_controller.resources import output_dir
 from tutorial_controller.lab.processes import RosSession, start_launch, stop_process, wait_until
@@ -76,6 +77,19 @@ def plot(samples, title, path):
     plt.close(fig)
 
 
+def recorder_reads(topic):
+    """Whether rosbag record (node ``/record_*``) has its connection to ``topic``'s publisher: a message the
+    publisher sends before it is not in the bag. Asked of the publisher node itself (its bus info)."""
+    import rosgraph
+    master = rosgraph.Master('/demo')
+    publishers = [nodes for name, nodes in master.getSystemState()[0] if name == topic]
+    for node in (publishers[0] if publishers else []):
+        _, _, connections = ServerProxy(master.lookupNode(node)).getBusInfo('/demo')
+        if any(c[4] == topic and c[2] == 'o' and str(c[1]).startswith('/record_') for c in connections):
+            return True
+    return False
+
+
 def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_time_factor=1.0, bag=None):
     """Runs one experiment (see the module docstring) in an initialised RosSession, recording the bag
     ``bag`` too when given; returns its report."""
@@ -88,8 +102,12 @@ def run_servo_experiment(launch_file, setpoints, hold_s, label, out_dir, real_ti
     encoder = EncoderWatch()
     cmd_pos = rospy.Publisher('/cmd_pos', Float64, queue_size=10)
     try:
-        if not wait_until(lambda: cmd_pos.get_num_connections() > 0, 90.0):
+        # the client, and rosbag record too when recording (it records /cmd_pos): the bag from the first set-point
+        readers = 2 if bag else 1
+        if not wait_until(lambda: cmd_pos.get_num_connections() >= readers, 90.0):
             raise RuntimeError('%s: no client subscribed to /cmd_pos (log: ~/.ros/log/latest)' % launch_file)
+        if bag and not wait_until(lambda: recorder_reads('/control/error'), 90.0):
+            raise RuntimeError('%s: rosbag record never connected to /control/error' % launch_file)
         # A server rightly aborts a goal that comes before it has heard the encoder, and this node's clock
         # shows the previous experiment's time until the new simulator's /clock arrives: start once the
         # new simulator has run READY_S with everyone connected.
