@@ -2,7 +2,8 @@
 # Runs the whole suite: the unit tests (pytest, no master), the Python 3.8 check (tools/py38.sh), the ROS 2
 # tests (pytest over test/ros2 under the ROS 2 venv: rclpy on Fast DDS, a ROS domain of their own) and every
 # test/rostest/*.test with rostest (each starts its own master on a free port, so they run side by side),
-# TEST_JOBS at a time (default 3: a rostest mostly waits on simulated time, so three keep two cores busy).
+# TEST_JOBS at a time (default 3: a rostest mostly waits on simulated time, so three keep two cores busy), one
+# of them a ROS 2 job at most.
 # Longest first (by its time-limit), so the last to finish are short. The scenarios of PLAIN run a second
 # time with the nodes on the public rospy/actionlib API only (transport_tuning:=false; jobs 'name@plain').
 # Ends with one line 'summary: N passed, N failed'.
@@ -143,9 +144,26 @@ wait_one() {
 }
 suite_start=$(date +%s)
 echo "running ${#names[@]} jobs, $jobs at a time (TEST_JOBS)"
-for name in "${names[@]}"; do
-  rm -f "$out/$name.counts"
+# One ROS 2 job at a time (each starts real-time nodes on a 1 kHz /clock; two of them beside a third job
+# oversubscribe the two cores several times over): the next job is the first in order that may start.
+ros2_running() {
+  local n
+  for n in "${running[@]}"; do [[ "$n" == ros2* ]] && return 0; done
+  return 1
+}
+pending=("${names[@]}")
+while [ ${#pending[@]} -gt 0 ]; do
   while [ ${#running[@]} -ge "$jobs" ]; do wait_one; done
+  pick=-1
+  for i in "${!pending[@]}"; do
+    if [[ "${pending[$i]}" == ros2* ]] && ros2_running; then continue; fi
+    pick=$i; break
+  done
+  if [ "$pick" -lt 0 ]; then wait_one; continue; fi
+  name=${pending[$pick]}
+  unset "pending[$pick]"
+  pending=(${pending[@]+"${pending[@]}"})
+  rm -f "$out/$name.counts"
   case "$name" in unit|install|py38|ros2*) pytest_job "$name" & ;; *) rostest_job "$name" & ;; esac
   running[$!]=$name
 done
