@@ -14,7 +14,7 @@ from std_msgs.msg import Float64
 from tutorial_controller_interfaces.action import MotionControl, Tutorial
 
 from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND
-from tutorial_controller.ros2.goal_client import send_goal
+from tutorial_controller.ros2.goal_client import send_goal, wait_for_answers
 
 BEST_EFFORT = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
 READING_PERIOD_S = 0.01
@@ -31,6 +31,7 @@ def run_until_stepped(probe, client, goal, stepped, patience=PATIENCE_S):
     """Sends ``goal`` until the server steps it (``stepped()``): a goal before the server's sensor readers
     have matched the probe's writers ends ABORTED for want of readings, the next one runs. The handle."""
     deadline = time.monotonic() + patience
+    assert wait_for_answers(client), 'the server never answered the probe'   # its answers reach the probe
     while time.monotonic() < deadline:
         handle = send_goal(client, goal)
         assert handle is not None and handle.accepted

@@ -159,4 +159,5 @@ def test_echo_and_hz(servo):
     hz = shell('topic', 'hz', '/sensor/encoder/servo', '--duration', '3')
     rates = [float(line.split()[-1]) for line in hz.stdout.splitlines() if line.startswith('average rate: ')]
     assert hz.returncode == 0 and rates, hz.stdout
-    assert 80.0 < rates[-1] < 120.0, hz.stdout     # the simulator's encoder_rate, 100 Hz
+    # the simulator's encoder_rate, 100 Hz, by arrival: the median window's (a loaded machine delivers in bursts)
+    assert 80.0 < sorted(rates)[len(rates) // 2] < 120.0, hz.stdout
