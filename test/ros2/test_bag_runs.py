@@ -100,7 +100,9 @@ def test_a_ros2_run_from_its_rosbag2_folder(tmp_path):
     assert {tuple(r) for r in a['encoder'] if first <= r[0] <= last} <= {tuple(r) for r in b['encoder']}
     assert all(abs(x - y) <= TIME_TOLERANCE_S for x, y in zip(a['starts'], b['starts'])), (a['starts'], b['starts'])
     rows = step_compare.compare(a, b)
-    assert all(row['samples'] > 100 and row['rms_rad'] < 0.005 for row in rows), rows
+    # the bag times a message by its receipt, the live trace by its send: on a busy machine the two differ by
+    # a few ms of a moving servo; the step comparison's own bound
+    assert all(row['samples'] > 100 and row['rms_rad'] < step_compare.MATCH_RMS for row in rows), rows
 
     # demo's figures from the ROS 2 bag are those of the live trace's /control/error
     out = tmp_path / 'demo'
