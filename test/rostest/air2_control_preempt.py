@@ -68,8 +68,12 @@ class PreemptMidSteering(unittest.TestCase):
             off = max(abs(b - a) for b, a in zip(steering, target))
             rolling = max(abs(w) for w in wheels)
             if off > STEERED:
+                # the server's set-points near that moment tell a servo passing through from a slow one
+                commanded = [(round(ft, 3), f.phase, [round(a, 3) for a in f.steering_angles])
+                             for ft, f in probe.feedback_of(diagonal) if abs(ft - t) < 0.2]
                 self.assertLess(rolling, ROLLING, 'at %.3f a wheel rolled at %.3f rad/s with a servo %.3f rad '
-                                'off its angle' % (t, rolling, off))
+                                'off its angle (steering %r); the server drove from %.3f; its set-points then: %r'
+                                % (t, rolling, off, [round(b, 3) for b in steering], driving_at, commanded))
         # and the newest goal is reached
         mean = probe.mean_truth(end - 2.0, end)
         self.assertAlmostEqual(mean[0], 0.035, delta=0.05 * 0.035, msg='x_dot %r' % (mean,))

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from tutorial_controller.air2 import motion_control as mc
-from tutorial_controller.air2.kinematics import CrossKinematics
+from tutorial_controller.air2.kinematics import WHEELS, CrossKinematics
 from tutorial_controller.air2.sequencer import DRIVING, StopSteerDrive
 from tutorial_controller.air2.switcher import FREE, LINEAR, ORIENTATION, STOP, GoalError, Switcher
 from tutorial_controller.resources import package_file
@@ -218,6 +218,33 @@ def test_wheels_never_drive_while_steering_and_stop_before_it():
     stopping = [c for c, _ in log if c.phase == 'stopping']
     assert all(c.steering == pytest.approx([0.0] * 4, abs=0.03) for c in stopping)
     assert plant.true_velocity()[1] == pytest.approx(0.05, rel=0.05)
+
+
+class ScrubbingServoPlant(IdealPlant):
+    """The left servo crawls at 0.3 rad/s (scrubbing on the tank) while its command slews at 3 rad/s."""
+
+    def step(self, command):
+        super(ScrubbingServoPlant, self).step(command)
+        left = WHEELS.index('left')
+        self.steering[left] -= self.rates[left] * DT
+        self.rates[left] = max(-0.3, min(0.3, self.rates[left]))
+        self.steering[left] += self.rates[left] * DT
+
+
+def test_a_lagging_servo_preempted_mid_swing_is_steered_before_the_wheels_roll():
+    control, plant = make_control(), ScrubbingServoPlant()
+    control.set_goal(0.05, 0.0, 0.0)
+    run(control, plant, 3.0)
+    control.set_goal(0.0, 0.05, 0.0)           # sideways: the left servo's command runs far ahead of it
+    run(control, plant, 0.5)
+    assert 0.1 < plant.steering[WHEELS.index('left')] < math.pi / 4
+    control.set_goal(0.035, 0.035, 0.0)        # diagonal, while the left servo is still short of it
+    log = []
+    run(control, plant, 6.0, log)
+    assert log[-1][0].phase == DRIVING
+    for command, measurement in log:
+        if any(abs(w) > 0.05 for w in measurement.wheel_speeds) and command.phase != 'stopping':
+            assert all(abs(b - math.pi / 4) <= 0.05 for b in measurement.steering), measurement.steering
 
 
 def test_orientation_mode_uses_the_chapter_pose():

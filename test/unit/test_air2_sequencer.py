@@ -75,6 +75,17 @@ def test_preempted_mid_steering_goes_to_the_newest_angles_without_driving(seq):
     assert seq.update(diagonal, [0.0] * 4) == DRIVING
 
 
+def test_a_servo_passing_through_its_target_is_not_steered(seq):
+    seq.request(SIDEWAYS)
+    seq.update(FORWARD, [0.0] * 4)
+    assert seq.phase == STEERING
+    # at the target, but still commanded past it (a servo that lagged its command swings on)
+    past = [math.pi / 2] * 3 + [math.pi / 2 - 0.2]
+    assert seq.update(SIDEWAYS, [0.0] * 4, 0.01, commanded_steering=past) == STEERING
+    assert seq.setpoints([1.0] * 4) == (SIDEWAYS, [0.0] * 4)
+    assert seq.update(SIDEWAYS, [0.0] * 4, 0.01, commanded_steering=SIDEWAYS) == DRIVING
+
+
 def test_preempted_while_stopping_keeps_holding_the_old_angles(seq):
     drive_to(seq, FORWARD)
     seq.request(SIDEWAYS)

@@ -225,7 +225,7 @@ class ScheduledFuzzyControl(object):
         if self._new_goal:
             self._plan(measurement)
             self._new_goal = False
-        phase = self.sequencer.update(measurement.steering, measurement.wheel_speeds, dt)
+        phase = self.sequencer.update(measurement.steering, measurement.wheel_speeds, dt, self._steering_commands)
         targets, speeds = self.sequencer.setpoints(self._feed_forward)
         controller = self.active
         if controller is None:   # nothing has moved yet: hold the servos, wheels at 0

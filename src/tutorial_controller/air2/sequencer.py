@@ -20,7 +20,9 @@ class StopSteerDrive(object):
     """Per-tick state machine; wheel order front, rear, left, right everywhere.
 
     ``stop_speed``: a wheel counts as stopped below this speed (rad/s).
-    ``steer_tolerance``: a wheel counts as steered within this angle of its target (rad).
+    ``steer_tolerance``: a wheel counts as steered when its servo, and the angle it is commanded to, are
+    both within this angle of the target (rad): a servo still commanded elsewhere is only passing through
+    (a servo that lagged its command, e.g. scrubbing on the tank, has a command far ahead of it).
     ``resteer_threshold``: a steering change up to this angle (rad) is made while driving.
     """
 
@@ -62,9 +64,10 @@ class StopSteerDrive(object):
         self.target = steering
         return self.phase
 
-    def update(self, measured_steering, measured_wheel_speeds, dt=0.0):
+    def update(self, measured_steering, measured_wheel_speeds, dt=0.0, commanded_steering=None):
         """Advances the phase from the encoders (angles in rad, speeds in rad/s), ``dt`` s after the last
-        update. Returns the phase."""
+        update, and the angles the servos are commanded to now (None: nothing commanded yet). Returns the
+        phase."""
         if self.target is None:
             return self.phase
         if self.held is None:
@@ -76,11 +79,14 @@ class StopSteerDrive(object):
             if still or timed_out:
                 self.stop_timed_out = not still
                 self.phase = STEERING
-        if self.phase == STEERING and all(abs(m - t) <= self.steer_tolerance
-                                          for m, t in zip(measured_steering, self.target)):
+        if self.phase == STEERING and self._steered(measured_steering) and \
+                (commanded_steering is None or self._steered(commanded_steering)):
             self.phase = DRIVING
             self.held = None
         return self.phase
+
+    def _steered(self, angles):
+        return all(abs(a - t) <= self.steer_tolerance for a, t in zip(angles, self.target))
 
     def setpoints(self, wheel_speeds):
         """The (steering angles, wheel speeds) the actuators may have now, given the goal's wheel speeds."""

@@ -44,7 +44,7 @@ the new clock are taken.
     ``~stop_speed`` (float, 0.05): rad/s below which a wheel counts as stopped.
     ``~stop_timeout`` (float, 1.0): s after which wheels commanded to 0 count as stopped even if an
     encoder still reads a speed (a wheel spinning off the surface must not block the sequence); 0: never.
-    ``~steer_tolerance`` (float, 0.03): rad within which a servo counts as steered.
+    ``~steer_tolerance`` (float, 0.03): rad within which a servo, and its command, count as steered.
     ``~resteer_threshold`` (float, 0.05): rad of steering change made while driving.
     ``~imu_time_constant`` (float, 0.5): s, low-pass filter of the IMU's theta_dot.
     ``~wheel_definition``, ``~steering_definition`` (str, config/fuzzy/air2_wheel_speed.yaml,
