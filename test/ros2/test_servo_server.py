@@ -18,11 +18,14 @@ from tutorial_controller.lab.stop_trace import stop_after_last_command
 PERIOD_NS = 10000000     # the server's 100 Hz
 
 
-def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
+@pytest.mark.parametrize('transport_tuning', ['true', 'false'])
+def test_a_new_goal_takes_over_within_one_control_period(nodes, probe, transport_tuning):
     """Judged on the server's own send times (DDS's source timestamps, its wall clock): the status message
     that ends the replaced goal and the new goal's first control step go out in the same wake-up of its
-    control thread, no step of the grid waited for (the flood rule aside: the switches are 0.1 s apart)."""
-    rig = ServoRig(nodes, probe)
+    control thread, no step of the grid waited for (the flood rule aside: the switches are 0.1 s apart).
+    On the tuned path (/clock and the encoder taken by the control thread through ``ros2.tuning``) and on
+    the plain one (public API: an executor for each)."""
+    rig = ServoRig(nodes, probe, server=[('transport_tuning', transport_tuning)])
     handles = []
     for n in range(16):
         setpoint = round((0.3 + 0.01 * n) * (1 if n % 2 else -1), 4)
@@ -53,7 +56,11 @@ def test_a_new_goal_takes_over_within_one_control_period(nodes, probe):
     # the final cancel only
     commands, errors = rig.written_since_ready()
     assert commands - errors == 1, (commands, errors)
-    assert 'preempted by a new goal' in rig.server.output()
+    output = rig.server.output()
+    assert 'preempted by a new goal' in output
+    path = '/clock and sensors taken by the control thread (transport tuning)' if transport_tuning == 'true' else \
+        '/clock taken by the control thread (public API)'
+    assert path in output, output[:2000]
 
 
 def test_a_goal_from_idle_steps_within_one_control_period_of_its_arrival(nodes, probe):

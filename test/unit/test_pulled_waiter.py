@@ -117,3 +117,38 @@ def test_a_jump_back_ends_the_wait_and_is_taken_once():
         assert waiter.now_ns() < 1000 * MS
     finally:
         publisher.stop()
+
+
+class LateWakingSource(ClockSource):
+    """A busy machine: every sleep on the trigger alone wakes ``late_s`` after its timeout."""
+
+    def __init__(self, late_s):
+        super(LateWakingSource, self).__init__()
+        self.late_s = late_s
+
+    def block(self, timeout_s, for_message):
+        super(LateWakingSource, self).block(timeout_s, for_message)
+        if not for_message:
+            time.sleep(self.late_s)
+
+
+def test_sleeps_that_wake_late_widen_the_margin_so_that_the_steps_are_not_late():
+    period_ns, late_s = 50 * MS, 0.006
+    source = LateWakingSource(late_s)
+    waiter = PulledStepWaiter(period_ns, source)
+    assert waiter.margin_ns(1.0) == 2.5 * MS   # a twentieth of the period until a sleep is seen late
+    publisher = Publisher(source)
+    overshoot = []
+    try:
+        due = period_ns
+        for _ in range(20):
+            waiter.wait(due, 2.0)
+            overshoot.append(waiter.now_ns() - due)
+            due += period_ns
+    finally:
+        publisher.stop()
+    assert waiter.margin_ns(1.0) >= 2 * late_s * 1e9 * 0.9
+    # each late wake-up was met by taking message by message: the steps came at their due time, not
+    # the 3.5 ms after it that a sleep to 2.5 ms short of the step would have woken
+    overshoot.sort()
+    assert all(o >= 0 for o in overshoot) and overshoot[len(overshoot) // 2] < 2 * MS, overshoot

@@ -68,6 +68,7 @@ class ControlLoop(object):
             transport.time_jumped(jump)
             actions += lifecycle.clock_jumped(jump)
         now_ns = self._waiter.now_ns()
+        transport.take_readings()
         events, self._not_ready = self._not_ready, []
         while self._events:
             events.append(self._events.popleft())

@@ -14,8 +14,10 @@ only the newest message and that nothing else reads, with
     /clock message is there to take.
 
 The wait first takes what is there; short of the step it sleeps, on the trigger alone, until ROS time is
-predicted (from the pace of the times taken) to be ``margin_ns`` short of the step; then it takes each
-message as it comes until one reaches the step: a few takes per step instead of every message. Without a
+predicted (from the pace of the times taken) to be a margin short of the step; then it takes each
+message as it comes until one reaches the step: a few takes per step instead of every message. The margin
+is small (a message or so: each wait and take is a call into the middleware) plus twice how late the
+sleeps have lately woken (a busy machine wakes a sleeper late; the step must not be). Without a
 pace yet (the start, after a jump) it takes every message. A jump back is seen at the next take, within one
 control period at most.
 """
@@ -24,8 +26,10 @@ import time
 
 from tutorial_controller.control.timing import JumpDetector, TimeFactorMeter
 
-MARGIN_NS = 2000000      # ROS ns before the step at which the waiter starts taking every message
-MARGIN_FRACTION = 0.2    # ... or this share of the period, whichever is larger (at most half the period)
+MARGIN_NS = 500000       # ROS ns before the step at which the waiter starts taking every message
+MARGIN_FRACTION = 0.05   # ... or this share of the period, whichever is larger (at most half the period),
+                         # plus twice the sleeps' lateness
+LATENESS_DECAY = 0.98    # per sleep: a late wake-up's weight on the margin fades over about a second
 MIN_SLEEP_S = 0.0005     # a predicted sleep shorter than this is taken message by message instead
 IDLE_BLOCK_S = 1.0       # wall s of a wait with neither a step nor a timeout, between looks
 PREDICTION_WINDOW_S = 0.5   # wall s of times taken the prediction's pace is measured over
@@ -39,7 +43,8 @@ class PulledStepWaiter(object):
         self.period_ns = int(period_ns)
         self._source = source
         self._wall = wall
-        self._margin_ns = min(max(MARGIN_NS, int(MARGIN_FRACTION * self.period_ns)), self.period_ns // 2)
+        self._base_margin_ns = max(MARGIN_NS, int(MARGIN_FRACTION * self.period_ns))
+        self._lateness_s = 0.0   # a fading maximum of how late the sleeps woke (wall s; control thread)
         self._lock = threading.Lock()   # the times taken, the jump, the woken flag: any taking thread
         self._latest = None
         self._jump = None
@@ -52,21 +57,27 @@ class PulledStepWaiter(object):
 
     # --- taking --------------------------------------------------------------------------------------
     def _take(self):
+        """One take: the source keeps only the newest message, so a second would find nothing (and a take
+        costs a call into the middleware)."""
         with self._lock:
-            while True:
-                now = self._source.take()
-                if now is None:
-                    return
-                self.taken += 1
-                wall = self._wall()
-                if self._jumps.observe(now):
-                    self._jump = now
-                self._latest = now
-                self._prediction.observe(wall, now)
-                self._pace.observe(wall, now)
+            now = self._source.take()
+            if now is None:
+                return
+            self.taken += 1
+            wall = self._wall()
+            if self._jumps.observe(now):
+                self._jump = now
+            self._latest = now
+            self._prediction.observe(wall, now)
+            self._pace.observe(wall, now)
 
     def _may_take(self):
-        return self._source.from_any_thread or self._waiter_thread in (None, threading.current_thread())
+        """Whether ``now_ns``/``time_ns`` take: not in the control thread (its wait took at the wake-up, and
+        any other thread's take updates the same newest time), in another where the source lets it."""
+        waiter = self._waiter_thread
+        if waiter is None:
+            return True
+        return waiter is not threading.current_thread() and self._source.from_any_thread
 
     # --- the control thread ------------------------------------------------------------------------------
     def wait(self, due_ns, wall_timeout):
@@ -89,6 +100,8 @@ class PulledStepWaiter(object):
                 sleep = self._sleep_s(due_ns, latest, pace, now, remaining)
                 if sleep is not None:
                     self._source.block(sleep, False)
+                    late = self._wall() - now - sleep   # < 0: woken early, by a trigger
+                    self._lateness_s = max(late, self._lateness_s * LATENESS_DECAY)
                 else:
                     self._source.block(IDLE_BLOCK_S if remaining is None else remaining, True)
         finally:
@@ -101,10 +114,15 @@ class PulledStepWaiter(object):
             return IDLE_BLOCK_S if remaining is None else remaining
         if not pace or latest is None:
             return None
-        sleep = (due_ns - self._margin_ns - latest) / 1e9 / pace
+        sleep = (due_ns - self.margin_ns(pace) - latest) / 1e9 / pace
         if remaining is not None:
             sleep = min(sleep, remaining)
         return sleep if sleep >= MIN_SLEEP_S else None
+
+    def margin_ns(self, pace):
+        """ROS ns short of the step at which the sleep ends."""
+        margin = self._base_margin_ns + int(2e9 * self._lateness_s * pace)
+        return min(margin, self.period_ns // 2)
 
     def wake(self):
         with self._lock:
@@ -113,13 +131,14 @@ class PulledStepWaiter(object):
 
     def now_ns(self):
         """The newest ROS time (0 until the first /clock message, as ROS time is on sim time before it)."""
-        self._take()
+        if self._may_take():
+            self._take()
         with self._lock:
             return self._latest or 0
 
     def time_ns(self):
         """The newest ROS time, for stamping a reading in a receive thread (taken now where the source lets
-        any thread take, else the last time the control thread took)."""
+        any thread take, else the last time the control thread took), or in the control thread."""
         if self._may_take():
             self._take()
         with self._lock:

@@ -52,8 +52,10 @@ class Readings(object):
         outside this object's lock."""
         self._pace = pace
 
-    def put(self, key, value, at):
-        wall = self._wall()
+    def put(self, key, value, at, arrived_wall=None):
+        """``at``: ROS s it came in; ``arrived_wall``: when, on this object's wall clock, if earlier than now
+        (a reading taken from its queue some time after it arrived)."""
+        wall = self._wall() if arrived_wall is None else min(arrived_wall, self._wall())
         with self._lock:
             self._values[key], self._at[key] = value, at
             self._count[key] += 1

@@ -19,6 +19,9 @@ Optional (the defaults here):
 ``ready(event)``
     False holds a goal or cancel event back to the next wake-up (a middleware whose goal state lags its
     callback); an event is ``('goal', goal_id, handle, goal, stamp_ns)`` or ``('cancel', goal_id, handle)``.
+``take_readings()``
+    The sensors' messages the middleware left for the control thread to take, taken (into the controller's
+    readings) before the events and the step of each wake-up.
 ``status_due_ns()`` and ``status_heartbeat(now_ns)``
     A status message the middleware does not send by itself: when it is due (ROS ns, or None) and the
     chance to send it, at every wake-up.
@@ -46,6 +49,9 @@ class Transport(object):
 
     def ready(self, event):
         return True
+
+    def take_readings(self):
+        pass
 
     def status_due_ns(self):
         return None

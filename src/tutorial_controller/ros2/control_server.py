@@ -1,10 +1,11 @@
 """The rclpy adapter of the goal lifecycle: one preemptible ROS 2 action server for every controller of the
 package, as ``ros1.control_server`` is on rospy's actionlib.
 
-``Ros2ControlServer(node, action_name, action_type, controller, send, settings, waiter)`` serves
-``controller`` (a ``control.controller.Controller``) on an ``rclpy.action.ActionServer``; ``send(command)``
-publishes a command the controller returned (the safe one included); ``waiter`` is the step waiter made first
-by ``clock_feed.step_waiter`` (the controller's clock is its ``time_s``). The rules are the pure
+``Ros2ControlServer(node, action_name, action_type, controller, send, settings, waiter, ready_text,
+take_readings)`` serves ``controller`` (a ``control.controller.Controller``) on an ``rclpy.action.ActionServer``;
+``send(command)`` publishes a command the controller returned (the safe one included); ``waiter`` is the step
+waiter made first by ``clock_feed.step_waiter`` (the controller's clock is its ``time_s``); ``take_readings()``
+takes the sensors the control thread reads itself (``clock_feed.sensor_reader``) before each step. The rules are the pure
 ``control.lifecycle.GoalLifecycle``'s and the control thread is the pure ``control.control_loop.ControlLoop``,
 both shared with the rospy server; this module builds them and translates (``RclpyTransport``). ROS 2
 actions have no SimpleActionServer, so the chapter's policy is the lifecycle's:
@@ -67,9 +68,10 @@ class _Goal(object):
 class RclpyTransport(Transport):
     """The lifecycle's actions on rclpy's goal handles (``_Goal``s); log lines through ``LogLines``."""
 
-    def __init__(self, action_type, send, lines, warning):
+    def __init__(self, action_type, send, lines, warning, take_readings):
         self._action_type = action_type
         self.send = send
+        self.take_readings = take_readings
         self._lines = lines
         self._warning = warning
 
@@ -111,7 +113,8 @@ class RclpyTransport(Transport):
 class Ros2ControlServer(object):
     """See the module docstring. ``ready_text``: what the ready line says of the server."""
 
-    def __init__(self, node, action_name, action_type, controller, send, settings, waiter, ready_text=''):
+    def __init__(self, node, action_name, action_type, controller, send, settings, waiter, ready_text='',
+                 take_readings=lambda: None):
         self.node, self.action_name, self.controller = node, action_name, controller
         self._logger = node.get_logger()
         self._ready_text = ready_text or '%.0f Hz' % settings['rate']
@@ -121,7 +124,7 @@ class Ros2ControlServer(object):
         self._lines = LogLines('%s_log' % action_name, self._write_line)
         lifecycle = GoalLifecycle(controller, controller.readings, period_ns, settings['liveness_timeout'],
                                   describe_goal)
-        transport = RclpyTransport(action_type, send, self._lines, self._warning)
+        transport = RclpyTransport(action_type, send, self._lines, self._warning, take_readings)
         self.loop = ControlLoop(lifecycle, waiter, transport, settings['liveness_timeout'])
         self.lock = self.loop.lock
         self._goals = {}           # goal id (bytes) -> _Goal, until its execute coroutine returns

@@ -27,7 +27,8 @@ from tutorial_controller.process import exit_watchdog
 from tutorial_controller.ros2 import params_file
 
 
-SHUTDOWN_DEADLINE = 1.0   # wall s from SIGINT/SIGTERM to the exit, at the latest
+SHUTDOWN_DEADLINE = 2.0   # wall s from SIGINT/SIGTERM to the exit, at the latest (a simulator's DDS entities
+                          # took over a second to tear down on a busy machine)
 RCL_LOCATION = re.compile(r', at /\S+:\d+')   # rcl's source locations in its error text
 PARAMETER_NAMED = re.compile(r'^~([\w.]+)')    # a ParamError's parameter
 

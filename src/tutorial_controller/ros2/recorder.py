@@ -99,10 +99,11 @@ def main(argv=None):
         recorder = Recorder(node, declare(node, PARAMS))
     except (ParamError, ValueError, OSError) as error:   # FileExistsError included
         bad_parameter(node, error)
-    spin_in_background(node)
+    spinner = spin_in_background(node)
     try:
         wait_until_stopped(node)
     finally:
+        spinner.stop()     # no message comes in once the bag is closed: each one taken is written
         recorder.close()
         finish(node)
     exit_now()

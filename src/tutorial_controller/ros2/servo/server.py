@@ -30,7 +30,8 @@ parameter is read once, as on ROS 1.
     ``ros1.servo.fuzzy_node``'s.
 
 :Subscribed topics: ``/sensor/encoder/servo`` (sensor_msgs/JointState; best effort, so a reliable or a
-    best-effort writer serves it).
+    best-effort writer serves it; on sim time with ``~transport_tuning`` the control thread takes its
+    newest message before each step, else the executor: ``ros2.clock_feed.sensor_reader``).
 :Published topics: ``/motor/servo`` (std_msgs/Float64), ``/control/error`` (geometry_msgs/Vector3: x
     setpoint, y feedback, z error, every step).
 """
@@ -45,7 +46,7 @@ from tutorial_controller.control.server_params import SERVER_PARAMS
 from tutorial_controller.joint_state import JointStateReader, read_joint
 from tutorial_controller.params import TUNING_PARAM
 from tutorial_controller.ros2 import qos
-from tutorial_controller.ros2.clock_feed import step_waiter
+from tutorial_controller.ros2.clock_feed import sensor_reader, step_waiter
 from tutorial_controller.ros2.control_server import Ros2ControlServer, run_server
 from tutorial_controller.ros2.params import declare
 from tutorial_controller.servo import fuzzy_settings
@@ -70,12 +71,13 @@ class Ros2ServoServer(object):
         self._warn_throttle = WallThrottle(WARN_PERIOD_S)
         self._waiter = step_waiter(node, int(round(1e9 / settings['rate'])), use_sim_time, settings['transport_tuning'])
         self.controller = ServoControl(law, settings, clock=self._waiter.time_s)
+        take_encoder = sensor_reader(node, self._waiter, JointState, ENCODER_TOPIC, self._on_joint_state)
         self._command_pub = node.create_publisher(Float64, COMMAND_TOPIC, qos.sent_commands())
         self._error_pub = node.create_publisher(Vector3, ERROR_TOPIC, qos.readings())
         self.server = Ros2ControlServer(node, action_name, action_type, self.controller, self._send, settings,
-                                        self._waiter, '%.0f Hz, %s commands' % (settings['rate'],
-                                                                                settings['command_mode']))
-        self._encoder = node.create_subscription(JointState, ENCODER_TOPIC, self._on_joint_state, qos.sensor_in())
+                                        self._waiter, '%.0f Hz, %s commands, %s' % (
+                                            settings['rate'], settings['command_mode'], self._waiter.path),
+                                        take_encoder)
 
     def start(self):
         self.server.start()
@@ -83,14 +85,14 @@ class Ros2ServoServer(object):
     def stop(self):
         self.server.stop()
 
-    # --- encoder (the executor's thread; only the readings' leaf lock) ------------------------------
-    def _on_joint_state(self, msg):
+    # --- encoder (the control thread or the executor's: ``sensor_reader``; only the readings' leaf lock) ---
+    def _on_joint_state(self, msg, arrived_s, arrived_wall):
         position, problem = read_joint(msg.name, msg.position, self._joint_name, self._joint_reader)
         if problem:
             if self._warn_throttle():
                 self.server.log_line('warning', problem)
             return
-        self.controller.readings.put('position', position, self._waiter.time_s())
+        self.controller.readings.put('position', position, arrived_s, arrived_wall)
 
     # --- the control thread -----------------------------------------------------------------------
     def _send(self, output):
