@@ -138,17 +138,19 @@ def test_sleeps_that_wake_late_widen_the_margin_so_that_the_steps_are_not_late()
     waiter = PulledStepWaiter(period_ns, source)
     assert waiter.margin_ns(1.0) == 2.5 * MS   # a twentieth of the period until a sleep is seen late
     publisher = Publisher(source)
-    overshoot = []
+    message_waits = []
     try:
         due = period_ns
         for _ in range(20):
+            before = source.blocks[True]
             waiter.wait(due, 2.0)
-            overshoot.append(waiter.now_ns() - due)
+            assert waiter.now_ns() >= due
+            message_waits.append(source.blocks[True] - before)
             due += period_ns
     finally:
         publisher.stop()
     assert waiter.margin_ns(1.0) >= 2 * late_s * 1e9 * 0.9
-    # each late wake-up was met by taking message by message: the steps came at their due time, not
-    # the 3.5 ms after it that a sleep to 2.5 ms short of the step would have woken
-    overshoot.sort()
-    assert all(o >= 0 for o in overshoot) and overshoot[len(overshoot) // 2] < 2 * MS, overshoot
+    # the late wake-ups came short of the step, which was then reached message by message; a sleep to
+    # 2.5 ms short of it would have woken 3.5 ms past it, with no message left to wait for
+    message_waits.sort()
+    assert message_waits[len(message_waits) // 2] >= 1, message_waits
