@@ -43,12 +43,16 @@ def test_a_simulator_restart_aborts_the_goal_and_the_next_one_starts_afresh(node
         assert time.monotonic() < deadline, 'the server had no reading of the new simulator for 30 s'
         time.sleep(0.2)
     probe.wait_for(lambda: any(m.x == -0.5 for _, _, m in rig.heard(rig.errors)), 10, 'the first step of -0.5')
-    step_sent, _, step = next(e for e in rig.heard(rig.errors) if e[2].x == -0.5)
-    # the step's command went out just before its error (``_send``: the command, then the error)
-    command_sent, _, command = max((c for c in rig.heard(rig.commands) if c[0] <= step_sent), key=lambda c: c[0])
+    errors = rig.heard(rig.errors)
+    step_sent, _, step = next(e for e in errors if e[2].x == -0.5)
+    # the step's command went out before its error and after the step before (``_send``: the command, then
+    # the error; a loaded machine may deschedule the control thread between the two)
+    before = max((e[0] for e in errors if e[0] < step_sent), default=0)
+    commands = [c for c in rig.heard(rig.commands) if before < c[0] <= step_sent]
+    assert commands, "the first step's command not heard"
+    command_sent, _, command = max(commands, key=lambda c: c[0])
     print('first step of the goal after the restart: error %.6f, command %.6f (kp * error %.6f), %.3f ms apart'
           % (step.z, command.data, KP * step.z, (step_sent - command_sent) / 1e6))
-    assert step_sent - command_sent < 1000000, 'the first step\'s command not heard'
     assert abs(command.data - KP * step.z) < 1e-9, 'the integral carried over the restart'
     probe.wait_for(lambda: rig.settled_near(-0.5, 0.05), 40, 'the goal after the restart converging')
     assert second.status == 2   # EXECUTING
