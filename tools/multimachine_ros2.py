@@ -15,7 +15,7 @@ import rclpy
 from rclpy.action import ActionClient
 from tutorial_controller_interfaces.action import Tutorial
 
-from tutorial_controller.ros2.goal_client import send_goal, state_names
+from tutorial_controller.ros2.goal_client import result_async, send_goal, state_names
 from tutorial_controller.ros2.node import Spinner
 
 CUT_S = float(os.environ.get('MM_CUT_S', '5'))
@@ -40,11 +40,11 @@ class Link(object):
         os.unlink(self.own)
 
 
-def end_of(handle, timeout):
+def end_of(executor, handle, timeout):
     """(state name, wall s it took) of a goal, or (None, timeout)."""
     done = threading.Event()
     start = time.monotonic()
-    future = handle.get_result_async()
+    future = result_async(executor, handle)
     future.add_done_callback(lambda _: done.set())
     if not done.wait(timeout):
         return None, timeout
@@ -63,7 +63,8 @@ def main(relay_path):
             raise RuntimeError('no action server pid_control')
         for attempt in range(5):   # a goal before the server's first reading across the link aborts
             handle = send_goal(client, Tutorial.Goal(position=0.5))
-            report['before_cut'], _ = end_of(handle, GOAL_S) if handle and handle.accepted else ('not accepted', 0)
+            report['before_cut'], _ = (end_of(spinner.executor, handle, GOAL_S) if handle and handle.accepted
+                                       else ('not accepted', 0))
             if report['before_cut'] != 'ABORTED':
                 break
             time.sleep(1.0)
@@ -72,7 +73,7 @@ def main(relay_path):
         cut_at = time.monotonic()
         report['cut_at_wall'] = time.time()   # the simulator's log stamps are wall time
         link('cut')
-        report['during_cut'], took = end_of(handle, CUT_S)
+        report['during_cut'], took = end_of(spinner.executor, handle, CUT_S)
         report['goal_ended_after_cut_s'] = round(time.monotonic() - cut_at, 3) if report['during_cut'] else None
         time.sleep(max(0.0, CUT_S - (time.monotonic() - cut_at)))
         link('restore')
@@ -81,7 +82,7 @@ def main(relay_path):
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:   # discovery kept its matches (the lease outlives the cut)
             handle = send_goal(client, Tutorial.Goal(position=0.0))
-            state, _ = end_of(handle, GOAL_S) if handle and handle.accepted else ('not accepted', 0)
+            state, _ = end_of(spinner.executor, handle, GOAL_S) if handle and handle.accepted else ('not accepted', 0)
             if state != 'ABORTED':
                 break
             time.sleep(1.0)

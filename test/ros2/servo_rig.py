@@ -8,6 +8,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from conftest import ns
+from tutorial_controller.ros2.goal_client import result_async
 
 SIM = 'tutorial_controller.ros2.servo.sim_node'
 SERVER = 'tutorial_controller.ros2.servo.server'
@@ -46,7 +47,7 @@ class ServoRig(object):
             position = round(self.encoder[-1][2].position[0], 3)
             handle = self.send(position)
             assert handle.accepted, 'warm-up goal %r rejected' % position
-            ended = handle.get_result_async()
+            ended = result_async(self.probe.node.executor, handle)
             self.probe.wait_for(lambda: ended.done() or self._stepped(position), 30, "the warm-up goal's first step")
             if not ended.done():
                 self.cancel(handle)
@@ -84,7 +85,7 @@ class ServoRig(object):
 
     def result(self, handle, timeout=10.0):
         """(status name, ok) of a goal once it ended."""
-        future = handle.get_result_async()
+        future = result_async(self.probe.node.executor, handle)
         self.probe.wait_for(future.done, timeout, 'the end of a goal')
         response = future.result()
         return STATUS.get(response.status, response.status), response.result.ok

@@ -15,6 +15,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.air2.kinematics import WHEEL_COMMAND, WHEELS
+from tutorial_controller.ros2.goal_client import result_async
 
 NS = '/air2'
 ACTION = NS + '/air2_control'
@@ -51,7 +52,7 @@ class Air2Rig(object):
         while time.monotonic() < deadline:
             handle = self.send(0.0, 0.0, 0.0)
             assert handle.accepted
-            ended = handle.get_result_async()
+            ended = result_async(self.probe.node.executor, handle)
             self.probe.wait_for(lambda: ended.done() or self.feedback_of(handle), 30, "the warm-up goal's first step")
             if not ended.done():
                 self.cancel(handle)
@@ -68,7 +69,7 @@ class Air2Rig(object):
         return handle
 
     def result(self, handle, timeout=10.0):
-        future = handle.get_result_async()
+        future = result_async(self.probe.node.executor, handle)
         self.probe.wait_for(future.done, timeout, 'the end of a goal')
         response = future.result()
         assert response.result.ok == (response.status == 4)

@@ -14,7 +14,7 @@ from std_msgs.msg import Float64
 from tutorial_controller_interfaces.action import MotionControl, Tutorial
 
 from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND
-from tutorial_controller.ros2.goal_client import send_goal, wait_for_answers
+from tutorial_controller.ros2.goal_client import result_async, send_goal, wait_for_answers
 
 BEST_EFFORT = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
 READING_PERIOD_S = 0.01
@@ -35,7 +35,7 @@ def run_until_stepped(probe, client, goal, stepped, patience=PATIENCE_S):
     while time.monotonic() < deadline:
         handle = send_goal(client, goal)
         assert handle is not None and handle.accepted
-        ended = handle.get_result_async()
+        ended = result_async(probe.node.executor, handle)
         probe.wait_for(lambda: ended.done() or stepped(), 10, 'the goal to step or end')
         if not ended.done():
             return handle

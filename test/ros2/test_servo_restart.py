@@ -8,6 +8,7 @@ import time
 
 from servo_rig import SIM, ServoRig
 from tutorial_controller.pid import CHAPTER_GAINS
+from tutorial_controller.ros2.goal_client import result_async
 
 KP = CHAPTER_GAINS['kp']
 SIM_PARAMS = [('use_sim_time', 'true'), ('real_time_factor', 1.0), ('command_mode', 'velocity')]
@@ -36,7 +37,7 @@ def test_a_simulator_restart_aborts_the_goal_and_the_next_one_starts_afresh(node
         seen = probe.written('/control/error')
         second = rig.send(-0.5)
         assert second.accepted
-        ended = second.get_result_async()
+        ended = result_async(probe.node.executor, second)
         probe.wait_for(lambda: ended.done() or probe.written('/control/error') > seen, 10, "the goal's first step")
         if not ended.done():
             break

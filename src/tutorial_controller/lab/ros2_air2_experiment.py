@@ -22,7 +22,7 @@ TANK_RADIUS, WHEEL_RADIUS, DETACH_GAP = 7.5, 0.05, 0.01     # config/air2.yaml's
 STATUS = {2: 'EXECUTING', 4: 'SUCCEEDED', 5: 'CANCELED', 6: 'ABORTED'}
 
 
-def warm_up(client, send_goal, patience=60.0):
+def warm_up(client, send_goal, result_async, executor, patience=60.0):
     """A goal of zero velocity until the server steps it (its first feedback), for the first set-point to
     preempt: a goal before the server's first readings aborts, and on a busy machine its subscriptions may
     match the simulator's writers seconds after this node's did."""
@@ -33,7 +33,7 @@ def warm_up(client, send_goal, patience=60.0):
         handle = send_goal(client, MotionControl.Goal(), feedback_callback=lambda _: stepping.set())
         if handle is None or not handle.accepted:
             raise RuntimeError('the warm-up goal was not accepted')
-        ended = handle.get_result_async()
+        ended = result_async(executor, handle)
         wait_until(lambda: stepping.is_set() or ended.done(), 30)
         if stepping.is_set():
             return
@@ -48,7 +48,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     from rclpy.action import ActionClient
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from tutorial_controller.ros2 import launch as ros2_launch
-    from tutorial_controller.ros2.goal_client import send_goal
+    from tutorial_controller.ros2.goal_client import result_async, send_goal
     from tutorial_controller.ros2.node import Spinner
     from tutorial_controller_interfaces.action import MotionControl
     rclpy.init(args=[])
@@ -85,7 +85,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
         ready = now() + 0.5
         if not wait_until(lambda: now() >= ready, stall_timeout):
             raise RuntimeError('the simulator stopped')
-        warm_up(client, send_goal)
+        warm_up(client, send_goal, result_async, spinner.executor)
         handle = None
         for index, (label, goal, mode) in enumerate(chapter_setpoints(SPEED, TURN_RATE)):
             start = now()

@@ -21,7 +21,8 @@ state only (the server's log line gives the reason); the active line comes when 
 unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more
 (with the newest set-point).
 
-``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer.
+``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer, and
+``result_async(executor, handle)`` the goal's result for a thread other than the executor's.
 
 :ROS Parameters:
     ``~feedback_log_period`` (float, 1.0): s between feedback log lines (of every client node it runs).
@@ -36,6 +37,7 @@ from rclpy.action import ActionClient
 from rclpy.action.client import ClientGoalHandle
 from rclpy.clock import Clock, ClockType
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.task import Future
 from unique_identifier_msgs.msg import UUID
 
 from tutorial_controller.control.client_lines import CLIENT_PARAMS, SHUTDOWN_LOG_S, ClientLines
@@ -59,14 +61,16 @@ HANDSHAKE_WAIT_S = 0.25   # wall s for each handshake's answer
 HANDSHAKE_TRIES = 40
 
 
-def wait_for_answers(client, tries=HANDSHAKE_TRIES, answer_wait=HANDSHAKE_WAIT_S):
+def wait_for_answers(client, tries=HANDSHAKE_TRIES, answer_wait=HANDSHAKE_WAIT_S, executor=None):
     """True once the server has answered ``client`` (its answers reach it), after at most ``tries`` asks:
     a result request for a goal id nobody sent, which the server answers (STATUS_UNKNOWN) without touching
-    its goals. The node of ``client`` must be spinning on another thread."""
+    its goals. The node of ``client`` must be spinning on another thread (``executor``: its executor, which
+    then asks: ``result_async``)."""
     for _ in range(tries):
         probe = ClientGoalHandle(client, UUID(uuid=list(uuid.uuid4().bytes)), None)
         answered = threading.Event()
-        probe.get_result_async().add_done_callback(lambda _: answered.set())
+        asked = probe.get_result_async() if executor is None else result_async(executor, probe)
+        asked.add_done_callback(lambda _: answered.set())
         if answered.wait(answer_wait):
             return True
     return False
@@ -82,6 +86,19 @@ def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, t
         if answered.wait(answer_wait):
             return sent.result()
     return None
+
+
+def result_async(executor, handle):
+    """``handle.get_result_async()`` asked from the thread of ``executor`` (the one spinning the client's
+    node), as a Future. rclpy (7.1, 9.1) registers a result request only after sending it: asked from
+    another thread while the executor spins, an answer that comes first (a goal that has ended already, a
+    bad reading, a goal replaced) is dropped as "unexpected", and the future never completes."""
+    result = Future()
+
+    def ask():
+        handle.get_result_async().add_done_callback(lambda answered: result.set_result(answered.result()))
+    executor.create_task(ask)
+    return result
 
 
 def state_names():
@@ -120,7 +137,7 @@ class Ros2TopicGoalClient(object):
         """Waits for the server (saying so, as the chapter's client does) and its first answer, then takes
         the topic."""
         self._logger.info('%s Waiting For Server...' % self.node.get_name())
-        while not (self._client.wait_for_server(timeout_sec=SERVER_WAIT_S) and wait_for_answers(self._client)):
+        while not (self._client.wait_for_server(timeout_sec=SERVER_WAIT_S) and wait_for_answers(self._client, executor=self.node.executor)):
             if not running():
                 return False
             self._logger.info('%s still waiting for action server %s' % (self.node.get_name(), self._action_name))

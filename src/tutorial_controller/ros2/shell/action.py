@@ -12,7 +12,7 @@ from action_msgs.msg import GoalStatus
 from action_msgs.srv import CancelGoal
 from rclpy.action import ActionClient
 
-from tutorial_controller.ros2.goal_client import send_goal as send_once_more, state_names
+from tutorial_controller.ros2.goal_client import result_async, send_goal as send_once_more, state_names
 from tutorial_controller.ros2.shell.fields import from_text, interface_class, to_text
 
 
@@ -43,7 +43,7 @@ def send_goal(node, args, stop):
         return 1
     print('Goal accepted with ID: %s\n' % uuid.UUID(bytes=bytes(handle.goal_id.uuid)).hex, flush=True)
     ended = threading.Event()
-    result = handle.get_result_async()
+    result = result_async(node.executor, handle)
     result.add_done_callback(lambda _: ended.set())
     cancelled = False
     while not ended.wait(0.1):
