@@ -56,9 +56,7 @@ def step_waiter(node, period_ns, use_sim_time, tuned=True):
         source = ExecutorClockSource(clock_node)
     waiter = PulledStepWaiter(period_ns, source)
     waiter.source = source
-    waiter.path = '/clock%s taken by the control thread%s' % (
-        ' and sensors' if source.takes_sensors else '', ' (transport tuning)' if source.takes_sensors else
-        ' (public API)')
+    waiter.path = source.path
     return waiter
 
 
@@ -112,6 +110,7 @@ def cdr_clock_ns(data):
 class WaitSetClockSource(object):
     from_any_thread = True
     takes_sensors = True
+    path = '/clock and sensors taken by the control thread (transport tuning)'   # the server's ready line
 
     def __init__(self, clock_node):
         self.node = clock_node
@@ -136,6 +135,7 @@ class WaitSetClockSource(object):
 class ExecutorClockSource(object):
     from_any_thread = False
     takes_sensors = False
+    path = '/clock taken by the control thread (public API)'
 
     def __init__(self, clock_node):
         self.node = clock_node
