@@ -62,13 +62,13 @@ def main(relay_path):
         if not client.wait_for_server(timeout_sec=60):
             raise RuntimeError('no action server pid_control')
         for attempt in range(5):   # a goal before the server's first reading across the link aborts
-            handle = send_goal(client, Tutorial.Goal(position=0.5))
+            handle = send_goal(client, Tutorial.Goal(position=0.5), spinner.executor)
             report['before_cut'], _ = (end_of(spinner.executor, handle, GOAL_S) if handle and handle.accepted
                                        else ('not accepted', 0))
             if report['before_cut'] != 'ABORTED':
                 break
             time.sleep(1.0)
-        handle = send_goal(client, Tutorial.Goal(position=2.0))
+        handle = send_goal(client, Tutorial.Goal(position=2.0), spinner.executor)
         time.sleep(0.5)
         cut_at = time.monotonic()
         report['cut_at_wall'] = time.time()   # the simulator's log stamps are wall time
@@ -81,7 +81,7 @@ def main(relay_path):
         handle = None
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:   # discovery kept its matches (the lease outlives the cut)
-            handle = send_goal(client, Tutorial.Goal(position=0.0))
+            handle = send_goal(client, Tutorial.Goal(position=0.0), spinner.executor)
             state, _ = end_of(spinner.executor, handle, GOAL_S) if handle and handle.accepted else ('not accepted', 0)
             if state != 'ABORTED':
                 break

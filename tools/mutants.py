@@ -289,6 +289,11 @@ MUTANTS = [
            "        if False:\n",
            ['test/ros2/test_goal_storm.py'], "the chapter's client drops the set-point that came while a request "
            'was in flight: the burst ends on an older one'),
+    Mutant('ros2-request-off-executor', SRC + 'ros2/goal_client.py',
+           "    executor.create_task(ask)\n",
+           "    ask()\n",
+           ['test/ros2/test_goal_client.py'], "a program's goal, cancel and result requests made on its own thread: "
+           'on rclpy 7.1 an answer taken before the request is registered is dropped and the wait never ends'),
     Mutant('ros2-param-unchecked', SRC + 'ros2/params.py',
            "        values[spec.name] = spec.convert(_plain(value))\n",
            "        values[spec.name] = _plain(value)\n",

@@ -8,7 +8,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from conftest import ns
-from tutorial_controller.ros2.goal_client import result_async
+from tutorial_controller.ros2.goal_client import cancel_async, result_async
 
 SIM = 'tutorial_controller.ros2.servo.sim_node'
 SERVER = 'tutorial_controller.ros2.servo.server'
@@ -79,7 +79,8 @@ class ServoRig(object):
         """The goal handle once the server answered (accepted or not); sent once more if unanswered for
         ``timeout / 2`` wall s (a request DDS lost while the server matched the client)."""
         from tutorial_controller.ros2.goal_client import send_goal
-        handle = send_goal(self.client, self.action_type.Goal(position=float(position)), answer_wait=timeout / 2)
+        handle = send_goal(self.client, self.action_type.Goal(position=float(position)), self.probe.node.executor,
+                           answer_wait=timeout / 2)
         assert handle is not None, 'no answer to goal %r in two tries of %g s' % (position, timeout / 2)
         return handle
 
@@ -91,7 +92,7 @@ class ServoRig(object):
         return STATUS.get(response.status, response.status), response.result.ok
 
     def cancel(self, handle, timeout=10.0):
-        future = handle.cancel_goal_async()
+        future = cancel_async(self.probe.node.executor, handle)
         self.probe.wait_for(future.done, timeout, 'the cancel response')
         return future.result()
 

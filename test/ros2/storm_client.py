@@ -1,7 +1,7 @@
 """One client of the goal storm (test_goal_storm.py), a process of its own: ``count`` goals to the servo's
-action sent as fast as rclpy sends them (every ``bad_every``-th a NaN, which the server REJECTS), then
-every answer and every accepted goal's result awaited. It prints ``sent`` once the goals are out, then
-one JSON line of what came back.
+action sent as fast as rclpy sends them, from the executor's thread (every ``bad_every``-th a NaN, which the
+server REJECTS), then every answer and every accepted goal's result awaited. It prints ``sent`` once the
+goals are out, then one JSON line of what came back.
 
     python test/ros2/storm_client.py ACTION COUNT BAD_EVERY PATIENCE_S
 """
@@ -54,14 +54,19 @@ def main(action, count, bad_every, patience):
                     all_ended.set()
 
     try:
-        if not (client.wait_for_server(timeout_sec=patience) and wait_for_answers(client)):
+        if not (client.wait_for_server(timeout_sec=patience) and wait_for_answers(client, spinner.executor)):
             raise SystemExit('storm_client: no server %s' % action)
-        start = time.monotonic()
-        for k in range(count):
-            position = math.nan if bad_every and k % bad_every == bad_every - 1 else 0.5 * math.sin(k)
-            client.send_goal_async(Tutorial.Goal(position=position)).add_done_callback(on_answer)
-            report['sent'] += 1
-        report['send_s'] = round(time.monotonic() - start, 3)
+        start, all_sent = time.monotonic(), threading.Event()
+
+        def send_all():   # on the executor's thread: rclpy 7.1 drops an answer that comes before it registered the request
+            for k in range(count):
+                position = math.nan if bad_every and k % bad_every == bad_every - 1 else 0.5 * math.sin(k)
+                client.send_goal_async(Tutorial.Goal(position=position)).add_done_callback(on_answer)
+                report['sent'] += 1
+            report['send_s'] = round(time.monotonic() - start, 3)
+            all_sent.set()
+        spinner.executor.create_task(send_all)
+        all_sent.wait(patience)
         print('sent', flush=True)
         all_answered.wait(patience)
         all_ended.wait(patience)

@@ -15,7 +15,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from tutorial_controller.air2.kinematics import WHEEL_COMMAND, WHEELS
-from tutorial_controller.ros2.goal_client import result_async
+from tutorial_controller.ros2.goal_client import cancel_async, result_async
 
 NS = '/air2'
 ACTION = NS + '/air2_control'
@@ -64,7 +64,7 @@ class Air2Rig(object):
     def send(self, x_dot, y_dot, theta_dot):
         from tutorial_controller.ros2.goal_client import send_goal
         handle = send_goal(self.client, self.action_type.Goal(x_dot=x_dot, y_dot=y_dot, theta_dot=theta_dot),
-                           answer_wait=5.0)
+                           self.probe.node.executor, answer_wait=5.0)
         assert handle is not None, 'no answer to goal %r' % ((x_dot, y_dot, theta_dot),)
         return handle
 
@@ -76,7 +76,7 @@ class Air2Rig(object):
         return STATUS.get(response.status, response.status)
 
     def cancel(self, handle):
-        future = handle.cancel_goal_async()
+        future = cancel_async(self.probe.node.executor, handle)
         self.probe.wait_for(future.done, 10, 'the cancel response')
 
     def feedback_of(self, handle):

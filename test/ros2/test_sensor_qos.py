@@ -14,7 +14,7 @@ from std_msgs.msg import Float64
 from tutorial_controller_interfaces.action import MotionControl, Tutorial
 
 from tutorial_controller.air2.kinematics import JOINT_NAMES, STEER_COMMAND
-from tutorial_controller.ros2.goal_client import result_async, send_goal, wait_for_answers
+from tutorial_controller.ros2.goal_client import cancel_async, result_async, send_goal, wait_for_answers
 
 BEST_EFFORT = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
 READING_PERIOD_S = 0.01
@@ -31,9 +31,9 @@ def run_until_stepped(probe, client, goal, stepped, patience=PATIENCE_S):
     """Sends ``goal`` until the server steps it (``stepped()``): a goal before the server's sensor readers
     have matched the probe's writers ends ABORTED for want of readings, the next one runs. The handle."""
     deadline = time.monotonic() + patience
-    assert wait_for_answers(client), 'the server never answered the probe'   # its answers reach the probe
+    assert wait_for_answers(client, probe.node.executor), 'the server never answered the probe'   # its answers reach the probe
     while time.monotonic() < deadline:
-        handle = send_goal(client, goal)
+        handle = send_goal(client, goal, probe.node.executor)
         assert handle is not None and handle.accepted
         ended = result_async(probe.node.executor, handle)
         probe.wait_for(lambda: ended.done() or stepped(), 10, 'the goal to step or end')
@@ -63,7 +63,7 @@ def test_the_servo_server_runs_a_goal_on_a_best_effort_encoder(nodes, probe):
         probe.wait_for(lambda: len(stepped()) - start >= 0.5 * RUN_S * 100, RUN_S * 10, 'the steps')
         assert all(m.y == 0.25 for m in stepped())   # on the probe's readings
         assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
-        handle.cancel_goal_async()
+        cancel_async(probe.node.executor, handle)
     finally:
         timer.cancel()
 
@@ -98,6 +98,6 @@ def test_the_air2_server_runs_a_goal_on_best_effort_odometry_imu_and_joint_state
         probe.wait_for(lambda: len(probe.messages(steering)) - start >= 10, RUN_S * 10, 'the steering commands')
         assert all(math.isfinite(m.data) for _, _, m in probe.messages(steering))
         assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
-        handle.cancel_goal_async()
+        cancel_async(probe.node.executor, handle)
     finally:
         timer.cancel()

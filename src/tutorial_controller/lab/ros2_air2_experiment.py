@@ -30,7 +30,7 @@ def warm_up(client, send_goal, result_async, executor, patience=60.0):
     deadline = time.monotonic() + patience
     while True:
         stepping = threading.Event()
-        handle = send_goal(client, MotionControl.Goal(), feedback_callback=lambda _: stepping.set())
+        handle = send_goal(client, MotionControl.Goal(), executor, feedback_callback=lambda _: stepping.set())
         if handle is None or not handle.accepted:
             raise RuntimeError('the warm-up goal was not accepted')
         ended = result_async(executor, handle)
@@ -48,7 +48,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
     from rclpy.action import ActionClient
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from tutorial_controller.ros2 import launch as ros2_launch
-    from tutorial_controller.ros2.goal_client import result_async, send_goal
+    from tutorial_controller.ros2.goal_client import cancel_async, result_async, send_goal
     from tutorial_controller.ros2.node import Spinner
     from tutorial_controller_interfaces.action import MotionControl
     rclpy.init(args=[])
@@ -95,7 +95,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
                     at = truth[-1][0] if truth else 0.0
                     feedback.append((at, index, message.feedback.mode, message.feedback.phase))
             handle = send_goal(client, MotionControl.Goal(x_dot=goal[0], y_dot=goal[1], theta_dot=goal[2]),
-                               feedback_callback=on_feedback)
+                               spinner.executor, feedback_callback=on_feedback)
             if handle is None or not handle.accepted:
                 raise RuntimeError('set-point %s not accepted' % label)
             heard, heard_at = len(truth), time.monotonic()
@@ -109,7 +109,7 @@ def run(rtf, hold, log_dir=None, stall_timeout=20.0):
                 handle.status, handle.status)
             done.append((label, goal, mode, start, now(), ended_early))
         if handle is not None:
-            handle.cancel_goal_async()
+            cancel_async(spinner.executor, handle)
             time.sleep(0.2)
     finally:
         launch.stop()

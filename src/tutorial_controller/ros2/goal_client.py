@@ -21,8 +21,11 @@ state only (the server's log line gives the reason); the active line comes when 
 unless ``use_sim_time``); a goal the server has not answered within ``ANSWER_WAIT_S`` is sent once more
 (with the newest set-point).
 
-``send_goal(client, goal)`` is the same once-more send for a program that waits for the answer, and
-``result_async(executor, handle)`` the goal's result for a thread other than the executor's.
+``send_goal(client, goal, executor)`` is the same once-more send for a program that waits for the answer
+on a thread other than the executor's, and ``result_async(executor, handle)`` / ``cancel_async(executor,
+handle)`` a goal's result / cancel for such a thread: each request is made on the executor's thread
+(``on_executor``), because rclpy 7.1 registers a request's future only after sending the request, so an
+answer taken by the executor in between is dropped as "unexpected" and the future never completes.
 
 :ROS Parameters:
     ``~feedback_log_period`` (float, 1.0): s between feedback log lines (of every client node it runs).
@@ -61,27 +64,25 @@ HANDSHAKE_WAIT_S = 0.25   # wall s for each handshake's answer
 HANDSHAKE_TRIES = 40
 
 
-def wait_for_answers(client, tries=HANDSHAKE_TRIES, answer_wait=HANDSHAKE_WAIT_S, executor=None):
+def wait_for_answers(client, executor, tries=HANDSHAKE_TRIES, answer_wait=HANDSHAKE_WAIT_S):
     """True once the server has answered ``client`` (its answers reach it), after at most ``tries`` asks:
     a result request for a goal id nobody sent, which the server answers (STATUS_UNKNOWN) without touching
-    its goals. The node of ``client`` must be spinning on another thread (``executor``: its executor, which
-    then asks: ``result_async``)."""
+    its goals. ``executor`` spins the node of ``client`` on another thread; it asks (``result_async``)."""
     for _ in range(tries):
         probe = ClientGoalHandle(client, UUID(uuid=list(uuid.uuid4().bytes)), None)
         answered = threading.Event()
-        asked = probe.get_result_async() if executor is None else result_async(executor, probe)
-        asked.add_done_callback(lambda _: answered.set())
+        result_async(executor, probe).add_done_callback(lambda _: answered.set())
         if answered.wait(answer_wait):
             return True
     return False
 
 
-def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, tries=2):
+def send_goal(client, goal, executor, feedback_callback=None, answer_wait=ANSWER_WAIT_S, tries=2):
     """The goal handle once the server answered (accepted or not), or None after ``tries`` sends unanswered
-    ``answer_wait`` wall s each. The node of ``client`` must be spinning on another thread."""
+    ``answer_wait`` wall s each. ``executor`` spins the node of ``client`` on another thread; it sends."""
     for _ in range(tries):
         answered = threading.Event()
-        sent = client.send_goal_async(goal, feedback_callback=feedback_callback)
+        sent = on_executor(executor, lambda: client.send_goal_async(goal, feedback_callback=feedback_callback))
         sent.add_done_callback(lambda _: answered.set())
         if answered.wait(answer_wait):
             return sent.result()
@@ -89,16 +90,37 @@ def send_goal(client, goal, feedback_callback=None, answer_wait=ANSWER_WAIT_S, t
 
 
 def result_async(executor, handle):
-    """``handle.get_result_async()`` asked from the thread of ``executor`` (the one spinning the client's
-    node), as a Future. rclpy (7.1, 9.1) registers a result request only after sending it: asked from
-    another thread while the executor spins, an answer that comes first (a goal that has ended already, a
-    bad reading, a goal replaced) is dropped as "unexpected", and the future never completes."""
-    result = Future()
+    """``handle.get_result_async()`` asked from the thread of ``executor`` (``on_executor``)."""
+    return on_executor(executor, handle.get_result_async)
+
+
+def cancel_async(executor, handle):
+    """``handle.cancel_goal_async()`` asked from the thread of ``executor`` (``on_executor``)."""
+    return on_executor(executor, handle.cancel_goal_async)
+
+
+def on_executor(executor, request):
+    """A Future of the answer to ``request()`` (one of an action client's ``*_async`` calls), made on the
+    thread of ``executor``, the one spinning the client's node: made on another thread while the executor
+    spins, rclpy 7.1 may take the answer before it has registered the request, and drops it. A request
+    that raises gives its error to the Future."""
+    answer = Future()
+
+    def passed_on(asked):
+        if asked.exception() is not None:
+            answer.set_exception(asked.exception())
+        else:
+            answer.set_result(asked.result())
 
     def ask():
-        handle.get_result_async().add_done_callback(lambda answered: result.set_result(answered.result()))
+        try:
+            asked = request()
+        except Exception as error:
+            answer.set_exception(error)
+            return
+        asked.add_done_callback(passed_on)
     executor.create_task(ask)
-    return result
+    return answer
 
 
 def state_names():
@@ -137,7 +159,7 @@ class Ros2TopicGoalClient(object):
         """Waits for the server (saying so, as the chapter's client does) and its first answer, then takes
         the topic."""
         self._logger.info('%s Waiting For Server...' % self.node.get_name())
-        while not (self._client.wait_for_server(timeout_sec=SERVER_WAIT_S) and wait_for_answers(self._client, executor=self.node.executor)):
+        while not (self._client.wait_for_server(timeout_sec=SERVER_WAIT_S) and wait_for_answers(self._client, self.node.executor)):
             if not running():
                 return False
             self._logger.info('%s still waiting for action server %s' % (self.node.get_name(), self._action_name))

@@ -85,7 +85,7 @@ class ActionLink(object):
 
     def send(self, goal):
         """Blocking (the goal's answer): run off the web server's loop."""
-        handle = send_goal(self.client, goal)
+        handle = send_goal(self.client, goal, self.node.executor)
         if handle is None:
             raise validation.InputError('the server %s did not answer the goal' % self.name)
         if not handle.accepted:

@@ -12,7 +12,7 @@ from action_msgs.msg import GoalStatus
 from action_msgs.srv import CancelGoal
 from rclpy.action import ActionClient
 
-from tutorial_controller.ros2.goal_client import result_async, send_goal as send_once_more, state_names
+from tutorial_controller.ros2.goal_client import cancel_async, result_async, send_goal as send_once_more, state_names
 from tutorial_controller.ros2.shell.fields import from_text, interface_class, to_text
 
 
@@ -34,7 +34,7 @@ def send_goal(node, args, stop):
 
     def feedback(message):
         print('Feedback:\n  %s\n' % to_text(message.feedback).replace('\n', '\n  '), flush=True)
-    handle = send_once_more(client, goal, feedback if args.feedback else None)
+    handle = send_once_more(client, goal, node.executor, feedback if args.feedback else None)
     if handle is None:
         print('the server did not answer the goal')
         return 1
@@ -50,7 +50,7 @@ def send_goal(node, args, stop):
         if stop.is_set() and not cancelled:
             cancelled = True
             print('Canceling goal...', flush=True)
-            handle.cancel_goal_async()
+            cancel_async(node.executor, handle)
     answer = result.result()
     print('Result:\n  %s\n' % to_text(answer.result).replace('\n', '\n  '))
     state = state_names().get(answer.status, str(answer.status))
