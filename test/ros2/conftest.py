@@ -19,7 +19,6 @@ import time
 import pytest
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..')
-STOP_BOUND = 2.0    # wall s from SIGINT/SIGTERM to a node's exit (its exit watchdog fires at 1 s)
 
 
 def take_domain():

@@ -10,7 +10,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from conftest import STOP_BOUND, ns
+from conftest import ns
 from tutorial_controller.lab.stop_trace import stop_after_last_command
 
 SIM = 'tutorial_controller.ros2.servo.sim_node'
@@ -134,7 +134,13 @@ def test_position_mode_reaches_and_holds_the_target(nodes, probe):
 
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_a_stop_signal_ends_the_node_in_time(nodes, probe, signum):
+    """The node's own stop (its run summary said) within ``SHUTDOWN_DEADLINE`` of the signal, by the line's
+    own stamp; the process gone within that and the teardown's bound, with status 0."""
+    from tutorial_controller.ros2.node import SHUTDOWN_DEADLINE, TEARDOWN_DEADLINE
     node, _, _ = start_sim(nodes, probe)
+    signalled = time.time()   # just before the signal: the stop's time is over-estimated, never under
     status, took = node.stop(signum)
-    assert status == 0 and took < STOP_BOUND, (status, took, node.output()[-1000:])
-    assert 'servo_sim: ran' in node.output()     # the run summary was still said
+    assert status == 0 and took < SHUTDOWN_DEADLINE + TEARDOWN_DEADLINE, (status, took, node.output()[-1000:])
+    summary = re.search(r'\[INFO\] \[(\d+\.\d+)\] \[servo_sim\]: servo_sim: ran', node.output())
+    assert summary, node.output()[-1000:]   # the run summary was still said
+    assert float(summary.group(1)) - signalled < SHUTDOWN_DEADLINE, (float(summary.group(1)) - signalled)

@@ -2,11 +2,13 @@
 parameters declared from the specs and validated once (``ros2.params``); one answer to nonsense
 (``bad_parameter``: one FATAL line naming the parameter, then exit status ``params.BAD_PARAMETER_EXIT``);
 a bounded stop (``Stop``: SIGINT/SIGTERM end the node's loop, which says its last lines and shuts rclpy
-down; the exit watchdog ends the process if that has not happened within ``SHUTDOWN_DEADLINE`` wall s).
+down; the exit watchdog ends the process with status 1 if the node's own stop is not done within
+``SHUTDOWN_DEADLINE`` wall s, and with the node's status if rclpy's teardown of its DDS entities is not
+done ``TEARDOWN_DEADLINE`` wall s after that began: ``process.exit_watchdog``).
 
 ``start(name, argv)`` makes the node; ``spin_in_background(node)`` runs its callbacks on a thread of their
 own (the main thread keeps the simulators' loop, or waits for the stop: ``spin_until_stopped``);
-``finish(node)`` tears down, ``exit_now`` ends the process. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
+``finish(node, status)`` tears down (bounded), ``exit_now`` ends the process. ``stamp(ns)`` and ``nanoseconds(stamp)`` convert between integer nanoseconds
 and builtin_interfaces/Time.
 """
 import os
@@ -27,8 +29,10 @@ from tutorial_controller.process import exit_watchdog
 from tutorial_controller.ros2 import params_file
 
 
-SHUTDOWN_DEADLINE = 2.0   # wall s from SIGINT/SIGTERM to the exit, at the latest (a simulator's DDS entities
-                          # took over a second to tear down on a busy machine)
+SHUTDOWN_DEADLINE = 2.0   # wall s from SIGINT/SIGTERM to the end of the node's own stop (a server's results)
+# Wall s for rclpy's teardown (the executor threads, the node's DDS entities, the context): a simulator's
+# first entity took over 2 s to destroy on a busy machine, its work all done.
+TEARDOWN_DEADLINE = 2.5
 RCL_LOCATION = re.compile(r', at /\S+:\d+')   # rcl's source locations in its error text
 PARAMETER_NAMED = re.compile(r'^~([\w.]+)')    # a ParamError's parameter
 
@@ -101,7 +105,7 @@ def bad_parameter(node, error, argv=None):
     path = named and params_file.source(argv if argv is not None else sys.argv, node.get_fully_qualified_name(),
                                         named.group(1))
     node.get_logger().fatal('bad parameter: %s%s' % (error, ' (from %s)' % path if path else ''))
-    finish(node)
+    finish(node, BAD_PARAMETER_EXIT)
     exit_now(BAD_PARAMETER_EXIT)
 
 
@@ -133,7 +137,7 @@ class Spinner(object):
         except ExternalShutdownException:
             pass
 
-    def stop(self, timeout=SHUTDOWN_DEADLINE / 2):
+    def stop(self, timeout=TEARDOWN_DEADLINE / 2):
         self._stop.set()
         self.thread.join(timeout)
         self.executor.shutdown(timeout_sec=0)
@@ -149,8 +153,10 @@ def spin_in_background(node):
     return spinner
 
 
-def finish(node):
-    """Ends the executor threads, the node and rclpy."""
+def finish(node, status=0):
+    """Ends the executor threads, the node and rclpy, once the node's own stop is done; if that takes more
+    than ``TEARDOWN_DEADLINE`` wall s, the process exits with ``status`` (the one it was to end with)."""
+    exit_watchdog.bound_teardown(TEARDOWN_DEADLINE, status)
     while _spinners:
         _spinners.pop().stop()
     try:

@@ -63,7 +63,7 @@ def run_simulator(node_name, param_specs, sim_class, argv=None):
         # shut down mid-publish: the context went under the loop
     finally:
         sim.close()
-        finish(node)
+        finish(node, status)
     exit_now(status)
 
 

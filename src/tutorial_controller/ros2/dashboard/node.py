@@ -77,7 +77,7 @@ def main(argv=None):
             side = SIDES[settings['controller']](node, settings, parameters)
             status = asyncio.run(serve(node, side, settings))
     finally:
-        finish(node)
+        finish(node, status)
     exit_now(status)
 
 
