@@ -162,6 +162,17 @@ class Probe(object):
             time.sleep(0.01)
         raise AssertionError('timed out after %g s waiting for %s' % (timeout, what))
 
+    def cancel(self, timer):
+        """Cancels ``timer`` from the probe's executor thread: canceled from another thread between the
+        executor's wait and its call, rclpy raises "timer is canceled" in the executor's thread, which ends."""
+        canceled = threading.Event()
+
+        def cancel():
+            timer.cancel()
+            canceled.set()
+        self.node.executor.create_task(cancel)
+        assert canceled.wait(10), 'the probe executor did not cancel its timer'
+
     def publisher(self, msg_class, topic):
         from tutorial_controller.ros2 import qos as profiles
         return self.node.create_publisher(msg_class, topic, profiles.commands())

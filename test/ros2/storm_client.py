@@ -58,14 +58,15 @@ def main(action, count, bad_every, patience):
             raise SystemExit('storm_client: no server %s' % action)
         start, all_sent = time.monotonic(), threading.Event()
 
-        def send_all():   # on the executor's thread: rclpy 7.1 drops an answer that comes before it registered the request
-            for k in range(count):
-                position = math.nan if bad_every and k % bad_every == bad_every - 1 else 0.5 * math.sin(k)
-                client.send_goal_async(Tutorial.Goal(position=position)).add_done_callback(on_answer)
-                report['sent'] += 1
-            report['send_s'] = round(time.monotonic() - start, 3)
-            all_sent.set()
-        spinner.executor.create_task(send_all)
+        def send(k):   # on the executor's thread: rclpy 7.1 drops an answer that comes before it registered the request
+            position = math.nan if bad_every and k % bad_every == bad_every - 1 else 0.5 * math.sin(k)
+            client.send_goal_async(Tutorial.Goal(position=position)).add_done_callback(on_answer)
+            report['sent'] += 1
+            if report['sent'] == count:
+                report['send_s'] = round(time.monotonic() - start, 3)
+                all_sent.set()
+        for k in range(count):   # one task each: the executor takes the answers between them
+            spinner.executor.create_task(send, k)
         all_sent.wait(patience)
         print('sent', flush=True)
         all_answered.wait(patience)

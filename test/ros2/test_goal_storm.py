@@ -52,6 +52,7 @@ def storm(rig, cmd_pos):
         elif not state['done']:
             cmd_pos.publish(Float64(data=LAST_SETPOINT))
             state['done'] = True
+            timer.cancel()   # on the executor's thread, which calls it
     timer = rig.probe.node.create_timer(1.0 / CMD_POS_RATE_HZ, publish)
     try:
         for process in clients:   # each says 'sent' once its goals are out
@@ -60,7 +61,7 @@ def storm(rig, cmd_pos):
         state['tail'] = CMD_POS_TAIL
         rig.probe.wait_for(lambda: state['done'], 30, 'the end of the /cmd_pos burst')
     finally:
-        timer.cancel()
+        rig.probe.cancel(timer)
     reports = []
     for process in clients:   # read through the pipe's buffer, which 'sent' was read from
         assert process.wait(timeout=PATIENCE_S * 3) == 0
@@ -86,9 +87,10 @@ def burst(rig, cmd_pos, count):
         if k < count:
             cmd_pos.publish(Float64(data=LAST_SETPOINT if k == count - 1 else 0.3 * math.sin(0.05 * k)))
             state['k'] += 1
+        else:
+            timer.cancel()   # on the executor's thread, which calls it
     timer = rig.probe.node.create_timer(1.0 / CMD_POS_RATE_HZ, publish)
     rig.probe.wait_for(lambda: state['k'] >= count, count / CMD_POS_RATE_HZ * 10 + 30, 'the /cmd_pos burst')
-    timer.cancel()
 
 
 def last_setpoint_lag(rig, sent, sent_before):

@@ -65,7 +65,7 @@ def test_the_servo_server_runs_a_goal_on_a_best_effort_encoder(nodes, probe):
         assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
         cancel_async(probe.node.executor, handle)
     finally:
-        timer.cancel()
+        probe.cancel(timer)
 
 
 def test_the_air2_server_runs_a_goal_on_best_effort_odometry_imu_and_joint_states(nodes, probe):
@@ -100,4 +100,4 @@ def test_the_air2_server_runs_a_goal_on_best_effort_odometry_imu_and_joint_state
         assert handle.status == GoalStatus.STATUS_EXECUTING, handle.status
         cancel_async(probe.node.executor, handle)
     finally:
-        timer.cancel()
+        probe.cancel(timer)

@@ -156,8 +156,9 @@ def test_echo_and_hz(servo):
     echo = shell('topic', 'echo', '--once', '/sensor/encoder/servo')
     assert echo.returncode == 0, echo.stderr
     assert 'name:\n- servo_joint\nposition:\n- ' in echo.stdout and echo.stdout.rstrip().endswith('---'), echo.stdout
-    hz = shell('topic', 'hz', '/sensor/encoder/servo', '--duration', '3')
+    hz = shell('topic', 'hz', '/sensor/encoder/servo', '--duration', '5')
     rates = [float(line.split()[-1]) for line in hz.stdout.splitlines() if line.startswith('average rate: ')]
     assert hz.returncode == 0 and rates, hz.stdout
-    # the simulator's encoder_rate, 100 Hz, by arrival: the median window's (a loaded machine delivers in bursts)
+    # the simulator's encoder_rate, 100 Hz, by DDS's arrival times: the median window's (the first may come before
+    # discovery has matched the simulator)
     assert 80.0 < sorted(rates)[len(rates) // 2] < 120.0, hz.stdout

@@ -4,8 +4,10 @@
 (``--wait`` s at most), so that discovery loses no message; with ``--once`` it waits for the subscribers'
 acknowledgement and exits; otherwise it repeats at ``--rate`` Hz (on the node's clock, ROS time) until Ctrl-C or
 ``--times``. ``echo`` and ``hz`` read reliably, history ``DEPTH`` (every publisher of the package is
-reliable), the type taken from the graph unless named; ``hz``'s rate is of the reception times on the
-node's clock, over the last ``--window`` messages, printed once a second.
+reliable), the type taken from the graph unless named; ``hz``'s rate is of the reception times, over the
+last ``--window`` messages, printed once a second: DDS's (when the middleware received each message, on the
+system clock, so that the tool's own executor falling behind does not bunch them), or with ``use_sim_time``
+the node's ROS time when each is taken.
 """
 import statistics
 import threading
@@ -90,12 +92,14 @@ def echo(node, args, stop):
 def hz(node, args, stop):
     cls = topic_class(node, args.topic, args.type)
     clock = node.get_clock()
+    sim_time = bool(node.get_parameter('use_sim_time').value)
     lock = threading.Lock()
     stamps = []
 
-    def callback(_):
+    def callback(_, info):
+        arrived = clock.now().nanoseconds if sim_time else info['received_timestamp']
         with lock:
-            stamps.append(clock.now().nanoseconds)
+            stamps.append(arrived)
             del stamps[:-(args.window + 1)]
     node.create_subscription(cls, args.topic, callback, reliable())
     end = time.monotonic() + args.duration if args.duration else None
