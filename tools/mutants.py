@@ -294,6 +294,11 @@ MUTANTS = [
            "    ask()\n",
            ['test/ros2/test_goal_client.py'], "a program's goal, cancel and result requests made on its own thread: "
            'on rclpy 7.1 an answer taken before the request is registered is dropped and the wait never ends'),
+    Mutant('ros2-spinner-dies-on-callback-error', SRC + 'ros2/node.py',
+           "                self._logger.error('a callback raised",
+           "                raise\n                self._logger.error('a callback raised",
+           ['test/ros2/test_spinner.py'], "a callback that raises ends the node's executor thread: the node "
+           'answers nothing more while its process runs on'),
     Mutant('ros2-param-unchecked', SRC + 'ros2/params.py',
            "        values[spec.name] = spec.convert(_plain(value))\n",
            "        values[spec.name] = _plain(value)\n",

@@ -21,8 +21,8 @@ PATIENCE_S = 60.0
 LAST_SETPOINT = 0.777
 QUIET_S = 1.0         # wall s of steps after the last set-point's first one, all on it
 KEEP_UP_S = 0.5        # wall s from the burst's last /cmd_pos to the server's first step on it, at most
-STEPS_KEPT = 0.9       # of the 100 Hz steps, over 3 s of sim time from 1 s after the storm (the server expires
-                       # the storm's 600 goals meanwhile; the bench measures steps kept under load)
+STEPS_KEPT = 0.9       # of the 100 Hz steps, over 3 s of sim time from 1 s after the storm (its 600 ended goals
+                       # still kept for their results; the bench measures steps kept under load)
 RSS_GROWTH_MB = 2.0    # the server's, over the second storm
 
 

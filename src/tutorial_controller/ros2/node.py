@@ -16,6 +16,7 @@ import re
 import signal
 import sys
 import threading
+import traceback
 
 import rclpy
 from builtin_interfaces.msg import Time
@@ -33,6 +34,7 @@ SHUTDOWN_DEADLINE = 2.0   # wall s from SIGINT/SIGTERM to the end of the node's 
 # Wall s for rclpy's teardown (the executor threads, the node's DDS entities, the context): a simulator's
 # first entity took over 2 s to destroy on a busy machine, its work all done.
 TEARDOWN_DEADLINE = 2.5
+CALLBACK_ERROR_LOG_S = 5.0   # wall s between the lines of callbacks that raise
 RCL_LOCATION = re.compile(r', at /\S+:\d+')   # rcl's source locations in its error text
 PARAMETER_NAMED = re.compile(r'^~([\w.]+)')    # a ParamError's parameter
 
@@ -121,21 +123,30 @@ def exit_now(status=0):
 class Spinner(object):
     """An executor for ``node`` on a thread of its own, until ``stop()``: the thread leaves the executor
     before it is shut down (an executor shut down while its thread waits in it raises in that thread), and
-    is joined (one still in rclpy's wait as the interpreter exits aborts the process)."""
+    is joined (one still in rclpy's wait as the interpreter exits aborts the process). A callback that
+    raises is logged (its traceback, at most once per ``CALLBACK_ERROR_LOG_S``) and the node's callbacks
+    run on, as rospy's do: rclpy's spin would end the thread, and with it every answer of the node (a
+    server's goals, its parameters) while the process looked alive."""
 
     def __init__(self, node):
         self.executor = SingleThreadedExecutor(context=node.context)
         self.executor.add_node(node)
+        self._logger = node.get_logger()
         self._stop = threading.Event()
         self.thread = threading.Thread(target=self._spin, name='rclpy executor', daemon=True)
         self.thread.start()
 
     def _spin(self):
-        try:
-            while not self._stop.is_set():
+        while not self._stop.is_set():
+            try:
                 self.executor.spin_once(timeout_sec=0.1)
-        except ExternalShutdownException:
-            pass
+            except ExternalShutdownException:
+                return
+            except Exception:
+                if not self.executor.context.ok():
+                    return
+                self._logger.error('a callback raised; the others run on:\n%s' % traceback.format_exc().strip(),
+                                   throttle_duration_sec=CALLBACK_ERROR_LOG_S)
 
     def stop(self, timeout=TEARDOWN_DEADLINE / 2):
         self._stop.set()
