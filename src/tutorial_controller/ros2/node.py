@@ -31,8 +31,8 @@ from tutorial_controller.ros2 import params_file
 
 
 SHUTDOWN_DEADLINE = 2.0   # wall s from SIGINT/SIGTERM to the end of the node's own stop (a server's results)
-# Wall s for rclpy's teardown (the executor threads, the node's DDS entities, the context): a simulator's
-# first entity took over 2 s to destroy on a busy machine, its work all done.
+# Wall s for rclpy's teardown (the executor threads, the node's DDS entities, the context): on a busy
+# machine a simulator's first DDS entity took seconds to destroy, its work all done (docs/ros2.md).
 TEARDOWN_DEADLINE = 2.5
 CALLBACK_ERROR_LOG_S = 5.0   # wall s between the lines of callbacks that raise
 RCL_LOCATION = re.compile(r', at /\S+:\d+')   # rcl's source locations in its error text
